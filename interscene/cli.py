@@ -1,0 +1,116 @@
+"""The one command-line entry point, `interscene`.
+
+Each subcommand parses its own options here and hands them to a plain function in
+the module that owns the work; imports are lazy so `interscene serve` never pulls
+in torch and `interscene train` never pulls in FastAPI.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def _serve(args: argparse.Namespace) -> int:
+    from api.app import serve
+
+    serve(host=args.host, port=args.port)
+    return 0
+
+
+def _worker(args: argparse.Namespace) -> int:
+    from worker.main import run_worker
+
+    run_worker(name=args.name, max_jobs=args.max_jobs)
+    return 0
+
+
+def _planner(args: argparse.Namespace) -> int:
+    from planner.service import serve
+
+    serve(host=args.host, port=args.port)
+    return 0
+
+
+def _synthesize(args: argparse.Namespace) -> int:
+    from worker.pipeline import synthesize_cli
+
+    return synthesize_cli(
+        scene_path=args.scene,
+        instruction_path=args.instruction,
+        out_dir=args.out,
+        seed=args.seed,
+        max_seconds=args.max_seconds,
+        formats=args.formats,
+        progress=not args.quiet,
+    )
+
+
+def _train(args: argparse.Namespace) -> int:
+    from training.train import train_cli
+
+    return train_cli(task=args.task, resume=args.resume, hours=args.hours,
+                     iterations=args.iterations, run_dir=args.run_dir, seed=args.seed)
+
+
+def _eval(args: argparse.Namespace) -> int:
+    from training.evaluate import eval_cli
+
+    return eval_cli(task=args.task, trials=args.trials, seed=args.seed,
+                    as_json=args.json, model=args.model)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="interscene", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("serve", help="run the REST API (FastAPI on uvicorn)")
+    p.add_argument("--host", default="127.0.0.1")
+    p.add_argument("--port", type=int, default=8000)
+    p.set_defaults(func=_serve)
+
+    p = sub.add_parser("worker", help="run a simulation worker on the Redis queue")
+    p.add_argument("--name", default=None, help="consumer name (default: host-pid)")
+    p.add_argument("--max-jobs", type=int, default=None, help="exit after this many jobs")
+    p.set_defaults(func=_worker)
+
+    p = sub.add_parser("planner", help="run the path planner as an HTTP service")
+    p.add_argument("--host", default="127.0.0.1")
+    p.add_argument("--port", type=int, default=8001)
+    p.set_defaults(func=_planner)
+
+    p = sub.add_parser("synthesize", help="embedded mode: run the whole pipeline in-process")
+    p.add_argument("scene")
+    p.add_argument("instruction")
+    p.add_argument("-o", "--out", required=True)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--max-seconds", type=float, default=None)
+    p.add_argument("--formats", default="npz,json")
+    p.add_argument("-q", "--quiet", action="store_true")
+    p.set_defaults(func=_synthesize)
+
+    p = sub.add_parser("train", help="train a policy (follow, sit, getup)")
+    p.add_argument("task", choices=["follow", "sit", "getup"])
+    p.add_argument("--resume", action="store_true")
+    p.add_argument("--hours", type=float, default=None)
+    p.add_argument("--iterations", type=int, default=None)
+    p.add_argument("--run-dir", default=None)
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(func=_train)
+
+    p = sub.add_parser("eval", help="evaluate a policy over held-out trials")
+    p.add_argument("task", choices=["follow", "sit", "getup"])
+    p.add_argument("--trials", type=int, default=1024)
+    p.add_argument("--seed", type=int, default=11)
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--model", default=None, help="ONNX file (default: from models/manifest.json)")
+    p.set_defaults(func=_eval)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    return int(args.func(args) or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
