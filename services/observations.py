@@ -1,0 +1,240 @@
+"""The one observation module: character state, discriminator features, goal features.
+
+Training builds every policy input from these functions and so does the worker at
+inference; there is no second copy. Everything works on batches, straight from
+generalised coordinates (qpos, qvel) with a numpy forward-kinematics pass over the
+character's tree, so observations never depend on which MuJoCo stage last ran
+(after `mj_step`, `xpos` describes the state before the step).
+
+Conventions: quaternions are (w, x, y, z); "heading frame" is the world frame turned
+by the root's yaw, so observations are invariant to where the character stands and
+which way it faces.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from services import humanoid as H
+
+CHARACTER_STATE_DIM = 1 + 14 * 3 + 15 * 6 + 15 * 3 + 15 * 3  # 223
+AMP_FRAME_DIM = 1 + 6 + 3 + 3 + H.NUM_DOF + H.NUM_DOF + len(H.KEY_BODIES) * 3  # 81
+FOLLOW_POINTS = 10
+FOLLOW_GOAL_DIM = FOLLOW_POINTS * 2  # 20
+OBJECT_FEATURE_DIM = 3 + 6 + 2 + 24  # 35
+OBJECT_GOAL_DIM = OBJECT_FEATURE_DIM + 3  # 38: object features + root target
+
+
+@dataclass
+class BodyStates:
+    """World-frame state of the 15 bodies, batched: pos/linvel/angvel (N,15,3), rot (N,15,3,3)."""
+
+    pos: np.ndarray
+    rot: np.ndarray
+    linvel: np.ndarray
+    angvel: np.ndarray
+
+
+def quat_to_mat(q: np.ndarray) -> np.ndarray:
+    q = q / np.linalg.norm(q, axis=-1, keepdims=True)
+    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    m = np.empty(q.shape[:-1] + (3, 3))
+    m[..., 0, 0] = 1 - 2 * (y * y + z * z)
+    m[..., 0, 1] = 2 * (x * y - w * z)
+    m[..., 0, 2] = 2 * (x * z + w * y)
+    m[..., 1, 0] = 2 * (x * y + w * z)
+    m[..., 1, 1] = 1 - 2 * (x * x + z * z)
+    m[..., 1, 2] = 2 * (y * z - w * x)
+    m[..., 2, 0] = 2 * (x * z - w * y)
+    m[..., 2, 1] = 2 * (y * z + w * x)
+    m[..., 2, 2] = 1 - 2 * (x * x + y * y)
+    return m
+
+
+def mat_to_quat(m: np.ndarray) -> np.ndarray:
+    """Rotation matrices (...,3,3) to unit quaternions (w,x,y,z) with w >= 0."""
+    m = np.asarray(m, dtype=np.float64)
+    t = m[..., 0, 0] + m[..., 1, 1] + m[..., 2, 2]
+    cand = np.stack([
+        1 + t,
+        1 + m[..., 0, 0] - m[..., 1, 1] - m[..., 2, 2],
+        1 - m[..., 0, 0] + m[..., 1, 1] - m[..., 2, 2],
+        1 - m[..., 0, 0] - m[..., 1, 1] + m[..., 2, 2],
+    ], axis=-1)
+    k = np.argmax(cand, axis=-1)
+    q = np.empty(m.shape[:-2] + (4,))
+    s = np.sqrt(np.maximum(np.take_along_axis(cand, k[..., None], -1)[..., 0], 1e-12)) * 2
+    # Standard branch-wise extraction, picked per element by the largest diagonal term.
+    q0 = np.stack([s / 4, (m[..., 2, 1] - m[..., 1, 2]) / s, (m[..., 0, 2] - m[..., 2, 0]) / s,
+                   (m[..., 1, 0] - m[..., 0, 1]) / s], -1)
+    q1 = np.stack([(m[..., 2, 1] - m[..., 1, 2]) / s, s / 4, (m[..., 0, 1] + m[..., 1, 0]) / s,
+                   (m[..., 0, 2] + m[..., 2, 0]) / s], -1)
+    q2 = np.stack([(m[..., 0, 2] - m[..., 2, 0]) / s, (m[..., 0, 1] + m[..., 1, 0]) / s, s / 4,
+                   (m[..., 1, 2] + m[..., 2, 1]) / s], -1)
+    q3 = np.stack([(m[..., 1, 0] - m[..., 0, 1]) / s, (m[..., 0, 2] + m[..., 2, 0]) / s,
+                   (m[..., 1, 2] + m[..., 2, 1]) / s, s / 4], -1)
+    q = np.choose(k[..., None], [q0, q1, q2, q3])
+    q = q * np.where(q[..., :1] < 0, -1.0, 1.0)
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def axis_rotation(axis: int, angle: np.ndarray) -> np.ndarray:
+    """Rotation matrices (N,3,3) about the x, y or z axis."""
+    c, s = np.cos(angle), np.sin(angle)
+    m = np.zeros(angle.shape + (3, 3))
+    i, j = [(1, 2), (0, 2), (0, 1)][axis]
+    m[..., axis, axis] = 1.0
+    m[..., i, i] = c
+    m[..., j, j] = c
+    # Right-handed: about y the sign of the off-diagonal terms flips.
+    sign = -1.0 if axis == 1 else 1.0
+    m[..., i, j] = -s * sign
+    m[..., j, i] = s * sign
+    return m
+
+
+_BODY_JOINT_SLICES = []
+_start = 0
+for _b in H.BODIES:
+    _BODY_JOINT_SLICES.append((_start, _start + len(_b.joints), [j.axis for j in _b.joints]))
+    _start += len(_b.joints)
+
+
+def body_states(qpos: np.ndarray, qvel: np.ndarray) -> BodyStates:
+    """Forward kinematics and velocities of all bodies from (N,35) qpos and (N,34) qvel.
+
+    MuJoCo's free joint has its linear velocity in the world frame and its angular
+    velocity in the body frame; hinges of one body compose as Rx(a) Ry(b) Rz(c).
+    """
+    qpos = np.atleast_2d(qpos)
+    qvel = np.atleast_2d(qvel)
+    n = qpos.shape[0]
+    nb = H.NUM_BODIES
+    pos = np.empty((n, nb, 3))
+    rot = np.empty((n, nb, 3, 3))
+    lin = np.empty((n, nb, 3))
+    ang = np.empty((n, nb, 3))
+    pos[:, 0] = qpos[:, 0:3]
+    rot[:, 0] = quat_to_mat(qpos[:, 3:7])
+    lin[:, 0] = qvel[:, 0:3]
+    ang[:, 0] = np.einsum("nij,nj->ni", rot[:, 0], qvel[:, 3:6])
+    angles = qpos[:, 7:]
+    rates = qvel[:, 6:]
+    for bi in range(1, nb):
+        p = H.BODY_PARENTS[bi]
+        rp = rot[:, p]
+        r_local = None
+        omega_local = np.zeros((n, 3))
+        s0, s1, axes = _BODY_JOINT_SLICES[bi]
+        for k, ax in enumerate(axes):
+            # This hinge's axis, expressed in the parent frame, after the earlier hinges.
+            e = np.zeros(3)
+            e[ax] = 1.0
+            axis_in_parent = e if r_local is None else r_local[:, :, ax]
+            omega_local += axis_in_parent * rates[:, s0 + k:s0 + k + 1]
+            rk = axis_rotation(ax, angles[:, s0 + k])
+            r_local = rk if r_local is None else r_local @ rk
+        offset = rp @ H.BODY_OFFSETS[bi]
+        pos[:, bi] = pos[:, p] + offset
+        rot[:, bi] = rp if r_local is None else rp @ r_local
+        ang[:, bi] = ang[:, p] + np.einsum("nij,nj->ni", rp, omega_local)
+        lin[:, bi] = lin[:, p] + np.cross(ang[:, p], offset)
+    return BodyStates(pos, rot, lin, ang)
+
+
+def heading_yaw(rot: np.ndarray) -> np.ndarray:
+    """Yaw (radians) of a body's forward (+x) axis projected on the floor."""
+    return np.arctan2(rot[..., 1, 0], rot[..., 0, 0])
+
+
+def yaw_matrix_inv(yaw: np.ndarray) -> np.ndarray:
+    """(N,3,3) rotation taking world vectors into the heading frame."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    m = np.zeros(yaw.shape + (3, 3))
+    m[..., 0, 0] = c
+    m[..., 0, 1] = s
+    m[..., 1, 0] = -s
+    m[..., 1, 1] = c
+    m[..., 2, 2] = 1.0
+    return m
+
+
+def rot6d(rot: np.ndarray) -> np.ndarray:
+    """6D rotation representation (Zhou et al.): the first two columns."""
+    return np.concatenate([rot[..., :, 0], rot[..., :, 1]], axis=-1)
+
+
+def _to_heading(hinv: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Rotate (N,...,3) world vectors into the heading frame given (N,3,3) hinv."""
+    return np.einsum("nij,n...j->n...i", hinv, v)
+
+
+def character_state(bs: BodyStates) -> np.ndarray:
+    """The method's 223-D policy state (root height; everything else in the heading frame)."""
+    n = bs.pos.shape[0]
+    hinv = yaw_matrix_inv(heading_yaw(bs.rot[:, 0]))
+    root = bs.pos[:, 0]
+    rel = _to_heading(hinv, bs.pos[:, 1:] - root[:, None])
+    rots = np.einsum("nij,nbjk->nbik", hinv, bs.rot)
+    return np.concatenate([
+        root[:, 2:3],
+        rel.reshape(n, -1),
+        rot6d(rots).reshape(n, -1),
+        _to_heading(hinv, bs.linvel).reshape(n, -1),
+        _to_heading(hinv, bs.angvel).reshape(n, -1),
+    ], axis=1)
+
+
+def amp_frame(bs: BodyStates, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
+    """The discriminator's reduced state of one frame (81-D).
+
+    Root height, root tilt (6D, heading removed), root linear and angular velocity in
+    the heading frame, the 28 joint angles and rates, and the hands and feet relative
+    to the root in the heading frame.
+    """
+    qpos = np.atleast_2d(qpos)
+    qvel = np.atleast_2d(qvel)
+    n = qpos.shape[0]
+    hinv = yaw_matrix_inv(heading_yaw(bs.rot[:, 0]))
+    root = bs.pos[:, 0]
+    keys = _to_heading(hinv, bs.pos[:, H.KEY_BODY_IDS] - root[:, None])
+    return np.concatenate([
+        root[:, 2:3],
+        rot6d(hinv @ bs.rot[:, 0]),
+        _to_heading(hinv, bs.linvel[:, 0]),
+        _to_heading(hinv, bs.angvel[:, 0]),
+        qpos[:, 7:],
+        qvel[:, 6:],
+        keys.reshape(n, -1),
+    ], axis=1)
+
+
+def follow_goal(bs: BodyStates, future_xy: np.ndarray) -> np.ndarray:
+    """Trajectory goal: the next 10 root positions (N,10,2), relative, in the heading frame."""
+    hinv = yaw_matrix_inv(heading_yaw(bs.rot[:, 0]))[:, :2, :2]
+    rel = future_xy - bs.pos[:, None, 0, :2]
+    return np.einsum("nij,ntj->nti", hinv, rel).reshape(rel.shape[0], -1)
+
+
+def object_goal(bs: BodyStates, obj_pos: np.ndarray, obj_yaw: np.ndarray,
+                bbox_corners: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """Interaction goal (38-D): object position, 6D rotation, 2D facing, 8 bbox corners
+    (world, (N,8,3)) and the root target, all relative to the root in the heading frame.
+
+    Objects rest upright, so their rotation is a yaw; the seat faces the object's +x.
+    """
+    n = obj_pos.shape[0]
+    yaw = heading_yaw(bs.rot[:, 0])
+    hinv = yaw_matrix_inv(yaw)
+    root = bs.pos[:, 0]
+    rel_yaw = obj_yaw - yaw
+    obj_rot = yaw_matrix_inv(-rel_yaw)  # a pure yaw rotation by rel_yaw
+    facing = np.stack([np.cos(rel_yaw), np.sin(rel_yaw)], axis=1)
+    return np.concatenate([
+        _to_heading(hinv, obj_pos - root),
+        rot6d(obj_rot),
+        facing,
+        _to_heading(hinv, bbox_corners - root[:, None]).reshape(n, -1),
+        _to_heading(hinv, target - root),
+    ], axis=1)
