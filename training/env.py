@@ -1,0 +1,126 @@
+"""A batched MuJoCo environment of the character on CPU.
+
+`reset(rng, state, mask) -> state` and `step(state, action) -> (state, StepOut)`, with
+the task supplying the goal, reward and termination as small functions (see
+training/tasks/). Physics runs at 120 Hz in `mujoco.rollout` across both cores; the
+policy acts at 30 Hz with PD targets; observations come from services.observations,
+the module the worker uses too.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+from services import humanoid as H
+from services import observations as O
+
+_STATE_SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
+_QPOS = slice(1, 1 + H.QPOS_SIZE)
+_QVEL = slice(1 + H.QPOS_SIZE, 1 + H.QPOS_SIZE + H.QVEL_SIZE)
+
+
+@dataclass
+class EnvState:
+    physics: np.ndarray  # (N, nstate): MuJoCo full physics state per env
+    steps: np.ndarray  # (N,) control steps since reset
+    amp_prev: np.ndarray  # (N, 81) discriminator frame of the previous step
+    task: dict = field(default_factory=dict)  # task arrays, (N, ...) each
+
+    @property
+    def qpos(self) -> np.ndarray:
+        return self.physics[:, _QPOS]
+
+    @property
+    def qvel(self) -> np.ndarray:
+        return self.physics[:, _QVEL]
+
+
+@dataclass
+class StepOut:
+    obs: np.ndarray  # (N, 223 + goal) policy input after the step (after resets)
+    task_reward: np.ndarray  # (N,)
+    amp_obs: np.ndarray  # (N, 162): (previous frame, this frame) before any reset
+    terminated: np.ndarray  # (N,) bool: fell or failed; no bootstrap
+    truncated: np.ndarray  # (N,) bool: time limit or interaction early termination
+    success: np.ndarray  # (N,) bool: task's success flag at this step
+    final_obs: np.ndarray  # (N, obs) observation before reset, for bootstrapping truncation
+
+
+class BatchedEnv:
+    def __init__(self, task, motion_lib, num_envs: int, nthread: int = 2, model=None):
+        self.task = task
+        self.motion_lib = motion_lib
+        self.num_envs = num_envs
+        self.model = model if model is not None else task.build_model()
+        self._datas = [mujoco.MjData(self.model) for _ in range(nthread)]
+        self._rollout = rollout.Rollout(nthread=nthread)
+        self.nstate = mujoco.mj_stateSize(self.model, _STATE_SPEC)
+        self.obs_dim = O.CHARACTER_STATE_DIM + task.goal_dim
+        self.amp_dim = 2 * O.AMP_FRAME_DIM
+        self._control = np.zeros((num_envs, H.SUBSTEPS, self.model.nu))
+        self._out = np.zeros((num_envs, H.SUBSTEPS, self.nstate))
+        self._sensors = np.zeros((num_envs, H.SUBSTEPS, self.model.nsensordata))
+
+    def close(self) -> None:
+        self._rollout.close()
+
+    # -- pure-ish functions of state ------------------------------------------------
+    def initial_state(self, rng: np.random.Generator) -> EnvState:
+        n = self.num_envs
+        state = EnvState(np.zeros((n, self.nstate)), np.zeros(n, dtype=np.int64),
+                         np.zeros((n, O.AMP_FRAME_DIM)), {})
+        return self.reset(rng, state, np.ones(n, dtype=bool))
+
+    def reset(self, rng: np.random.Generator, state: EnvState, mask: np.ndarray) -> EnvState:
+        idx = np.flatnonzero(mask)
+        if idx.size == 0:
+            return state
+        qpos, qvel, task_part = self.task.reset(rng, idx.size, self.motion_lib)
+        state.physics[idx] = 0.0
+        state.physics[idx, _QPOS] = qpos
+        state.physics[idx, _QVEL] = qvel
+        state.steps[idx] = 0
+        bs = O.body_states(qpos, qvel)
+        state.amp_prev[idx] = O.amp_frame(bs, qpos, qvel)
+        for k, v in task_part.items():
+            if k not in state.task:
+                state.task[k] = np.zeros((self.num_envs,) + v.shape[1:], dtype=v.dtype)
+            state.task[k][idx] = v
+        return state
+
+    def observe(self, state: EnvState, bs: O.BodyStates | None = None) -> np.ndarray:
+        if bs is None:
+            bs = O.body_states(state.qpos, state.qvel)
+        goal = self.task.goal(state.task, bs, state.steps)
+        return np.concatenate([O.character_state(bs), goal], axis=1)
+
+    def step(self, rng: np.random.Generator, state: EnvState, action: np.ndarray
+             ) -> tuple[EnvState, StepOut]:
+        self._control[:] = H.action_to_target(action)[:, None, :]
+        self._rollout.rollout(self.model, self._datas, state.physics, self._control,
+                              state=self._out, sensordata=self._sensors)
+        state.physics = self._out[:, -1].copy()
+        state.steps += 1
+        qpos, qvel = state.qpos, state.qvel
+        bad = ~np.isfinite(state.physics).all(axis=1)
+        if bad.any():  # a diverged env: treat as a fall and restart it
+            state.physics[bad] = 0.0
+            state.physics[bad, _QPOS] = H.standing_qpos()
+        bs = O.body_states(qpos, qvel)
+        amp_now = O.amp_frame(bs, qpos, qvel)
+        amp_obs = np.concatenate([state.amp_prev, amp_now], axis=1)
+        state.amp_prev = amp_now
+        reward, success, task_fail, task_trunc = self.task.evaluate(state.task, bs, state.steps)
+        fell = self.task.fallen(bs) | bad
+        terminated = fell | task_fail
+        truncated = ~terminated & (task_trunc | (state.steps >= self.task.episode_steps))
+        final_obs = self.observe(state, bs)
+        done = terminated | truncated
+        obs = final_obs
+        if done.any():
+            state = self.reset(rng, state, done)
+            obs = self.observe(state)
+        return state, StepOut(obs, reward, amp_obs, terminated, truncated, success, final_obs)

@@ -1,0 +1,412 @@
+"""Goal-conditioned PPO with an adversarial motion prior, on CPU, in one file.
+
+r = w_task * r_task + w_style * r_style, where r_style = max(0, 1 - 0.25 (D - 1)^2)
+comes from a least-squares discriminator over consecutive reduced character states
+(reference transitions -> +1, policy transitions -> -1) with a gradient penalty on
+the reference samples and a replay buffer of past policy transitions.
+
+Every hyperparameter lives in `AmpPpoConfig`. The environment is training/env.py;
+the task is any object from training/tasks/.
+"""
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+
+
+@dataclass
+class AmpPpoConfig:
+    num_envs: int = 512
+    horizon: int = 32  # control steps per env per iteration
+    gamma: float = 0.98
+    gae_lambda: float = 0.95
+    epochs: int = 4
+    minibatches: int = 4
+    clip: float = 0.2
+    value_clip: float = 0.2
+    lr: float = 2e-4
+    disc_lr: float = 1e-4
+    max_grad_norm: float = 1.0
+    action_std: float = 0.1  # fixed exploration noise in action units
+    actor_hidden: tuple[int, ...] = (512, 256)
+    critic_hidden: tuple[int, ...] = (512, 256)
+    disc_hidden: tuple[int, ...] = (512, 256)
+    task_reward_weight: float = 0.5
+    style_reward_weight: float = 0.5
+    disc_grad_penalty: float = 5.0
+    disc_logit_reg: float = 0.01
+    disc_weight_decay: float = 1e-4
+    disc_replay_size: int = 200_000
+    obs_clip: float = 5.0
+    bf16: bool = True  # autocast the learner on CPUs with AMX
+    seed: int = 0
+    torch_threads: int = 2
+    checkpoint_minutes: float = 10.0
+
+
+class RunningNorm(nn.Module):
+    """Running mean/std of inputs (Welford over batches), used as a fixed layer."""
+
+    def __init__(self, dim: int, clip: float = 5.0):
+        super().__init__()
+        self.register_buffer("mean", torch.zeros(dim, dtype=torch.float64))
+        self.register_buffer("var", torch.ones(dim, dtype=torch.float64))
+        self.register_buffer("count", torch.tensor(1e-4, dtype=torch.float64))
+        self.clip = clip
+
+    @torch.no_grad()
+    def update(self, x: torch.Tensor) -> None:
+        x = x.reshape(-1, x.shape[-1]).double()
+        b_mean, b_var, b_n = x.mean(0), x.var(0, unbiased=False), x.shape[0]
+        delta = b_mean - self.mean
+        tot = self.count + b_n
+        self.mean += delta * b_n / tot
+        self.var = (self.var * self.count + b_var * b_n + delta ** 2 * self.count * b_n / tot) / tot
+        self.count = tot
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        std = torch.sqrt(self.var.float() + 1e-5)
+        return torch.clamp((x - self.mean.float()) / std, -self.clip, self.clip)
+
+
+def mlp(inp: int, hidden: tuple[int, ...], out: int) -> nn.Sequential:
+    layers: list[nn.Module] = []
+    last = inp
+    for h in hidden:
+        layers += [nn.Linear(last, h), nn.SiLU()]
+        last = h
+    layers.append(nn.Linear(last, out))
+    return nn.Sequential(*layers)
+
+
+class Actor(nn.Module):
+    """Deterministic mean of a Gaussian policy with normalisation built in (ONNX export
+    takes raw observations)."""
+
+    def __init__(self, obs_dim: int, act_dim: int, hidden, clip: float):
+        super().__init__()
+        self.norm = RunningNorm(obs_dim, clip)
+        self.net = mlp(obs_dim, hidden, act_dim)
+        with torch.no_grad():
+            self.net[-1].weight.mul_(0.01)
+            self.net[-1].bias.zero_()
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return self.net(self.norm(obs))
+
+
+class Critic(nn.Module):
+    def __init__(self, obs_dim: int, hidden, clip: float):
+        super().__init__()
+        self.norm = RunningNorm(obs_dim, clip)
+        self.net = mlp(obs_dim, hidden, 1)
+        # Value targets are normalised by their running scale.
+        self.register_buffer("ret_mean", torch.zeros(()))
+        self.register_buffer("ret_std", torch.ones(()))
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return self.net(self.norm(obs)).squeeze(-1)
+
+
+class Discriminator(nn.Module):
+    def __init__(self, amp_dim: int, hidden, demo_mean: np.ndarray, demo_std: np.ndarray):
+        super().__init__()
+        self.register_buffer("mean", torch.as_tensor(demo_mean, dtype=torch.float32))
+        self.register_buffer("std", torch.as_tensor(np.maximum(demo_std, 1e-2), dtype=torch.float32))
+        self.trunk = mlp(amp_dim, hidden[:-1], hidden[-1])
+        self.act = nn.SiLU()
+        self.head = nn.Linear(hidden[-1], 1)
+
+    def forward(self, amp_obs: torch.Tensor) -> torch.Tensor:
+        x = torch.clamp((amp_obs - self.mean) / self.std, -10.0, 10.0)
+        return self.head(self.act(self.trunk(x))).squeeze(-1)
+
+    @torch.no_grad()
+    def style_reward(self, amp_obs: torch.Tensor) -> torch.Tensor:
+        d = self.forward(amp_obs)
+        return torch.clamp(1.0 - 0.25 * (d - 1.0) ** 2, min=0.0)
+
+
+@dataclass
+class Rollout:
+    """Storage for one iteration of experience, (horizon, num_envs, ...)."""
+
+    obs: torch.Tensor
+    actions: torch.Tensor
+    logp: torch.Tensor
+    values: torch.Tensor
+    rewards: torch.Tensor
+    dones: torch.Tensor  # episode ended after this step (for GAE)
+    terminal_values: torch.Tensor  # bootstrap value added on truncation
+    amp_obs: torch.Tensor
+
+    @staticmethod
+    def allocate(horizon, n, obs_dim, act_dim, amp_dim) -> "Rollout":
+        z = lambda *s: torch.zeros(*s)
+        return Rollout(z(horizon, n, obs_dim), z(horizon, n, act_dim), z(horizon, n), z(horizon, n),
+                       z(horizon, n), z(horizon, n), z(horizon, n), z(horizon, n, amp_dim))
+
+
+def compute_gae(r: Rollout, last_value: torch.Tensor, gamma: float, lam: float
+                ) -> tuple[torch.Tensor, torch.Tensor]:
+    horizon = r.rewards.shape[0]
+    adv = torch.zeros_like(r.rewards)
+    next_adv = torch.zeros_like(last_value)
+    next_value = last_value
+    for t in reversed(range(horizon)):
+        not_done = 1.0 - r.dones[t]
+        # Truncated steps bootstrap from the value of their final observation.
+        reward = r.rewards[t] + gamma * r.terminal_values[t]
+        delta = reward + gamma * next_value * not_done - r.values[t]
+        next_adv = delta + gamma * lam * not_done * next_adv
+        adv[t] = next_adv
+        next_value = r.values[t]
+    return adv, adv + r.values
+
+
+class AmpPpo:
+    def __init__(self, cfg: AmpPpoConfig, env, demo_amp: np.ndarray, run_dir: Path):
+        self.cfg = cfg
+        self.env = env
+        self.run_dir = Path(run_dir)
+        self.run_dir.mkdir(parents=True, exist_ok=True)
+        torch.manual_seed(cfg.seed)
+        torch.set_num_threads(cfg.torch_threads)
+        self.rng = np.random.default_rng(cfg.seed)
+        obs_dim, act_dim, amp_dim = env.obs_dim, 28, env.amp_dim
+        self.actor = Actor(obs_dim, act_dim, cfg.actor_hidden, cfg.obs_clip)
+        self.critic = Critic(obs_dim, cfg.critic_hidden, cfg.obs_clip)
+        self.disc = Discriminator(amp_dim, cfg.disc_hidden, demo_amp.mean(0), demo_amp.std(0))
+        self.demo = torch.as_tensor(demo_amp, dtype=torch.float32)
+        self.opt = torch.optim.Adam(list(self.actor.parameters()) + list(self.critic.parameters()), lr=cfg.lr)
+        self.disc_opt = torch.optim.Adam(self.disc.parameters(), lr=cfg.disc_lr)
+        self.replay = torch.zeros(cfg.disc_replay_size, amp_dim)
+        self.replay_fill = 0
+        self.replay_next = 0
+        self.storage = Rollout.allocate(cfg.horizon, cfg.num_envs, obs_dim, act_dim, amp_dim)
+        self.iteration = 0
+        self.env_steps = 0
+        self.train_seconds = 0.0
+        self.state = env.initial_state(self.rng)
+        self.obs = torch.as_tensor(env.observe(self.state), dtype=torch.float32)
+        self.actor.norm.update(self.obs)
+        self.critic.norm.update(self.obs)
+        self.ep_return = np.zeros(cfg.num_envs)
+        self.ep_len = np.zeros(cfg.num_envs)
+        self.finished_returns: list[float] = []
+        self.finished_lens: list[float] = []
+
+    # -- acting -----------------------------------------------------------------------
+    def _dist(self, obs: torch.Tensor) -> torch.distributions.Normal:
+        return torch.distributions.Normal(self.actor(obs), self.cfg.action_std)
+
+    @torch.no_grad()
+    def collect(self) -> dict:
+        cfg, s = self.cfg, self.storage
+        task_r, success = [], []
+        for t in range(cfg.horizon):
+            dist = self._dist(self.obs)
+            action = dist.sample()
+            s.obs[t] = self.obs
+            s.actions[t] = action
+            s.logp[t] = dist.log_prob(action).sum(-1)
+            s.values[t] = self._value(self.obs)
+            self.state, out = self.env.step(self.rng, self.state, action.numpy().astype(np.float64))
+            s.amp_obs[t] = torch.as_tensor(out.amp_obs, dtype=torch.float32)
+            s.rewards[t] = torch.as_tensor(out.task_reward, dtype=torch.float32)
+            done = out.terminated | out.truncated
+            s.dones[t] = torch.as_tensor(done, dtype=torch.float32)
+            tv = torch.zeros(cfg.num_envs)
+            if out.truncated.any():
+                idx = np.flatnonzero(out.truncated)
+                tv[idx] = self._value(torch.as_tensor(out.final_obs[idx], dtype=torch.float32))
+            s.terminal_values[t] = tv
+            self.obs = torch.as_tensor(out.obs, dtype=torch.float32)
+            task_r.append(out.task_reward.mean())
+            success.append(out.success.mean())
+            self.ep_len += 1
+            self.ep_return += out.task_reward
+            for i in np.flatnonzero(done):
+                self.finished_returns.append(self.ep_return[i])
+                self.finished_lens.append(self.ep_len[i])
+                self.ep_return[i] = 0.0
+                self.ep_len[i] = 0
+        style = self.disc.style_reward(s.amp_obs.reshape(-1, s.amp_obs.shape[-1])).reshape(s.rewards.shape)
+        stats = {"task_reward": float(np.mean(task_r)), "style_reward": float(style.mean()),
+                 "success": float(np.mean(success))}
+        s.rewards.mul_(cfg.task_reward_weight).add_(cfg.style_reward_weight * style)
+        self.env_steps += cfg.horizon * cfg.num_envs
+        return stats
+
+    def _value(self, obs: torch.Tensor) -> torch.Tensor:
+        return self.critic(obs) * self.critic.ret_std + self.critic.ret_mean
+
+    # -- learning ---------------------------------------------------------------------
+    def _autocast(self):
+        return torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.bf16)
+
+    def update(self) -> dict:
+        cfg, s = self.cfg, self.storage
+        with torch.no_grad():
+            last_value = self._value(self.obs)
+        adv, returns = compute_gae(s, last_value, cfg.gamma, cfg.gae_lambda)
+        with torch.no_grad():
+            self.critic.ret_mean.copy_(0.9 * self.critic.ret_mean + 0.1 * returns.mean())
+            self.critic.ret_std.copy_(0.9 * self.critic.ret_std + 0.1 * returns.std().clamp(min=1e-2))
+        n = cfg.horizon * cfg.num_envs
+        flat = lambda x: x.reshape(n, *x.shape[2:])
+        obs, actions, old_logp = flat(s.obs), flat(s.actions), flat(s.logp)
+        old_values, adv, returns = flat(s.values), flat(adv), flat(returns)
+        adv = (adv - adv.mean()) / (adv.std() + 1e-8)
+        amp_policy = flat(s.amp_obs)
+        v_scale, v_shift = self.critic.ret_std, self.critic.ret_mean
+        old_values_n = (old_values - v_shift) / v_scale
+        returns_n = (returns - v_shift) / v_scale
+        mb = n // cfg.minibatches
+        log = {"policy_loss": 0.0, "value_loss": 0.0, "disc_loss": 0.0, "disc_demo": 0.0,
+               "disc_policy": 0.0, "grad_penalty": 0.0, "clip_frac": 0.0}
+        count = 0
+        for _ in range(cfg.epochs):
+            perm = torch.randperm(n)
+            for k in range(cfg.minibatches):
+                idx = perm[k * mb:(k + 1) * mb]
+                with self._autocast():
+                    mean = self.actor(obs[idx])
+                    logp = torch.distributions.Normal(mean.float(), cfg.action_std).log_prob(actions[idx]).sum(-1)
+                    ratio = torch.exp(logp - old_logp[idx])
+                    a = adv[idx]
+                    pl = -torch.min(ratio * a, torch.clamp(ratio, 1 - cfg.clip, 1 + cfg.clip) * a).mean()
+                    v = self.critic(obs[idx]).float()
+                    v_clipped = old_values_n[idx] + torch.clamp(v - old_values_n[idx], -cfg.value_clip, cfg.value_clip)
+                    vl = torch.max((v - returns_n[idx]) ** 2, (v_clipped - returns_n[idx]) ** 2).mean()
+                    # Keep the action means inside the valid range.
+                    bound = torch.clamp(mean.float().abs() - 1.0, min=0.0).pow(2).sum(-1).mean()
+                    loss = pl + 0.5 * vl + 10.0 * bound
+                self.opt.zero_grad(set_to_none=True)
+                loss.backward()
+                pl, vl = pl.detach(), vl.detach()
+                nn.utils.clip_grad_norm_(list(self.actor.parameters()) + list(self.critic.parameters()),
+                                         cfg.max_grad_norm)
+                self.opt.step()
+                d = self._disc_step(amp_policy[idx])
+                for key, val in d.items():
+                    log[key] += val
+                log["policy_loss"] += pl.item()
+                log["value_loss"] += vl.item()
+                log["clip_frac"] += float(((ratio - 1).abs() > cfg.clip).float().mean())
+                count += 1
+        self._add_replay(amp_policy)
+        # Normalisers move between iterations only, so each collection is one policy.
+        self.actor.norm.update(obs)
+        self.critic.norm.update(obs)
+        return {k: v / count for k, v in log.items()}
+
+    def _add_replay(self, amp: torch.Tensor) -> None:
+        size = self.replay.shape[0]
+        amp = amp[torch.randperm(amp.shape[0])[: size // 4]]
+        idx = (self.replay_next + torch.arange(amp.shape[0])) % size
+        self.replay[idx] = amp
+        self.replay_next = int((self.replay_next + amp.shape[0]) % size)
+        self.replay_fill = min(size, self.replay_fill + amp.shape[0])
+
+    def _disc_step(self, amp_policy: torch.Tensor) -> dict:
+        cfg = self.cfg
+        m = amp_policy.shape[0]
+        if self.replay_fill > 0:
+            half = m // 2
+            rep = self.replay[torch.randint(0, self.replay_fill, (m - half,))]
+            amp_policy = torch.cat([amp_policy[:half], rep], 0)
+        demo = self.demo[torch.randint(0, self.demo.shape[0], (m,))].clone().requires_grad_(True)
+        with self._autocast():
+            d_demo = self.disc(demo).float()
+            d_pol = self.disc(amp_policy).float()
+        loss_demo = ((d_demo - 1.0) ** 2).mean()
+        loss_pol = ((d_pol + 1.0) ** 2).mean()
+        grad = torch.autograd.grad(d_demo.sum(), demo, create_graph=True)[0]
+        gp = grad.pow(2).sum(-1).mean()
+        logit_w = self.disc.head.weight
+        loss = 0.5 * (loss_demo + loss_pol) + cfg.disc_grad_penalty * gp \
+            + cfg.disc_logit_reg * logit_w.pow(2).sum() \
+            + cfg.disc_weight_decay * sum(p.pow(2).sum() for p in self.disc.trunk.parameters())
+        self.disc_opt.zero_grad(set_to_none=True)
+        loss.backward()
+        self.disc_opt.step()
+        return {"disc_loss": float(loss.detach()), "disc_demo": float(d_demo.detach().mean()),
+                "disc_policy": float(d_pol.detach().mean()), "grad_penalty": float(gp.detach())}
+
+    # -- the loop -----------------------------------------------------------------------
+    def train(self, iterations: int | None = None, hours: float | None = None,
+              on_checkpoint=None) -> None:
+        deadline = time.time() + hours * 3600 if hours else math.inf
+        last_ckpt = time.time()
+        done_iters = 0
+        while (iterations is None or done_iters < iterations) and time.time() < deadline:
+            t0 = time.time()
+            stats = self.collect()
+            t1 = time.time()
+            stats.update(self.update())
+            t2 = time.time()
+            self.iteration += 1
+            done_iters += 1
+            self.train_seconds += t2 - t0
+            recent = self.finished_returns[-200:]
+            stats.update({
+                "iteration": self.iteration, "env_steps": self.env_steps,
+                "episode_return": float(np.mean(recent)) if recent else float("nan"),
+                "episode_length": float(np.mean(self.finished_lens[-200:])) if recent else float("nan"),
+                "env_steps_per_s": self.cfg.horizon * self.cfg.num_envs / (t2 - t0),
+                "collect_s": t1 - t0, "update_s": t2 - t1, "wall_hours": self.train_seconds / 3600,
+            })
+            self.finished_returns = self.finished_returns[-200:]
+            self.finished_lens = self.finished_lens[-200:]
+            self._log(stats)
+            if time.time() - last_ckpt > self.cfg.checkpoint_minutes * 60:
+                self.save()
+                if on_checkpoint:
+                    on_checkpoint(self)
+                last_ckpt = time.time()
+        self.save()
+        if on_checkpoint:
+            on_checkpoint(self)
+
+    def _log(self, stats: dict) -> None:
+        path = self.run_dir / "log.jsonl"
+        with open(path, "a") as f:
+            f.write(json.dumps({k: (round(v, 5) if isinstance(v, float) else v) for k, v in stats.items()}) + "\n")
+        if self.iteration % 10 == 0 or self.iteration <= 3:
+            print(f"it {stats['iteration']:5d} steps {stats['env_steps']:>11,d} "
+                  f"task {stats['task_reward']:.3f} style {stats['style_reward']:.3f} "
+                  f"succ {stats['success']:.3f} ep_len {stats['episode_length']:.1f} "
+                  f"D(demo) {stats['disc_demo']:.2f} D(pol) {stats['disc_policy']:.2f} "
+                  f"sps {stats['env_steps_per_s']:.0f} (collect {stats['collect_s']:.2f}s "
+                  f"update {stats['update_s']:.2f}s)", flush=True)
+
+    # -- persistence ----------------------------------------------------------------------
+    def save(self, path: Path | None = None) -> Path:
+        """Small checkpoint: weights and normalisers (no optimiser moments), at a fixed path."""
+        path = Path(path or self.run_dir / "checkpoint.pt")
+        tmp = path.with_suffix(".tmp")
+        torch.save({
+            "config": asdict(self.cfg), "iteration": self.iteration, "env_steps": self.env_steps,
+            "train_seconds": self.train_seconds,
+            "actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
+            "disc": self.disc.state_dict(),
+        }, tmp)
+        tmp.replace(path)
+        return path
+
+    def load(self, path: Path | None = None) -> None:
+        ckpt = torch.load(path or self.run_dir / "checkpoint.pt", weights_only=False)
+        self.actor.load_state_dict(ckpt["actor"])
+        self.critic.load_state_dict(ckpt["critic"])
+        self.disc.load_state_dict(ckpt["disc"])
+        self.iteration = ckpt["iteration"]
+        self.env_steps = ckpt["env_steps"]
+        self.train_seconds = ckpt.get("train_seconds", 0.0)

@@ -1,0 +1,36 @@
+"""Pieces shared by the tasks: reference state init placement and fall detection."""
+from __future__ import annotations
+
+import numpy as np
+
+from services import humanoid as H
+from services.motion import quat_mul
+
+HEAD = H.BODY_NAMES.index("head")
+PELVIS = 0
+
+
+def place_states(qpos: np.ndarray, qvel: np.ndarray, xy: np.ndarray, yaw: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """Move reference frames so the root stands at `xy` and their heading turns by `yaw`
+    (about the root), keeping heights, joint angles and the motion itself."""
+    qpos = qpos.copy()
+    qvel = qvel.copy()
+    c, s = np.cos(yaw), np.sin(yaw)
+    q_yaw = np.stack([np.cos(yaw / 2), np.zeros_like(yaw), np.zeros_like(yaw), np.sin(yaw / 2)], 1)
+    qpos[:, 0:2] = xy
+    qpos[:, 3:7] = quat_mul(q_yaw, qpos[:, 3:7])
+    vx, vy = qvel[:, 0].copy(), qvel[:, 1].copy()
+    qvel[:, 0] = c * vx - s * vy
+    qvel[:, 1] = s * vx + c * vy
+    return qpos, qvel
+
+
+def random_heading_placement(rng, qpos, qvel):
+    """Root at the origin, heading uniformly random."""
+    n = qpos.shape[0]
+    return place_states(qpos, qvel, np.zeros((n, 2)), rng.uniform(-np.pi, np.pi, n))
+
+
+def fallen_standing(bs, head_min: float = 0.9, pelvis_min: float = 0.5) -> np.ndarray:
+    return (bs.pos[:, HEAD, 2] < head_min) | (bs.pos[:, PELVIS, 2] < pelvis_min)

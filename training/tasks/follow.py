@@ -1,0 +1,117 @@
+"""NavCon's task: follow a procedurally generated 2D root trajectory.
+
+Goal: the next 10 root positions, 0.1 s apart, in the heading frame. Reward:
+exp(-2 ||x_root - p_t||^2) on the floor plane. Terminates on a fall or when the root
+strays beyond `fail_distance` from where it should be.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from services import humanoid as H
+from services import observations as O
+from training.tasks.common import fallen_standing, random_heading_placement
+
+TRAJ_DT = 0.1
+
+
+@dataclass(frozen=True)
+class TrajectoryStyle:
+    max_speed: float = 1.5
+    stop_prob: float = 0.15  # chance that a segment is a stop
+    sharp_turn_prob: float = 0.1  # chance that a segment starts with a sharp turn
+    max_turn_rate: float = 1.2  # rad/s of gentle curvature
+    accel: float = 1.0  # m/s^2 speed change limit
+    segment_s: tuple[float, float] = (1.0, 3.0)
+
+
+def generate_trajectories(rng: np.random.Generator, start_xy: np.ndarray, start_heading: np.ndarray,
+                          start_speed: np.ndarray, seconds: float,
+                          style: TrajectoryStyle = TrajectoryStyle()) -> np.ndarray:
+    """(n, K, 2) root positions at 0.1 s spacing: random segments of curvature and
+    speed (including stops and sharp turns) with limited acceleration."""
+    n = start_xy.shape[0]
+    k_total = int(np.ceil(seconds / TRAJ_DT)) + 1
+    pos = np.empty((n, k_total, 2))
+    pos[:, 0] = start_xy
+    heading = start_heading.astype(np.float64).copy()
+    speed = np.clip(start_speed, 0.0, style.max_speed).astype(np.float64)
+    target_speed = np.empty(n)
+    turn_rate = np.empty(n)
+    seg_left = np.zeros(n)
+    for k in range(1, k_total):
+        new = seg_left <= 0
+        m = int(new.sum())
+        if m:
+            seg_left[new] = rng.uniform(*style.segment_s, m)
+            stop = rng.random(m) < style.stop_prob
+            target_speed[new] = np.where(stop, 0.0, rng.uniform(0.3, style.max_speed, m))
+            turn_rate[new] = rng.uniform(-style.max_turn_rate, style.max_turn_rate, m) * (rng.random(m) < 0.7)
+            sharp = (rng.random(m) < style.sharp_turn_prob) & (k > 1)
+            heading[new] += np.where(sharp, rng.choice([-1, 1], m) * rng.uniform(np.pi / 4, 2 * np.pi / 3, m), 0.0)
+        seg_left -= TRAJ_DT
+        dv = np.clip(target_speed - speed, -style.accel * TRAJ_DT, style.accel * TRAJ_DT)
+        speed += dv
+        heading += turn_rate * TRAJ_DT * np.minimum(speed / 0.5, 1.0)
+        pos[:, k, 0] = pos[:, k - 1, 0] + speed * TRAJ_DT * np.cos(heading)
+        pos[:, k, 1] = pos[:, k - 1, 1] + speed * TRAJ_DT * np.sin(heading)
+    return pos
+
+
+def trajectory_at(traj: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Positions (n, m, 2) at times t (n, m) seconds, linear between samples, held at the end."""
+    u = np.clip(t / TRAJ_DT, 0.0, traj.shape[1] - 1.0)
+    i0 = np.minimum(np.floor(u).astype(np.int64), traj.shape[1] - 2)
+    w = (u - i0)[..., None]
+    rows = np.arange(traj.shape[0])[:, None]
+    return traj[rows, i0] * (1 - w) + traj[rows, i0 + 1] * w
+
+
+def future_points(traj: np.ndarray, steps: np.ndarray) -> np.ndarray:
+    """The 10 goal points: the target now and over the next 0.9 s."""
+    t = steps[:, None] * H.CONTROL_DT + TRAJ_DT * np.arange(O.FOLLOW_POINTS)[None, :]
+    return trajectory_at(traj, t)
+
+
+@dataclass
+class FollowTask:
+    episode_s: float = 10.0
+    fail_distance: float = 1.0
+    style: TrajectoryStyle = TrajectoryStyle()
+    goal_dim: int = O.FOLLOW_GOAL_DIM
+
+    @property
+    def episode_steps(self) -> int:
+        return int(round(self.episode_s / H.CONTROL_DT))
+
+    def build_model(self):
+        return H.build_model()
+
+    def reset(self, rng, n, motion_lib):
+        qpos, qvel = motion_lib.sample_states(rng, n)
+        qpos, qvel = random_heading_placement(rng, qpos, qvel)
+        bs = O.body_states(qpos, qvel)
+        heading = O.heading_yaw(bs.rot[:, 0])
+        vel = qvel[:, 0:2]
+        speed = np.linalg.norm(vel, axis=1)
+        direction = np.where(speed > 0.2, np.arctan2(vel[:, 1], vel[:, 0]), heading)
+        traj = generate_trajectories(rng, qpos[:, 0:2], direction, speed,
+                                     self.episode_s + 1.5, self.style)
+        return qpos, qvel, {"traj": traj}
+
+    def goal(self, task, bs, steps):
+        return O.follow_goal(bs, future_points(task["traj"], steps))
+
+    def target_now(self, task, steps):
+        return trajectory_at(task["traj"], (steps * H.CONTROL_DT)[:, None])[:, 0]
+
+    def evaluate(self, task, bs, steps):
+        err = np.linalg.norm(bs.pos[:, 0, :2] - self.target_now(task, steps), axis=1)
+        reward = np.exp(-2.0 * err ** 2)
+        fail = err > self.fail_distance
+        return reward, err < 0.5, fail, np.zeros_like(fail)
+
+    def fallen(self, bs):
+        return fallen_standing(bs)

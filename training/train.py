@@ -1,0 +1,57 @@
+"""`interscene train follow|sit|getup`: train (or resume) a policy and export it.
+
+Checkpoints overwrite training/runs/<task>/checkpoint.pt; the log is
+training/runs/<task>/log.jsonl; every checkpoint also refreshes models/<task>.onnx
+and its manifest entry.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from training.export import MODELS_DIR, export_actor, register
+from training.ppo_amp import AmpPpo, AmpPpoConfig
+
+RUNS = Path(__file__).parent / "runs"
+
+
+def make_task(task: str):
+    if task == "follow":
+        from training.tasks.follow import FollowTask
+
+        return FollowTask(), "follow_goal", ["locomotion", "idle"]
+    raise SystemExit(f"task {task!r} is not trainable yet")
+
+
+def build_trainer(task: str, run_dir: Path, seed: int = 0, cfg: AmpPpoConfig | None = None) -> AmpPpo:
+    from training.env import BatchedEnv
+    from training.motion_lib import MotionLibrary
+
+    task_obj, _, tags = make_task(task)
+    cfg = cfg or AmpPpoConfig(seed=seed)
+    lib = MotionLibrary.from_dir(tags=tuple(tags))
+    env = BatchedEnv(task_obj, lib, cfg.num_envs)
+    return AmpPpo(cfg, env, lib.amp_transitions(), run_dir)
+
+
+def export_policy(trainer: AmpPpo, task: str, models_dir: Path = MODELS_DIR) -> dict:
+    _, goal_name, _ = make_task(task)
+    path = models_dir / f"{task}.onnx"
+    diff = export_actor(trainer.actor, trainer.env.obs_dim, path)
+    return register(task, path, goal_name, trainer.env.task.goal_dim, {
+        "iteration": trainer.iteration, "env_steps": trainer.env_steps,
+        "train_hours": round(trainer.train_seconds / 3600, 3), "onnx_max_abs_diff": diff,
+    })
+
+
+def train_cli(task: str, resume: bool = False, hours: float | None = None,
+              iterations: int | None = None, run_dir: str | None = None, seed: int = 0,
+              export: bool = True) -> int:
+    run = Path(run_dir) if run_dir else RUNS / task
+    trainer = build_trainer(task, run, seed)
+    if resume and (run / "checkpoint.pt").exists():
+        trainer.load()
+        print(f"resumed {task} at iteration {trainer.iteration}, {trainer.env_steps:,} env-steps")
+    trainer.train(iterations=iterations, hours=hours,
+                  on_checkpoint=(lambda t: export_policy(t, task)) if export else None)
+    trainer.env.close()
+    return 0
