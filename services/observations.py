@@ -22,6 +22,7 @@ CHARACTER_STATE_DIM = 1 + 14 * 3 + 15 * 6 + 15 * 3 + 15 * 3  # 223
 AMP_FRAME_DIM = 1 + 6 + 3 + 3 + H.NUM_DOF + H.NUM_DOF + len(H.KEY_BODIES) * 3  # 81
 FOLLOW_POINTS = 10
 FOLLOW_GOAL_DIM = FOLLOW_POINTS * 2  # 20
+TRAJ_DT = 0.1  # spacing of trajectory samples and of the goal points, seconds
 OBJECT_FEATURE_DIM = 3 + 6 + 2 + 24  # 35
 OBJECT_GOAL_DIM = OBJECT_FEATURE_DIM + 3  # 38: object features + root target
 
@@ -215,6 +216,22 @@ def follow_goal(bs: BodyStates, future_xy: np.ndarray) -> np.ndarray:
     hinv = yaw_matrix_inv(heading_yaw(bs.rot[:, 0]))[:, :2, :2]
     rel = future_xy - bs.pos[:, None, 0, :2]
     return np.einsum("nij,ntj->nti", hinv, rel).reshape(rel.shape[0], -1)
+
+
+def trajectory_at(traj: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Positions (n, m, 2) at times t (n, m) seconds, linear between samples, held at the end."""
+    u = np.clip(t / TRAJ_DT, 0.0, traj.shape[1] - 1.0)
+    i0 = np.minimum(np.floor(u).astype(np.int64), traj.shape[1] - 2)
+    w = (u - i0)[..., None]
+    rows = np.arange(traj.shape[0])[:, None]
+    return traj[rows, i0] * (1 - w) + traj[rows, i0 + 1] * w
+
+
+def future_points(traj: np.ndarray, steps: np.ndarray) -> np.ndarray:
+    """The 10 goal points, `steps` control steps after the trajectory's start: the
+    target now and over the next 0.9 s. `traj` is (n, K, 2) at TRAJ_DT spacing."""
+    t = steps[:, None] * H.CONTROL_DT + TRAJ_DT * np.arange(FOLLOW_POINTS)[None, :]
+    return trajectory_at(traj, t)
 
 
 def object_goal(bs: BodyStates, obj_pos: np.ndarray, obj_yaw: np.ndarray,

@@ -12,9 +12,8 @@ import numpy as np
 
 from services import humanoid as H
 from services import observations as O
+from services.observations import TRAJ_DT, future_points, trajectory_at
 from training.tasks.common import fallen_standing, random_heading_placement
-
-TRAJ_DT = 0.1
 
 
 @dataclass(frozen=True)
@@ -58,21 +57,6 @@ def generate_trajectories(rng: np.random.Generator, start_xy: np.ndarray, start_
         pos[:, k, 0] = pos[:, k - 1, 0] + speed * TRAJ_DT * np.cos(heading)
         pos[:, k, 1] = pos[:, k - 1, 1] + speed * TRAJ_DT * np.sin(heading)
     return pos
-
-
-def trajectory_at(traj: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """Positions (n, m, 2) at times t (n, m) seconds, linear between samples, held at the end."""
-    u = np.clip(t / TRAJ_DT, 0.0, traj.shape[1] - 1.0)
-    i0 = np.minimum(np.floor(u).astype(np.int64), traj.shape[1] - 2)
-    w = (u - i0)[..., None]
-    rows = np.arange(traj.shape[0])[:, None]
-    return traj[rows, i0] * (1 - w) + traj[rows, i0 + 1] * w
-
-
-def future_points(traj: np.ndarray, steps: np.ndarray) -> np.ndarray:
-    """The 10 goal points: the target now and over the next 0.9 s."""
-    t = steps[:, None] * H.CONTROL_DT + TRAJ_DT * np.arange(O.FOLLOW_POINTS)[None, :]
-    return trajectory_at(traj, t)
 
 
 @dataclass
