@@ -71,6 +71,7 @@ class Settings:
     finished_ttl_s: int = 7 * 24 * 3600  # job records/results after they finish
     idempotency_ttl_s: int = 24 * 3600
     list_max_jobs: int = 10_000  # jobs kept in the listing index
+    pipeline: str = "worker.pipeline:run_job"  # module:function the worker calls
 
     def with_overrides(self, **kwargs) -> "Settings":
         return replace(self, **kwargs)
@@ -102,6 +103,7 @@ class Settings:
             finished_ttl_s=_env_int("INTERSCENE_FINISHED_TTL_S", d.finished_ttl_s),
             idempotency_ttl_s=_env_int("INTERSCENE_IDEMPOTENCY_TTL_S", d.idempotency_ttl_s),
             list_max_jobs=_env_int("INTERSCENE_LIST_MAX_JOBS", d.list_max_jobs),
+            pipeline=_env_str("INTERSCENE_PIPELINE", d.pipeline),
         )
 
 

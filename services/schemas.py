@@ -92,6 +92,8 @@ class FurnitureDims(_Strict):
     seat_depth: _pos(3.0) | None = None
     back_height: _pos(2.0, zero_ok=True) | None = Field(None, description="0 = no back")
     arm_height: _pos(1.5, zero_ok=True) | None = Field(None, description="0 = no arms")
+    round_seat: Annotated[bool, Field(strict=True)] | None = Field(
+        None, description="stools only: a round seat of diameter seat_width")
 
 
 class _ObjectBase(_Strict):
@@ -395,6 +397,7 @@ class JobRecord(BaseModel):
     metrics: dict[str, Any] | None = None
     formats: list[str] = Field(default_factory=list, description="result formats available for download")
     metadata: dict[str, Any] | None = None
+    cancel_requested: bool = False
 
 
 class JobSubmitted(BaseModel):

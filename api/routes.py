@@ -1,0 +1,167 @@
+"""HTTP routes. Thin: parse the HTTP bits, call api.service, shape the response."""
+from __future__ import annotations
+
+from functools import lru_cache
+
+from fastapi import APIRouter, Depends, Header, Query, Request, Response
+from fastapi.responses import FileResponse, JSONResponse, PlainTextResponse, RedirectResponse
+from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
+from typing import Literal
+
+from api import service
+from api.auth import require_api_key
+from services.queue import JobQueue
+from services.schemas import (
+    JobList,
+    JobRecord,
+    JobRequest,
+    JobStatus,
+    JobSubmitted,
+    Scene,
+    instruction_json_schema,
+    job_request_json_schema,
+    scene_json_schema,
+)
+
+REF = "#/components/schemas/{model}"
+
+
+def _body_doc(model, description: str) -> dict:
+    return {"requestBody": {"required": True, "description": description, "content": {
+        "application/json": {"schema": {"$ref": REF.format(model=model.__name__)}}}}}
+
+
+async def raw_body(request: Request) -> bytes:
+    return await request.body()
+
+
+def get_queue(request: Request) -> JobQueue:
+    return request.app.state.queue
+
+
+api = APIRouter(prefix="/v1", dependencies=[Depends(require_api_key)])
+ops = APIRouter()
+
+ERRORS = {
+    401: {"description": "missing or invalid API key"},
+    422: {"description": 'invalid input: {"detail": [{"loc": [...], "msg": "..."}]}'},
+}
+
+
+@api.post("/jobs", status_code=202, response_model=JobSubmitted, tags=["jobs"],
+          responses={**ERRORS, 409: {"description": "Idempotency-Key reused with a different body"},
+                     413: {"description": "body too large"}},
+          openapi_extra=_body_doc(JobRequest, "scene + instruction + options"))
+def submit_job(response: Response, request: Request, body: bytes = Depends(raw_body),
+               idempotency_key: str | None = Header(None, alias="Idempotency-Key"),
+               client: str = Depends(require_api_key)):
+    """Queue a motion-synthesis job. Poll `GET /v1/jobs/{id}` for its status."""
+    job_id, status, created = service.submit_job(request.app.state.queue, body, idempotency_key, client)
+    response.headers["Location"] = f"/v1/jobs/{job_id}"
+    if not created:
+        response.headers["Idempotent-Replayed"] = "true"
+    return JobSubmitted(id=job_id, status=status)
+
+
+@api.get("/jobs", response_model=JobList, tags=["jobs"], responses=ERRORS)
+def list_jobs(request: Request, limit: int = Query(50, ge=1, le=500),
+              cursor: str | None = Query(None, description="next_cursor of the previous page"),
+              status: JobStatus | None = Query(None)):
+    """Jobs, newest first, paged with `cursor`."""
+    jobs, nxt = service.list_jobs(request.app.state.queue, limit, cursor, status)
+    return JobList(jobs=jobs, next_cursor=nxt)
+
+
+@api.get("/jobs/{job_id}", response_model=JobRecord, tags=["jobs"],
+         responses={**ERRORS, 404: {"description": "unknown or expired job"}})
+def get_job(job_id: str, request: Request):
+    return service.get_job(request.app.state.queue, job_id)
+
+
+@api.delete("/jobs/{job_id}", response_model=JobRecord, tags=["jobs"],
+            responses={**ERRORS, 202: {"description": "running: the worker will stop it"},
+                       404: {"description": "unknown job"}, 409: {"description": "already finished"}})
+def cancel_job(job_id: str, request: Request, response: Response):
+    """Cancel: a queued job is canceled at once (200); a running one is stopped by
+    its worker shortly (202, then status `canceled`)."""
+    rec, immediate = service.cancel_job(request.app.state.queue, job_id)
+    if not immediate and rec.status == JobStatus.running:
+        response.status_code = 202
+    return rec
+
+
+@api.get("/jobs/{job_id}/clip", tags=["jobs"],
+         responses={**ERRORS, 200: {"content": {"application/octet-stream": {}, "application/json": {}}},
+                    404: {"description": "not available (yet)"}, 409: {"description": "canceled or failed"}})
+def get_clip(job_id: str, request: Request, format: Literal["npz", "json"] = Query("npz")):
+    """The motion clip. A failed job that kept a partial clip serves it with header
+    `X-Clip-Partial: true`."""
+    clip = service.get_clip(request.app.state.queue, request.app.state.storage, job_id, format)
+    headers = {"X-Clip-Partial": "true"} if clip.partial else {}
+    if clip.path is not None:
+        return FileResponse(clip.path, media_type=clip.media_type, filename=clip.filename, headers=headers)
+    if clip.url is not None:
+        return RedirectResponse(clip.url, status_code=307, headers=headers)
+    headers["Content-Disposition"] = f'attachment; filename="{clip.filename}"'
+    return Response(clip.data, media_type=clip.media_type, headers=headers)
+
+
+@api.post("/scenes/validate", tags=["scenes"], responses=ERRORS,
+          openapi_extra={"requestBody": {"required": True, "description":
+                         '{"scene": Scene, "instruction": Instruction (optional)} or a bare Scene',
+                         "content": {"application/json": {"schema": {"type": "object"}}}}})
+def validate_scene(body: bytes = Depends(raw_body)):
+    """Check a scene (and optionally an instruction) without queueing anything."""
+    return service.validate_scene_body(body)
+
+
+@lru_cache(maxsize=None)
+def _schema(name: str) -> dict:
+    return {"scene": scene_json_schema, "instruction": instruction_json_schema,
+            "job": job_request_json_schema}[name]()
+
+
+@api.get("/schema/scene", tags=["schema"])
+def schema_scene():
+    """JSON Schema of a scene."""
+    return JSONResponse(_schema("scene"))
+
+
+@api.get("/schema/instruction", tags=["schema"])
+def schema_instruction():
+    """JSON Schema of an instruction."""
+    return JSONResponse(_schema("instruction"))
+
+
+@api.get("/schema/job", tags=["schema"])
+def schema_job():
+    """JSON Schema of a job request (POST /v1/jobs body)."""
+    return JSONResponse(_schema("job"))
+
+
+@ops.get("/healthz", tags=["ops"])
+async def healthz():
+    return {"status": "ok"}
+
+
+@ops.get("/readyz", tags=["ops"])
+def readyz(request: Request):
+    q: JobQueue = request.app.state.queue
+    try:
+        q.ensure_group()
+        ok = q.ping()
+    except Exception:
+        ok = False
+    if not ok:
+        return JSONResponse({"status": "unavailable", "redis": False}, status_code=503)
+    return {"status": "ok", "redis": True}
+
+
+@ops.get("/metrics", tags=["ops"], dependencies=[Depends(require_api_key)],
+         response_class=PlainTextResponse)
+def metrics(request: Request):
+    return Response(generate_latest(request.app.state.registry), media_type=CONTENT_TYPE_LATEST)
+
+
+# Models referenced from hand-written request bodies, for the OpenAPI document.
+OPENAPI_MODELS = (JobRequest, Scene)

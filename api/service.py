@@ -1,0 +1,149 @@
+"""The API's work, as plain functions over a JobQueue and a Storage (no FastAPI
+here, so they are easy to call from tests, scripts or another front end)."""
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from services.errors import InputError
+from services.queue import JobQueue
+from services.schemas import (
+    FieldError,
+    JobRecord,
+    JobStatus,
+    SceneValidationError,
+    parse_job_request,
+    parse_scene,
+)
+from services.storage import Storage, result_name
+
+JOB_ID_RE = re.compile(r"^[0-9a-f]{24}$")
+IDEMPOTENCY_KEY_RE = re.compile(r"^[\x21-\x7e]{1,255}$")
+
+CONTENT_TYPES = {"npz": "application/octet-stream", "json": "application/json"}
+
+
+class NotFound(Exception):
+    pass
+
+
+class Conflict(Exception):
+    pass
+
+
+def decode_json_body(body: bytes) -> Any:
+    if not body:
+        raise SceneValidationError([FieldError(loc=["body"], msg="request body is empty; expected JSON")])
+    try:
+        return json.loads(body)
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise SceneValidationError([FieldError(loc=["body"], msg=f"invalid JSON: {exc}", type="json_invalid")]) from None
+
+
+def submit_job(queue: JobQueue, body: bytes, idempotency_key: str | None = None,
+               client: str = "") -> tuple[str, JobStatus, bool]:
+    """Validate and queue. Returns (id, status, created)."""
+    if idempotency_key is not None and not IDEMPOTENCY_KEY_RE.match(idempotency_key):
+        raise SceneValidationError([FieldError(
+            loc=["header", "Idempotency-Key"], msg="must be 1-255 printable ASCII characters without spaces")])
+    req = parse_job_request(decode_json_body(body))
+    job_id, created = queue.submit(req, idempotency_key, client)
+    if created:
+        return job_id, JobStatus.queued, True
+    rec = queue.get(job_id)
+    return job_id, (rec.status if rec else JobStatus.queued), False
+
+
+def get_job(queue: JobQueue, job_id: str) -> JobRecord:
+    if not JOB_ID_RE.match(job_id):
+        raise NotFound(f"job {job_id!r} not found")
+    rec = queue.get(job_id)
+    if rec is None:
+        raise NotFound(f"job {job_id!r} not found (unknown or expired)")
+    return rec
+
+
+def list_jobs(queue: JobQueue, limit: int, cursor: str | None, status: JobStatus | None):
+    if cursor is not None and not JOB_ID_RE.match(cursor):
+        raise SceneValidationError([FieldError(loc=["query", "cursor"], msg="invalid cursor")])
+    return queue.list(limit=limit, cursor=cursor, status=status)
+
+
+def cancel_job(queue: JobQueue, job_id: str) -> tuple[JobRecord, bool]:
+    """Returns (record, immediate). immediate False: the job is running and the
+    worker will stop it. Raises Conflict for a job that already finished."""
+    if not JOB_ID_RE.match(job_id):
+        raise NotFound(f"job {job_id!r} not found")
+    result = queue.cancel(job_id)
+    if result == "missing":
+        raise NotFound(f"job {job_id!r} not found (unknown or expired)")
+    rec = queue.get(job_id)
+    if rec is None:
+        raise NotFound(f"job {job_id!r} not found (unknown or expired)")
+    if result in ("succeeded", "failed"):
+        raise Conflict(f"job {job_id} already {result}; nothing to cancel")
+    return rec, result == "canceled"
+
+
+@dataclass
+class Clip:
+    path: Path | None
+    url: str | None
+    data: bytes | None
+    media_type: str
+    filename: str
+    partial: bool
+
+
+def get_clip(queue: JobQueue, storage: Storage, job_id: str, fmt: str) -> Clip:
+    """The stored clip, or NotFound/Conflict with a message saying why not."""
+    if not JOB_ID_RE.match(job_id):
+        raise NotFound(f"job {job_id!r} not found")
+    raw = queue.get_raw(job_id)
+    if not raw:
+        raise NotFound(f"job {job_id!r} not found (unknown or expired)")
+    status = raw.get("status")
+    formats = json.loads(raw.get("formats") or "[]")
+    prefix = raw.get("result_prefix") or ""
+    if status in ("queued", "running"):
+        raise NotFound(f"the clip is not available yet: job is {status}")
+    if status == "canceled":
+        raise Conflict("job was canceled; it has no clip")
+    if not formats or not prefix:
+        reason = raw.get("error") or "no result"
+        raise Conflict(f"job {status} without a clip: {reason}")
+    if fmt not in formats:
+        raise NotFound(f"format {fmt!r} was not produced for this job; available: {', '.join(formats)}")
+    name = result_name(prefix, fmt)
+    path = storage.path(job_id, name)
+    url = None if path else storage.url(job_id, name)
+    data = None
+    if path is None and url is None:
+        try:
+            data = storage.get(job_id, name)
+        except FileNotFoundError:
+            raise NotFound("the clip file is missing from storage (expired or deleted)") from None
+    return Clip(path=path, url=url, data=data, media_type=CONTENT_TYPES.get(fmt, "application/octet-stream"),
+                filename=f"{job_id}.{fmt}", partial=status == "failed")
+
+
+def validate_scene_body(body: bytes) -> dict:
+    """POST /v1/scenes/validate: {"scene": {...}, "instruction": {...}?} or a bare
+    scene. Raises SceneValidationError; returns a small summary when valid."""
+    data = decode_json_body(body)
+    if isinstance(data, dict) and "scene" in data:
+        extra = set(data) - {"scene", "instruction"}
+        if extra:
+            raise SceneValidationError([FieldError(loc=[sorted(extra)[0]], msg="unknown field (not allowed here)",
+                                                   type="extra_forbidden")])
+        scene, instr = parse_scene(data["scene"], data.get("instruction"))
+    else:
+        scene, instr = parse_scene(data)
+    return {"ok": True, "objects": len(scene.objects), "actions": len(instr.actions) if instr else 0}
+
+
+def input_error_detail(exc: InputError) -> list[dict]:
+    return [exc.as_dict()]
