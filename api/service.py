@@ -39,6 +39,8 @@ def decode_json_body(body: bytes) -> Any:
         raise SceneValidationError([FieldError(loc=["body"], msg="request body is empty; expected JSON")])
     try:
         return json.loads(body)
+    except RecursionError:
+        raise SceneValidationError([FieldError(loc=["body"], msg="JSON nested too deeply", type="json_invalid")]) from None
     except (UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise SceneValidationError([FieldError(loc=["body"], msg=f"invalid JSON: {exc}", type="json_invalid")]) from None
 

@@ -68,6 +68,7 @@ class Settings:
     heartbeat_s: float = 5.0  # worker re-claims its own entry this often
     block_ms: int = 2_000  # XREADGROUP block time (also the reclaim check period)
     job_wall_clock_s: float = 900.0  # per-job wall-clock limit in the worker
+    job_kill_grace_s: float = 30.0  # then SIGALRM if the pipeline ignores should_cancel
     finished_ttl_s: int = 7 * 24 * 3600  # job records/results after they finish
     idempotency_ttl_s: int = 24 * 3600
     list_max_jobs: int = 10_000  # jobs kept in the listing index
@@ -100,6 +101,7 @@ class Settings:
             heartbeat_s=_env_float("INTERSCENE_HEARTBEAT_S", d.heartbeat_s),
             block_ms=_env_int("INTERSCENE_BLOCK_MS", d.block_ms),
             job_wall_clock_s=_env_float("INTERSCENE_JOB_WALL_CLOCK_S", d.job_wall_clock_s),
+            job_kill_grace_s=_env_float("INTERSCENE_JOB_KILL_GRACE_S", d.job_kill_grace_s),
             finished_ttl_s=_env_int("INTERSCENE_FINISHED_TTL_S", d.finished_ttl_s),
             idempotency_ttl_s=_env_int("INTERSCENE_IDEMPOTENCY_TTL_S", d.idempotency_ttl_s),
             list_max_jobs=_env_int("INTERSCENE_LIST_MAX_JOBS", d.list_max_jobs),

@@ -243,7 +243,7 @@ class Worker:
         try:
             with ctl:
                 try:
-                    with _HardTimeout(limit + max(5.0, 0.1 * limit)):
+                    with _HardTimeout(limit + max(0.0, float(self.settings.job_kill_grace_s))):
                         result = self.run_job(req.scene, req.instruction, req.options,
                                               ctl.progress, ctl.should_cancel)
                 except JobCanceled:
