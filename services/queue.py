@@ -20,6 +20,7 @@ from __future__ import annotations
 import hashlib
 import json
 import secrets
+import threading
 import time
 from dataclasses import dataclass
 from typing import Any
@@ -55,9 +56,22 @@ class TickState:
     cancel: bool  # a user asked to cancel
 
 
+_id_lock = threading.Lock()
+_id_last = [0, 0]  # last ms, sequence within it
+
+
 def new_job_id() -> str:
-    """24 hex chars, lexicographically ordered by creation time (ms)."""
-    return f"{int(time.time() * 1000):012x}{secrets.token_hex(6)}"
+    """24 hex chars: ms timestamp, a per-process sequence, random. Ordered by
+    creation time (strictly, within one process)."""
+    with _id_lock:
+        ms = int(time.time() * 1000)
+        if ms <= _id_last[0]:
+            ms = _id_last[0]
+            _id_last[1] += 1
+        else:
+            _id_last[0], _id_last[1] = ms, 0
+        seq = _id_last[1] & 0xFFFF
+    return f"{ms:012x}{seq:04x}{secrets.token_hex(4)}"
 
 
 # ---------------------------------------------------------------------------
