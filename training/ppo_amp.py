@@ -31,7 +31,7 @@ class AmpPpoConfig:
     minibatches: int = 4
     clip: float = 0.2
     value_clip: float = 0.2
-    lr: float = 2e-4
+    lr: float = 1e-4
     disc_lr: float = 1e-4
     max_grad_norm: float = 1.0
     action_std: float = 0.1  # fixed exploration noise in action units

@@ -18,7 +18,9 @@ def make_task(task: str):
     if task == "follow":
         from training.tasks.follow import FollowTask
 
-        return FollowTask(), "follow_goal", ["locomotion", "idle"]
+        from training.tasks.follow import demo_goals
+
+        return FollowTask(), "follow_goal", ["locomotion", "idle"], demo_goals
     raise SystemExit(f"task {task!r} is not trainable yet")
 
 
@@ -26,7 +28,7 @@ def build_trainer(task: str, run_dir: Path, seed: int = 0, cfg: AmpPpoConfig | N
     from training.env import BatchedEnv
     from training.motion_lib import MotionLibrary
 
-    task_obj, _, tags = make_task(task)
+    task_obj, _, tags, _ = make_task(task)
     cfg = cfg or AmpPpoConfig(seed=seed)
     lib = MotionLibrary.from_dir(tags=tuple(tags))
     env = BatchedEnv(task_obj, lib, cfg.num_envs)
@@ -34,13 +36,23 @@ def build_trainer(task: str, run_dir: Path, seed: int = 0, cfg: AmpPpoConfig | N
 
 
 def export_policy(trainer: AmpPpo, task: str, models_dir: Path = MODELS_DIR) -> dict:
-    _, goal_name, _ = make_task(task)
+    _, goal_name, _, _ = make_task(task)
     path = models_dir / f"{task}.onnx"
     diff = export_actor(trainer.actor, trainer.env.obs_dim, path)
     return register(task, path, goal_name, trainer.env.task.goal_dim, {
         "iteration": trainer.iteration, "env_steps": trainer.env_steps,
         "train_hours": round(trainer.train_seconds / 3600, 3), "onnx_max_abs_diff": diff,
     })
+
+
+def warm_start(trainer: AmpPpo, task: str, steps: int = 1500) -> None:
+    """Behaviour-clone the reference motions into the fresh actor (see training/bc.py)."""
+    from training.bc import bc_dataset, pretrain_actor
+
+    *_, demo_goals = make_task(task)
+    obs, actions = bc_dataset(trainer.env.motion_lib, demo_goals)
+    loss = pretrain_actor(trainer.actor, obs, actions, steps=steps, seed=trainer.cfg.seed)
+    print(f"behaviour-cloning warm start: {len(obs)} reference frames, final loss {loss:.2e}")
 
 
 def train_cli(task: str, resume: bool = False, hours: float | None = None,
@@ -51,6 +63,8 @@ def train_cli(task: str, resume: bool = False, hours: float | None = None,
     if resume and (run / "checkpoint.pt").exists():
         trainer.load()
         print(f"resumed {task} at iteration {trainer.iteration}, {trainer.env_steps:,} env-steps")
+    else:
+        warm_start(trainer, task)
     trainer.train(iterations=iterations, hours=hours,
                   on_checkpoint=(lambda t: export_policy(t, task)) if export else None)
     trainer.env.close()

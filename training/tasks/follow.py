@@ -99,3 +99,21 @@ class FollowTask:
 
     def fallen(self, bs):
         return fallen_standing(bs)
+
+
+def demo_goals(motion) -> np.ndarray:
+    """Goal features a reference clip implies: its own root path over the next 0.9 s
+    (extrapolated at the final velocity past the clip's end), for the BC warm start."""
+    q = motion.qpos
+    t_clip = np.arange(motion.num_frames) / motion.fps
+    horizon = t_clip[-1] + 1.0
+    t_traj = np.arange(0.0, horizon + TRAJ_DT, TRAJ_DT)
+    vel_end = (q[-1, :2] - q[-2, :2]) * motion.fps
+    xy = np.stack([np.interp(t_traj, t_clip, q[:, k]) for k in range(2)], axis=1)
+    beyond = t_traj > t_clip[-1]
+    xy[beyond] = q[-1, :2] + (t_traj[beyond] - t_clip[-1])[:, None] * vel_end
+    steps = np.arange(motion.num_frames)
+    bs = O.body_states(q, motion.qvel())
+    traj = np.broadcast_to(xy, (motion.num_frames,) + xy.shape)
+    # Trajectory starts at the clip's start, so "steps since start" is the frame index.
+    return O.follow_goal(bs, future_points(traj, steps * (motion.fps * H.CONTROL_DT)))

@@ -1,0 +1,96 @@
+"""`interscene eval follow|sit|getup --trials N --seed S --json`.
+
+Runs the exported ONNX policy (what the worker ships, through onnxruntime) on held-out
+trials, all trials batched in one environment stepped across both cores. The last
+line printed is one JSON object with the task's figures.
+"""
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from services import humanoid as H
+from training.export import MODELS_DIR
+
+# Seeds at or above this offset are never used for training episodes.
+EVAL_SEED_OFFSET = 1_000_003
+
+
+class OnnxPolicy:
+    def __init__(self, path: Path):
+        import onnxruntime as ort
+
+        opts = ort.SessionOptions()
+        opts.intra_op_num_threads = 2
+        self.session = ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        return self.session.run(None, {"obs": obs.astype(np.float32)})[0].astype(np.float64)
+
+
+def _model_path(task: str, model: str | None) -> Path:
+    if model:
+        return Path(model)
+    manifest = json.loads((MODELS_DIR / "manifest.json").read_text())
+    if task not in manifest["policies"]:
+        raise SystemExit(f"no {task} policy in models/manifest.json")
+    return MODELS_DIR / manifest["policies"][task]["file"]
+
+
+def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0) -> dict:
+    from training.env import BatchedEnv
+    from training.motion_lib import MotionLibrary
+    from training.tasks.follow import FollowTask
+
+    # Held-out: 20 s trajectories from seeds training never draws, starting from standing.
+    task = replace(FollowTask(), episode_s=seconds + 1.0, fail_distance=np.inf)
+    lib = MotionLibrary.from_dir(tags=("idle",))
+    rng = np.random.default_rng(EVAL_SEED_OFFSET + seed)
+    env = BatchedEnv(task, lib, trials)
+    state = env.initial_state(rng)
+    obs = env.observe(state)
+    steps = int(round(seconds / H.CONTROL_DT))
+    active = np.ones(trials, dtype=bool)
+    fell = np.zeros(trials, dtype=bool)
+    max_err = np.zeros(trials)
+    err_sum = np.zeros(trials)
+    err_n = np.zeros(trials)
+    for _ in range(steps):
+        # Where the trajectory says the root should be once this step is taken.
+        target = task.target_now(state.task, state.steps + 1)
+        state, out = env.step(rng, state, policy(obs))
+        obs = out.obs
+        ended = out.terminated | out.truncated
+        live = active & ~ended  # an ended trial's state was reset: don't read it
+        err = np.linalg.norm(state.qpos[:, 0:2] - target, axis=1)
+        max_err[live] = np.maximum(max_err[live], err[live])
+        err_sum[live] += err[live]
+        err_n[live] += 1
+        fell |= active & out.terminated
+        active &= ~ended
+    env.close()
+    success = ~fell & (max_err <= 0.5)
+    return {"task": "follow", "trials": trials, "success_rate": round(float(success.mean()), 4),
+            "mean_error_m": round(float(err_sum.sum() / max(err_n.sum(), 1)), 4),
+            "fall_rate": round(float(fell.mean()), 4)}
+
+
+def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = False,
+             model: str | None = None) -> int:
+    path = _model_path(task, model)
+    policy = OnnxPolicy(path)
+    t0 = time.time()
+    if task == "follow":
+        result = eval_follow(policy, trials, seed)
+    else:
+        raise SystemExit(f"eval {task}: no {task} policy has been trained yet")
+    result["wall_s"] = round(time.time() - t0, 1)
+    if not as_json:
+        for k, v in result.items():
+            print(f"{k:>14}: {v}")
+    print(json.dumps(result))
+    return 0
