@@ -26,7 +26,7 @@ from api.middleware import BodySizeLimit, RequestMetrics
 from api.routes import OPENAPI_MODELS, REF, api, ops
 from services.config import Settings, get_settings
 from services.errors import InputError
-from services.queue import IdempotencyConflict, JobQueue
+from services.queue import AsyncJobQueue, IdempotencyConflict, JobQueue
 from services.schemas import SceneValidationError
 from services.storage import get_storage
 
@@ -78,25 +78,42 @@ def _install_handlers(app: FastAPI) -> None:
         return JSONResponse({"detail": "internal server error"}, status_code=500)
 
 
+def warm_up() -> None:
+    """Validate a tiny job once so lazy imports (furniture defaults) happen at
+    start-up, not in the first request."""
+    try:
+        from services.schemas import parse_job_request
+
+        parse_job_request({"scene": {"objects": [{"id": "c", "kind": "chair", "pose": {"position": [2, 0, 0]}}],
+                                     "character": {"position": [0, 0]}},
+                           "instruction": {"actions": [{"do": "idle", "seconds": 1}]}})
+    except Exception as exc:  # never block start-up on this
+        log.warning("warm-up validation failed: %s", exc)
+
+
 def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings or get_settings()
-    queue = JobQueue(settings=settings)
+    queue = JobQueue(settings=settings)  # sync client: /metrics scrapes (threadpool)
+    aqueue = AsyncJobQueue(settings=settings)  # request handlers
     storage = get_storage(settings)
     registry, latency = make_registry(queue)
+    warm_up()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):
         try:
-            queue.ensure_group()
+            await aqueue.ensure_group()
         except redis.RedisError as exc:  # /readyz reports it; do not crash-loop
             log.warning("redis not reachable at startup: %s", exc)
         yield
+        await aqueue.close()
         queue.close()
 
     app = FastAPI(title="InterScene", version="0.1.0", lifespan=lifespan,
                   description="Motion synthesis for a physically simulated humanoid in 3D indoor scenes.")
     app.state.settings = settings
     app.state.queue = queue
+    app.state.aqueue = aqueue
     app.state.storage = storage
     app.state.registry = registry
     app.include_router(api)

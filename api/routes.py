@@ -10,7 +10,7 @@ from typing import Literal
 
 from api import service
 from api.auth import require_api_key
-from services.queue import JobQueue
+from services.queue import AsyncJobQueue
 from services.schemas import (
     JobList,
     JobRecord,
@@ -35,10 +35,6 @@ async def raw_body(request: Request) -> bytes:
     return await request.body()
 
 
-def get_queue(request: Request) -> JobQueue:
-    return request.app.state.queue
-
-
 api = APIRouter(prefix="/v1", dependencies=[Depends(require_api_key)])
 ops = APIRouter()
 
@@ -52,11 +48,11 @@ ERRORS = {
           responses={**ERRORS, 409: {"description": "Idempotency-Key reused with a different body"},
                      413: {"description": "body too large"}},
           openapi_extra=_body_doc(JobRequest, "scene + instruction + options"))
-def submit_job(response: Response, request: Request, body: bytes = Depends(raw_body),
+async def submit_job(response: Response, request: Request, body: bytes = Depends(raw_body),
                idempotency_key: str | None = Header(None, alias="Idempotency-Key"),
                client: str = Depends(require_api_key)):
     """Queue a motion-synthesis job. Poll `GET /v1/jobs/{id}` for its status."""
-    job_id, status, created = service.submit_job(request.app.state.queue, body, idempotency_key, client)
+    job_id, status, created = await service.submit_job(request.app.state.aqueue, body, idempotency_key, client)
     response.headers["Location"] = f"/v1/jobs/{job_id}"
     if not created:
         response.headers["Idempotent-Replayed"] = "true"
@@ -64,27 +60,27 @@ def submit_job(response: Response, request: Request, body: bytes = Depends(raw_b
 
 
 @api.get("/jobs", response_model=JobList, tags=["jobs"], responses=ERRORS)
-def list_jobs(request: Request, limit: int = Query(50, ge=1, le=500),
+async def list_jobs(request: Request, limit: int = Query(50, ge=1, le=500),
               cursor: str | None = Query(None, description="next_cursor of the previous page"),
               status: JobStatus | None = Query(None)):
     """Jobs, newest first, paged with `cursor`."""
-    jobs, nxt = service.list_jobs(request.app.state.queue, limit, cursor, status)
+    jobs, nxt = await service.list_jobs(request.app.state.aqueue, limit, cursor, status)
     return JobList(jobs=jobs, next_cursor=nxt)
 
 
 @api.get("/jobs/{job_id}", response_model=JobRecord, tags=["jobs"],
          responses={**ERRORS, 404: {"description": "unknown or expired job"}})
-def get_job(job_id: str, request: Request):
-    return service.get_job(request.app.state.queue, job_id)
+async def get_job(job_id: str, request: Request):
+    return await service.get_job(request.app.state.aqueue, job_id)
 
 
 @api.delete("/jobs/{job_id}", response_model=JobRecord, tags=["jobs"],
             responses={**ERRORS, 202: {"description": "running: the worker will stop it"},
                        404: {"description": "unknown job"}, 409: {"description": "already finished"}})
-def cancel_job(job_id: str, request: Request, response: Response):
+async def cancel_job(job_id: str, request: Request, response: Response):
     """Cancel: a queued job is canceled at once (200); a running one is stopped by
     its worker shortly (202, then status `canceled`)."""
-    rec, immediate = service.cancel_job(request.app.state.queue, job_id)
+    rec, immediate = await service.cancel_job(request.app.state.aqueue, job_id)
     if not immediate and rec.status == JobStatus.running:
         response.status_code = 202
     return rec
@@ -93,10 +89,10 @@ def cancel_job(job_id: str, request: Request, response: Response):
 @api.get("/jobs/{job_id}/clip", tags=["jobs"],
          responses={**ERRORS, 200: {"content": {"application/octet-stream": {}, "application/json": {}}},
                     404: {"description": "not available (yet)"}, 409: {"description": "canceled or failed"}})
-def get_clip(job_id: str, request: Request, format: Literal["npz", "json"] = Query("npz")):
+async def get_clip(job_id: str, request: Request, format: Literal["npz", "json"] = Query("npz")):
     """The motion clip. A failed job that kept a partial clip serves it with header
     `X-Clip-Partial: true`."""
-    clip = service.get_clip(request.app.state.queue, request.app.state.storage, job_id, format)
+    clip = await service.get_clip(request.app.state.aqueue, request.app.state.storage, job_id, format)
     headers = {"X-Clip-Partial": "true"} if clip.partial else {}
     if clip.path is not None:
         return FileResponse(clip.path, media_type=clip.media_type, filename=clip.filename, headers=headers)
@@ -110,9 +106,9 @@ def get_clip(job_id: str, request: Request, format: Literal["npz", "json"] = Que
           openapi_extra={"requestBody": {"required": True, "description":
                          '{"scene": Scene, "instruction": Instruction (optional)} or a bare Scene',
                          "content": {"application/json": {"schema": {"type": "object"}}}}})
-def validate_scene(body: bytes = Depends(raw_body)):
+async def validate_scene(body: bytes = Depends(raw_body)):
     """Check a scene (and optionally an instruction) without queueing anything."""
-    return service.validate_scene_body(body)
+    return await service.validate_scene_body(body)
 
 
 @lru_cache(maxsize=None)
@@ -122,19 +118,19 @@ def _schema(name: str) -> dict:
 
 
 @api.get("/schema/scene", tags=["schema"])
-def schema_scene():
+async def schema_scene():
     """JSON Schema of a scene."""
     return JSONResponse(_schema("scene"))
 
 
 @api.get("/schema/instruction", tags=["schema"])
-def schema_instruction():
+async def schema_instruction():
     """JSON Schema of an instruction."""
     return JSONResponse(_schema("instruction"))
 
 
 @api.get("/schema/job", tags=["schema"])
-def schema_job():
+async def schema_job():
     """JSON Schema of a job request (POST /v1/jobs body)."""
     return JSONResponse(_schema("job"))
 
@@ -145,11 +141,11 @@ async def healthz():
 
 
 @ops.get("/readyz", tags=["ops"])
-def readyz(request: Request):
-    q: JobQueue = request.app.state.queue
+async def readyz(request: Request):
+    q: AsyncJobQueue = request.app.state.aqueue
     try:
-        q.ensure_group()
-        ok = q.ping()
+        await q.ensure_group()
+        ok = await q.ping()
     except Exception:
         ok = False
     if not ok:

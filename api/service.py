@@ -1,5 +1,7 @@
-"""The API's work, as plain functions over a JobQueue and a Storage (no FastAPI
-here, so they are easy to call from tests, scripts or another front end)."""
+"""The API's work, as plain (async) functions over an AsyncJobQueue and a Storage
+(no FastAPI here, so they are easy to call from tests, scripts or another front
+end). Validation is CPU work: bodies over OFFLOAD_BYTES are parsed in a thread so a
+big embedded mesh does not stall the event loop."""
 from __future__ import annotations
 
 import json
@@ -9,7 +11,9 @@ from pathlib import Path
 from typing import Any
 
 from services.errors import InputError
-from services.queue import JobQueue
+from starlette.concurrency import run_in_threadpool
+
+from services.queue import AsyncJobQueue
 from services.schemas import (
     FieldError,
     JobRecord,
@@ -22,6 +26,8 @@ from services.storage import Storage, result_name
 
 JOB_ID_RE = re.compile(r"^[0-9a-f]{24}$")
 IDEMPOTENCY_KEY_RE = re.compile(r"^[\x21-\x7e]{1,255}$")
+
+OFFLOAD_BYTES = 256 * 1024
 
 CONTENT_TYPES = {"npz": "application/octet-stream", "json": "application/json"}
 
@@ -45,44 +51,54 @@ def decode_json_body(body: bytes) -> Any:
         raise SceneValidationError([FieldError(loc=["body"], msg=f"invalid JSON: {exc}", type="json_invalid")]) from None
 
 
-def submit_job(queue: JobQueue, body: bytes, idempotency_key: str | None = None,
-               client: str = "") -> tuple[str, JobStatus, bool]:
+def parse_job_body(body: bytes):
+    return parse_job_request(decode_json_body(body))
+
+
+async def _cpu(fn, *args):
+    if sum(len(a) for a in args if isinstance(a, (bytes, bytearray))) > OFFLOAD_BYTES:
+        return await run_in_threadpool(fn, *args)
+    return fn(*args)
+
+
+async def submit_job(queue: AsyncJobQueue, body: bytes, idempotency_key: str | None = None,
+                     client: str = "") -> tuple[str, JobStatus, bool]:
     """Validate and queue. Returns (id, status, created)."""
     if idempotency_key is not None and not IDEMPOTENCY_KEY_RE.match(idempotency_key):
         raise SceneValidationError([FieldError(
             loc=["header", "Idempotency-Key"], msg="must be 1-255 printable ASCII characters without spaces")])
-    req = parse_job_request(decode_json_body(body))
-    job_id, created = queue.submit(req, idempotency_key, client)
+    req = await _cpu(parse_job_body, body)
+    job_id, created = await queue.submit(req, idempotency_key, client)
     if created:
         return job_id, JobStatus.queued, True
-    rec = queue.get(job_id)
+    rec = await queue.get(job_id)
     return job_id, (rec.status if rec else JobStatus.queued), False
 
 
-def get_job(queue: JobQueue, job_id: str) -> JobRecord:
+async def get_job(queue: AsyncJobQueue, job_id: str) -> JobRecord:
     if not JOB_ID_RE.match(job_id):
         raise NotFound(f"job {job_id!r} not found")
-    rec = queue.get(job_id)
+    rec = await queue.get(job_id)
     if rec is None:
         raise NotFound(f"job {job_id!r} not found (unknown or expired)")
     return rec
 
 
-def list_jobs(queue: JobQueue, limit: int, cursor: str | None, status: JobStatus | None):
+async def list_jobs(queue: AsyncJobQueue, limit: int, cursor: str | None, status: JobStatus | None):
     if cursor is not None and not JOB_ID_RE.match(cursor):
         raise SceneValidationError([FieldError(loc=["query", "cursor"], msg="invalid cursor")])
-    return queue.list(limit=limit, cursor=cursor, status=status)
+    return await queue.list(limit=limit, cursor=cursor, status=status)
 
 
-def cancel_job(queue: JobQueue, job_id: str) -> tuple[JobRecord, bool]:
+async def cancel_job(queue: AsyncJobQueue, job_id: str) -> tuple[JobRecord, bool]:
     """Returns (record, immediate). immediate False: the job is running and the
     worker will stop it. Raises Conflict for a job that already finished."""
     if not JOB_ID_RE.match(job_id):
         raise NotFound(f"job {job_id!r} not found")
-    result = queue.cancel(job_id)
+    result = await queue.cancel(job_id)
     if result == "missing":
         raise NotFound(f"job {job_id!r} not found (unknown or expired)")
-    rec = queue.get(job_id)
+    rec = await queue.get(job_id)
     if rec is None:
         raise NotFound(f"job {job_id!r} not found (unknown or expired)")
     if result in ("succeeded", "failed"):
@@ -100,11 +116,11 @@ class Clip:
     partial: bool
 
 
-def get_clip(queue: JobQueue, storage: Storage, job_id: str, fmt: str) -> Clip:
+async def get_clip(queue: AsyncJobQueue, storage: Storage, job_id: str, fmt: str) -> Clip:
     """The stored clip, or NotFound/Conflict with a message saying why not."""
     if not JOB_ID_RE.match(job_id):
         raise NotFound(f"job {job_id!r} not found")
-    raw = queue.get_raw(job_id)
+    raw = await queue.get_raw(job_id)
     if not raw:
         raise NotFound(f"job {job_id!r} not found (unknown or expired)")
     status = raw.get("status")
@@ -132,7 +148,11 @@ def get_clip(queue: JobQueue, storage: Storage, job_id: str, fmt: str) -> Clip:
                 filename=f"{job_id}.{fmt}", partial=status == "failed")
 
 
-def validate_scene_body(body: bytes) -> dict:
+async def validate_scene_body(body: bytes) -> dict:
+    return await _cpu(_validate_scene_body, body)
+
+
+def _validate_scene_body(body: bytes) -> dict:
     """POST /v1/scenes/validate: {"scene": {...}, "instruction": {...}?} or a bare
     scene. Raises SceneValidationError; returns a small summary when valid."""
     data = decode_json_body(body)

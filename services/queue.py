@@ -248,30 +248,18 @@ return st
 """
 
 
-class JobQueue:
-    """All job-state operations, for the API (submit/get/list/cancel) and the worker
-    (fetch/start/tick/finish/requeue). Thread-safe (redis-py pools connections)."""
+class _Keys:
+    """Key names and argument building shared by the sync and async queues."""
 
-    def __init__(self, client: redis.Redis | None = None, settings: Settings | None = None):
-        self.settings = settings or get_settings()
-        self.r = client or redis.Redis.from_url(
-            self.settings.redis_url, decode_responses=True,
-            socket_connect_timeout=5, socket_timeout=30, health_check_interval=30)
-        p = self.settings.key_prefix
+    def _init_keys(self, settings: Settings) -> None:
+        self.settings = settings
+        p = settings.key_prefix
+        self._p = p
         self.stream = f"{p}:stream"
         self.jobs_index = f"{p}:jobs"
         self.stats_key = f"{p}:stats"
-        self._p = p
-        self._submit = self.r.register_script(_LUA_SUBMIT)
-        self._start = self.r.register_script(_LUA_START)
-        self._tick = self.r.register_script(_LUA_TICK)
-        self._finish = self.r.register_script(_LUA_FINISH)
-        self._requeue = self.r.register_script(_LUA_REQUEUE)
-        self._cancel = self.r.register_script(_LUA_CANCEL)
-        self._claim_cursor = "0-0"
         self._group_ready = False
 
-    # --- keys ------------------------------------------------------------------
     def job_key(self, job_id: str) -> str:
         return f"{self._p}:job:{job_id}"
 
@@ -281,6 +269,72 @@ class JobQueue:
     def idem_key(self, idempotency_key: str, client: str = "") -> str:
         h = hashlib.sha256(f"{client}\0{idempotency_key}".encode()).hexdigest()
         return f"{self._p}:idem:{h}"
+
+    def _submit_call(self, request: JobRequest, idempotency_key: str | None, client: str):
+        body = request.model_dump_json()
+        body_hash = hashlib.sha256(body.encode()).hexdigest()
+        job_id = new_job_id()
+        idem = self.idem_key(idempotency_key, client) if idempotency_key else ""
+        keys = [self.job_key(job_id), self.req_key(job_id), self.jobs_index, self.stream, idem,
+                self.stats_key]
+        args = [job_id, repr(time.time()),
+                json.dumps(request.metadata) if request.metadata is not None else "",
+                body, self.settings.idempotency_ttl_s, body_hash, self.settings.list_max_jobs]
+        return keys, args, job_id, body_hash
+
+    @staticmethod
+    def _submit_result(res, job_id: str, body_hash: str) -> tuple[str, bool]:
+        created, value = res
+        if int(created) == 1:
+            return job_id, True
+        existing_id, _, existing_hash = value.partition(" ")
+        if existing_hash != body_hash:
+            raise IdempotencyConflict(existing_id)
+        return existing_id, False
+
+    def _cancel_call(self, job_id: str):
+        return ([self.job_key(job_id), self.req_key(job_id), self.stream, self.stats_key],
+                [GROUP, repr(time.time()), self.settings.finished_ttl_s])
+
+    @staticmethod
+    def _stats_result(raw: dict, length: int, pending: int) -> dict[str, Any]:
+        return {"counters": {k: int(v) for k, v in raw.items()}, "stream_length": int(length),
+                "pending": int(pending)}
+
+
+def _list_page(batch: list[str], raws: list[dict], status, limit: int, out: list) -> tuple[list[str], str | None]:
+    """Append matching records of one index batch to out. Returns (ids whose
+    record expired, cursor when the page is full)."""
+    gone = []
+    for jid, raw in zip(batch, raws):
+        if not raw:
+            gone.append(jid)
+            continue
+        rec = record_from_hash(raw)
+        if status is None or rec.status == status:
+            out.append(rec)
+            if len(out) == limit:
+                return gone, jid
+    return gone, None
+
+
+class JobQueue(_Keys):
+    """All job-state operations, for the API (submit/get/list/cancel) and the worker
+    (fetch/start/tick/finish/requeue). Thread-safe (redis-py pools connections).
+    The API's request handlers use AsyncJobQueue (same scripts, asyncio client)."""
+
+    def __init__(self, client: redis.Redis | None = None, settings: Settings | None = None):
+        self._init_keys(settings or get_settings())
+        self.r = client or redis.Redis.from_url(
+            self.settings.redis_url, decode_responses=True,
+            socket_connect_timeout=5, socket_timeout=30, health_check_interval=30)
+        self._submit = self.r.register_script(_LUA_SUBMIT)
+        self._start = self.r.register_script(_LUA_START)
+        self._tick = self.r.register_script(_LUA_TICK)
+        self._finish = self.r.register_script(_LUA_FINISH)
+        self._requeue = self.r.register_script(_LUA_REQUEUE)
+        self._cancel = self.r.register_script(_LUA_CANCEL)
+        self._claim_cursor = "0-0"
 
     # --- setup -----------------------------------------------------------------
     def ensure_group(self) -> None:
@@ -309,21 +363,8 @@ class JobQueue:
         idempotency key already used for the same request, returns that job with
         created False; for a different request raises IdempotencyConflict."""
         self.ensure_group()
-        body = request.model_dump_json()
-        body_hash = hashlib.sha256(body.encode()).hexdigest()
-        job_id = new_job_id()
-        idem = self.idem_key(idempotency_key, client) if idempotency_key else ""
-        created, value = self._submit(
-            keys=[self.job_key(job_id), self.req_key(job_id), self.jobs_index, self.stream, idem,
-                  self.stats_key],
-            args=[job_id, repr(time.time()), json.dumps(request.metadata) if request.metadata is not None else "",
-                  body, self.settings.idempotency_ttl_s, body_hash, self.settings.list_max_jobs])
-        if int(created) == 1:
-            return job_id, True
-        existing_id, _, existing_hash = value.partition(" ")
-        if existing_hash != body_hash:
-            raise IdempotencyConflict(existing_id)
-        return existing_id, False
+        keys, args, job_id, body_hash = self._submit_call(request, idempotency_key, client)
+        return self._submit_result(self._submit(keys=keys, args=args), job_id, body_hash)
 
     def get_raw(self, job_id: str) -> dict[str, str]:
         return self.r.hgetall(self.job_key(job_id))
@@ -338,7 +379,7 @@ class JobQueue:
         limit = max(1, min(int(limit), 500))
         out: list[JobRecord] = []
         start = f"({cursor}" if cursor else "+"
-        while len(out) < limit:
+        while True:
             batch = self.r.zrange(self.jobs_index, start, "-", desc=True, bylex=True,
                                   offset=0, num=limit * 2 if status else limit)
             if not batch:
@@ -346,27 +387,18 @@ class JobQueue:
             pipe = self.r.pipeline(transaction=False)
             for jid in batch:
                 pipe.hgetall(self.job_key(jid))
-            gone = []
-            for jid, raw in zip(batch, pipe.execute()):
-                if not raw:
-                    gone.append(jid)
-                    continue
-                rec = record_from_hash(raw)
-                if status is None or rec.status == status:
-                    out.append(rec)
-                    if len(out) == limit:
-                        return out, jid
+            gone, full = _list_page(batch, pipe.execute(), status, limit, out)
             if gone:
                 self.r.zrem(self.jobs_index, *gone)  # expired records
+            if full:
+                return out, full
             start = f"({batch[-1]}"
-        return out, (out[-1].id if out else None)
 
     def cancel(self, job_id: str) -> str:
         """'missing' | 'canceled' (was queued) | 'canceling' (running; the worker will
         stop it) | the status of an already finished job."""
-        return self._cancel(
-            keys=[self.job_key(job_id), self.req_key(job_id), self.stream, self.stats_key],
-            args=[GROUP, repr(time.time()), self.settings.finished_ttl_s])
+        keys, args = self._cancel_call(job_id)
+        return self._cancel(keys=keys, args=args)
 
     def stats(self) -> dict[str, Any]:
         pipe = self.r.pipeline(transaction=False)
@@ -378,8 +410,8 @@ class JobQueue:
             pending = int(self.r.xpending(self.stream, GROUP)["pending"])
         except redis.ResponseError:
             pass
-        return {"counters": {k: int(v) for k, v in raw.items()}, "stream_length": int(length),
-                "pending": pending}
+        return self._stats_result(raw, length, pending)
+
 
     # --- worker side -----------------------------------------------------------
     def fetch(self, consumer: str, block_ms: int | None = None) -> Delivery | None:
@@ -471,3 +503,86 @@ def record_from_hash(raw: dict[str, str]) -> JobRecord:
         metadata=js("metadata"),
         cancel_requested=raw.get("cancel") == "1",
     )
+
+
+class AsyncJobQueue(_Keys):
+    """The API-side operations on an asyncio Redis client (same Lua scripts and
+    keys as JobQueue), so request handlers never block the event loop."""
+
+    def __init__(self, client: "redis.asyncio.Redis | None" = None, settings: Settings | None = None):
+        import redis.asyncio as aredis
+
+        self._init_keys(settings or get_settings())
+        self.r = client or aredis.Redis.from_url(
+            self.settings.redis_url, decode_responses=True,
+            socket_connect_timeout=5, socket_timeout=10, health_check_interval=30)
+        self._submit = self.r.register_script(_LUA_SUBMIT)
+        self._cancel = self.r.register_script(_LUA_CANCEL)
+
+    async def ensure_group(self) -> None:
+        if self._group_ready:
+            return
+        try:
+            await self.r.xgroup_create(self.stream, GROUP, id="0", mkstream=True)
+        except redis.ResponseError as exc:
+            if "BUSYGROUP" not in str(exc):
+                raise
+        self._group_ready = True
+
+    async def ping(self) -> bool:
+        try:
+            return bool(await self.r.ping())
+        except redis.RedisError:
+            return False
+
+    async def close(self) -> None:
+        await self.r.aclose()
+
+    async def submit(self, request: JobRequest, idempotency_key: str | None = None,
+                     client: str = "") -> tuple[str, bool]:
+        await self.ensure_group()
+        keys, args, job_id, body_hash = self._submit_call(request, idempotency_key, client)
+        return self._submit_result(await self._submit(keys=keys, args=args), job_id, body_hash)
+
+    async def get_raw(self, job_id: str) -> dict[str, str]:
+        return await self.r.hgetall(self.job_key(job_id))
+
+    async def get(self, job_id: str) -> JobRecord | None:
+        raw = await self.get_raw(job_id)
+        return record_from_hash(raw) if raw else None
+
+    async def list(self, limit: int = 50, cursor: str | None = None,
+                   status: JobStatus | None = None) -> tuple[list[JobRecord], str | None]:
+        limit = max(1, min(int(limit), 500))
+        out: list[JobRecord] = []
+        start = f"({cursor}" if cursor else "+"
+        while True:
+            batch = await self.r.zrange(self.jobs_index, start, "-", desc=True, bylex=True,
+                                        offset=0, num=limit * 2 if status else limit)
+            if not batch:
+                return out, None
+            pipe = self.r.pipeline(transaction=False)
+            for jid in batch:
+                pipe.hgetall(self.job_key(jid))
+            gone, full = _list_page(batch, await pipe.execute(), status, limit, out)
+            if gone:
+                await self.r.zrem(self.jobs_index, *gone)
+            if full:
+                return out, full
+            start = f"({batch[-1]}"
+
+    async def cancel(self, job_id: str) -> str:
+        keys, args = self._cancel_call(job_id)
+        return await self._cancel(keys=keys, args=args)
+
+    async def stats(self) -> dict[str, Any]:
+        pipe = self.r.pipeline(transaction=False)
+        pipe.hgetall(self.stats_key)
+        pipe.xlen(self.stream)
+        raw, length = await pipe.execute()
+        pending = 0
+        try:
+            pending = int((await self.r.xpending(self.stream, GROUP))["pending"])
+        except redis.ResponseError:
+            pass
+        return self._stats_result(raw, length, pending)

@@ -1,0 +1,199 @@
+"""Submit throughput and latency of the REST API on loopback.
+
+Starts a throwaway redis-server and `interscene serve`, then drives
+POST /v1/jobs with wrk (Debian package `wrk`; a Lua script makes the POST) and
+prints requests/s and latency percentiles against the targets
+(>= 500 submits/s, p99 <= 25 ms).
+
+    .venv/bin/python bench/bench_api.py [--duration 10] [--connections 8] [--strict]
+
+--strict exits 1 when a target is missed (the default only reports, since the
+numbers depend on what else the machine is doing).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+TARGET_RPS = 500.0
+TARGET_P99_MS = 25.0
+
+JOB = {
+    "scene": {"version": 1,
+              "objects": [{"id": "chair1", "kind": "chair", "pose": {"position": [2.0, 0.0, 0.0], "yaw_deg": 180}}],
+              "character": {"position": [0.0, 0.0], "yaw_deg": 0}},
+    "instruction": {"actions": [{"do": "walk_to", "position": [1.0, 0.0]}, {"do": "sit", "object": "chair1"}]},
+    "options": {"seed": 0},
+}
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_http(url: str, timeout: float = 30.0) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            with urllib.request.urlopen(url, timeout=1) as r:
+                if r.status == 200:
+                    return
+        except OSError:
+            time.sleep(0.1)
+    raise RuntimeError(f"{url} not up after {timeout} s")
+
+
+def wait_port(port: int, timeout: float = 10.0) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            with socket.create_connection(("127.0.0.1", port), timeout=0.2):
+                return
+        except OSError:
+            time.sleep(0.05)
+    raise RuntimeError(f"port {port} not open after {timeout} s")
+
+
+def to_ms(value: str) -> float:
+    m = re.fullmatch(r"([\d.]+)(us|ms|s|m)", value.strip())
+    if not m:
+        raise ValueError(value)
+    n, unit = float(m.group(1)), m.group(2)
+    return n * {"us": 1e-3, "ms": 1.0, "s": 1e3, "m": 6e4}[unit]
+
+
+def parse_wrk(out: str) -> dict:
+    res = {"rps": float(re.search(r"Requests/sec:\s+([\d.]+)", out).group(1))}
+    for pct in ("50", "75", "90", "99"):
+        m = re.search(rf"^\s+{pct}%\s+(\S+)", out, re.M)
+        if m:
+            res[f"p{pct}_ms"] = to_ms(m.group(1))
+    m = re.search(r"(\d+) requests in", out)
+    res["requests"] = int(m.group(1)) if m else None
+    m = re.search(r"Non-2xx or 3xx responses:\s+(\d+)", out)
+    res["non_2xx"] = int(m.group(1)) if m else 0
+    m = re.search(r"Socket errors:.*", out)
+    res["socket_errors"] = m.group(0) if m else None
+    return res
+
+
+def lua_script(path: Path, delay_ms: float | None = None) -> Path:
+    text = ('wrk.method = "POST"\n'
+            f"wrk.body = {json.dumps(json.dumps(JOB))}\n"
+            'wrk.headers["Content-Type"] = "application/json"\n')
+    if delay_ms:
+        # Each connection waits this long between requests: an open-ish load at a
+        # fixed rate of about connections / (delay + latency).
+        text += f"function delay()\n  return {delay_ms:.3f}\nend\n"
+    path.write_text(text)
+    return path
+
+
+def run_wrk(url: str, lua: Path, duration: int, connections: int, threads: int) -> dict:
+    cmd = ["wrk", f"-t{threads}", f"-c{connections}", f"-d{duration}s", "--latency", "-s", str(lua), url]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    res = parse_wrk(out)
+    res["raw"] = out
+    return res
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--duration", type=int, default=10)
+    ap.add_argument("--connections", type=int, default=8)
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--access-log", action="store_true", help="keep uvicorn's access log on")
+    ap.add_argument("--rate", type=float, default=TARGET_RPS, help="submits/s of the paced run")
+    ap.add_argument("--strict", action="store_true")
+    args = ap.parse_args(argv)
+
+    if not shutil.which("wrk"):
+        print("bench_api: wrk not found (apt-get install -y wrk); skipped")
+        return 0
+    redis_server = shutil.which("redis-server")
+    if not redis_server:
+        print("bench_api: redis-server not found; skipped")
+        return 0
+
+    tmp = Path(tempfile.mkdtemp(prefix="bench-api-"))
+    rport, aport = free_port(), free_port()
+    procs: list[subprocess.Popen] = []
+    try:
+        procs.append(subprocess.Popen(
+            [redis_server, "--port", str(rport), "--bind", "127.0.0.1", "--save", "", "--appendonly", "no",
+             "--dir", str(tmp)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        wait_port(rport)
+        env = dict(os.environ, REDIS_URL=f"redis://127.0.0.1:{rport}/0",
+                   INTERSCENE_STORAGE_DIR=str(tmp / "results"), INTERSCENE_LOG_LEVEL="WARNING",
+                   INTERSCENE_ACCESS_LOG="1" if args.access_log else "0")
+        env.pop("INTERSCENE_API_KEYS", None)
+        log = open(tmp / "serve.log", "wb")
+        procs.append(subprocess.Popen([sys.executable, "-m", "interscene.cli", "serve", "--host", "127.0.0.1",
+                                       "--port", str(aport)], cwd=REPO, env=env, stdout=log,
+                                      stderr=subprocess.STDOUT))
+        base = f"http://127.0.0.1:{aport}"
+        wait_http(base + "/readyz")
+
+        lua = lua_script(tmp / "post.lua")
+        run_wrk(base + "/v1/jobs", lua, 2, args.connections, args.threads)  # warm-up
+        # 1. saturation: as fast as the server goes with N connections
+        res = run_wrk(base + "/v1/jobs", lua, args.duration, args.connections, args.threads)
+        # 2. paced at about the target rate: latency where the service should run
+        conns = 10
+        paced_lua = lua_script(tmp / "paced.lua", delay_ms=max(conns / args.rate * 1000.0 - 1.5, 0.0))
+        paced = run_wrk(base + "/v1/jobs", paced_lua, args.duration, conns, args.threads)
+
+        with urllib.request.urlopen(base + "/metrics", timeout=5) as r:
+            metrics = r.read().decode()
+        m = re.search(r"^interscene_jobs_submitted_total ([\d.e+]+)$", metrics, re.M)
+        stored = int(float(m.group(1))) if m else -1
+    finally:
+        for p in reversed(procs):
+            if p.poll() is None:
+                p.send_signal(signal.SIGTERM)
+                try:
+                    p.wait(10)
+                except subprocess.TimeoutExpired:
+                    p.kill()
+                    p.wait()
+        shutil.rmtree(tmp, ignore_errors=True)
+
+    nan = float("nan")
+    ok_rps = res["rps"] >= TARGET_RPS
+    ok_p99 = paced["rps"] >= 0.9 * args.rate and paced.get("p99_ms", 1e9) <= TARGET_P99_MS
+    expected = res["requests"] + paced["requests"]
+    print(f"bench_api: POST /v1/jobs on loopback, {args.duration} s per run, access log "
+          f"{'on' if args.access_log else 'off'}, {os.cpu_count()} CPUs, load average "
+          f"{os.getloadavg()[0]:.2f}")
+    print(f"  saturation ({args.connections} connections): {res['rps']:8.1f} submits/s  "
+          f"(target >= {TARGET_RPS:.0f}) {'OK' if ok_rps else 'MISSED'}; "
+          f"p50 {res.get('p50_ms', nan):.2f} ms, p90 {res.get('p90_ms', nan):.2f} ms, p99 {res.get('p99_ms', nan):.2f} ms")
+    print(f"  paced ({conns} connections, ~{args.rate:.0f}/s): {paced['rps']:8.1f} submits/s; "
+          f"p50 {paced.get('p50_ms', nan):.2f} ms, p90 {paced.get('p90_ms', nan):.2f} ms, "
+          f"p99 {paced.get('p99_ms', nan):.2f} ms  (target <= {TARGET_P99_MS:.0f} ms) {'OK' if ok_p99 else 'MISSED'}")
+    print(f"  non-2xx {res['non_2xx'] + paced['non_2xx']}, jobs in Redis {stored} "
+          f"(>= {expected} measured + warm-up)")
+    for r in (res, paced):
+        if r["socket_errors"]:
+            print(f"  {r['socket_errors']}")
+    if args.strict and not (ok_rps and ok_p99 and res["non_2xx"] == 0 and paced["non_2xx"] == 0):
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
