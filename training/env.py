@@ -50,16 +50,22 @@ class StepOut:
 
 
 class BatchedEnv:
-    def __init__(self, task, motion_lib, num_envs: int, nthread: int = 2, model=None):
+    def __init__(self, task, motion_lib, num_envs: int, nthread: int = 2):
         self.task = task
         self.motion_lib = motion_lib
         self.num_envs = num_envs
-        self.model = model if model is not None else task.build_model()
+        # One model for all envs, or one per env (same size signature) where each env
+        # holds its own object.
+        self.models = task.build_models(num_envs) if hasattr(task, "build_models") else None
+        self.model = self.models[0] if self.models else task.build_model()
         self._datas = [mujoco.MjData(self.model) for _ in range(nthread)]
         self._rollout = rollout.Rollout(nthread=nthread)
         self.nstate = mujoco.mj_stateSize(self.model, _STATE_SPEC)
         self.obs_dim = O.CHARACTER_STATE_DIM + task.goal_dim
-        self.amp_dim = 2 * O.AMP_FRAME_DIM
+        # The discriminator sees two consecutive frames, plus the task's condition
+        # (the object, for interaction tasks).
+        self.amp_condition = getattr(task, "amp_condition", None)
+        self.amp_dim = 2 * O.AMP_FRAME_DIM + (O.OBJECT_FEATURE_DIM if self.amp_condition else 0)
         self._control = np.zeros((num_envs, H.SUBSTEPS, self.model.nu))
         self._out = np.zeros((num_envs, H.SUBSTEPS, self.nstate))
         self._sensors = np.zeros((num_envs, H.SUBSTEPS, self.model.nsensordata))
@@ -78,7 +84,7 @@ class BatchedEnv:
         idx = np.flatnonzero(mask)
         if idx.size == 0:
             return state
-        qpos, qvel, task_part = self.task.reset(rng, idx.size, self.motion_lib)
+        qpos, qvel, task_part = self.task.reset(rng, idx, self.motion_lib)
         state.physics[idx] = 0.0
         state.physics[idx, _QPOS] = qpos
         state.physics[idx, _QVEL] = qvel
@@ -100,7 +106,7 @@ class BatchedEnv:
     def step(self, rng: np.random.Generator, state: EnvState, action: np.ndarray
              ) -> tuple[EnvState, StepOut]:
         self._control[:] = H.action_to_target(action)[:, None, :]
-        self._rollout.rollout(self.model, self._datas, state.physics, self._control,
+        self._rollout.rollout(self.models or self.model, self._datas, state.physics, self._control,
                               state=self._out, sensordata=self._sensors)
         state.physics = self._out[:, -1].copy()
         state.steps += 1
@@ -112,6 +118,8 @@ class BatchedEnv:
         bs = O.body_states(qpos, qvel)
         amp_now = O.amp_frame(bs, qpos, qvel)
         amp_obs = np.concatenate([state.amp_prev, amp_now], axis=1)
+        if self.amp_condition is not None:
+            amp_obs = np.concatenate([amp_obs, self.amp_condition(state.task, bs)], axis=1)
         state.amp_prev = amp_now
         reward, success, task_fail, task_trunc = self.task.evaluate(state.task, bs, state.steps)
         fell = self.task.fallen(bs) | bad

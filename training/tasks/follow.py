@@ -73,7 +73,8 @@ class FollowTask:
     def build_model(self):
         return H.build_model()
 
-    def reset(self, rng, n, motion_lib):
+    def reset(self, rng, env_ids, motion_lib):
+        n = len(env_ids)
         qpos, qvel = motion_lib.sample_states(rng, n)
         qpos, qvel = random_heading_placement(rng, qpos, qvel)
         bs = O.body_states(qpos, qvel)
