@@ -255,3 +255,15 @@ def object_goal(bs: BodyStates, obj_pos: np.ndarray, obj_yaw: np.ndarray,
         _to_heading(hinv, bbox_corners - root[:, None]).reshape(n, -1),
         _to_heading(hinv, target - root),
     ], axis=1)
+
+
+GETUP_STEP_FORWARD = 0.35  # metres ahead of the feet, along the seat's facing
+
+
+def getup_target(bs: BodyStates, facing_xy: np.ndarray) -> np.ndarray:
+    """The get-up policy's root target (N,3), fixed when getting up starts: standing
+    pelvis height above a point just ahead of the feet along the seat's facing."""
+    feet = bs.pos[:, H.FOOT_BODY_IDS, :2].mean(axis=1)
+    f = facing_xy / np.linalg.norm(facing_xy, axis=1, keepdims=True)
+    xy = feet + GETUP_STEP_FORWARD * f
+    return np.concatenate([xy, np.full((xy.shape[0], 1), H.STAND_ROOT_HEIGHT)], axis=1)
