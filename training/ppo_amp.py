@@ -47,7 +47,7 @@ class AmpPpoConfig:
     obs_clip: float = 5.0
     bf16: bool = True  # autocast the learner on CPUs with AMX
     seed: int = 0
-    torch_threads: int = 2
+    torch_threads: int = 1  # the learner on one core: robust when the other core is busy
     checkpoint_minutes: float = 10.0
 
 
