@@ -254,9 +254,11 @@ class Worker:
                     return self._fail(d, f"invalid input: {exc}")
                 except Exception as exc:
                     return self._retry_or_fail(d, ctl, attempt, exc)
-                if ctl.reason in ("finished", "lost"):
-                    log.info("job %s: finished or taken over elsewhere; result dropped", d.job_id)
+                if ctl.reason == "finished":
+                    log.info("job %s: finished elsewhere meanwhile; result dropped", d.job_id)
                     return "dropped"
+                # Even if another worker took the entry over ("lost"), a finished
+                # result is offered: the first completion wins, the other is dropped.
                 try:
                     return self._complete(d, token, result)
                 except Exception as exc:
