@@ -103,6 +103,19 @@ def lua_script(path: Path, delay_ms: float | None = None) -> Path:
     return path
 
 
+def server_side(metrics: str) -> dict:
+    """In-process latency of POST /v1/jobs from the API's own histogram (all runs,
+    warm-up included): share of requests within 5 and 25 ms."""
+    buckets = {}
+    for le, n in re.findall(r'interscene_http_request_duration_seconds_bucket\{le="([^"]+)",method="POST",'
+                            r'route="/v1/jobs",status="202"\} ([\d.e+]+)', metrics):
+        buckets[le] = float(n)
+    total = buckets.get("+Inf", 0.0)
+    if not total:
+        return {}
+    return {"count": int(total), "le_5ms": buckets.get("0.005", 0) / total, "le_25ms": buckets.get("0.025", 0) / total}
+
+
 def run_wrk(url: str, lua: Path, duration: int, connections: int, threads: int) -> dict:
     cmd = ["wrk", f"-t{threads}", f"-c{connections}", f"-d{duration}s", "--latency", "-s", str(lua), url]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
@@ -161,6 +174,7 @@ def main(argv: list[str] | None = None) -> int:
             metrics = r.read().decode()
         m = re.search(r"^interscene_jobs_submitted_total ([\d.e+]+)$", metrics, re.M)
         stored = int(float(m.group(1))) if m else -1
+        server = server_side(metrics)
     finally:
         for p in reversed(procs):
             if p.poll() is None:
@@ -185,6 +199,9 @@ def main(argv: list[str] | None = None) -> int:
     print(f"  paced ({conns} connections, ~{args.rate:.0f}/s): {paced['rps']:8.1f} submits/s; "
           f"p50 {paced.get('p50_ms', nan):.2f} ms, p90 {paced.get('p90_ms', nan):.2f} ms, "
           f"p99 {paced.get('p99_ms', nan):.2f} ms  (target <= {TARGET_P99_MS:.0f} ms) {'OK' if ok_p99 else 'MISSED'}")
+    if server:
+        print(f"  server-side (API histogram, {server['count']} submits): {server['le_5ms'] * 100:.2f}% within 5 ms, "
+              f"{server['le_25ms'] * 100:.2f}% within 25 ms")
     print(f"  non-2xx {res['non_2xx'] + paced['non_2xx']}, jobs in Redis {stored} "
           f"(>= {expected} measured + warm-up)")
     for r in (res, paced):

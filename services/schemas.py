@@ -350,6 +350,24 @@ class JobOptions(_Strict):
         return v
 
 
+MAX_METADATA_DEPTH = 32
+
+
+def _depth(v: Any) -> int:
+    """Nesting depth of lists/dicts, iteratively (no recursion on user data)."""
+    deepest, stack = 0, [(v, 1)]
+    while stack:
+        x, d = stack.pop()
+        if isinstance(x, dict):
+            x = list(x.values())
+        if isinstance(x, (list, tuple)):
+            deepest = max(deepest, d)
+            if d > MAX_METADATA_DEPTH:
+                return d
+            stack.extend((y, d + 1) for y in x)
+    return deepest
+
+
 class JobRequest(_Strict):
     scene: Scene
     instruction: Instruction
@@ -361,6 +379,8 @@ class JobRequest(_Strict):
     def _metadata_size(cls, v: dict | None) -> dict | None:
         if v is None:
             return v
+        if _depth(v) > MAX_METADATA_DEPTH:
+            raise ValueError(f"is nested more than {MAX_METADATA_DEPTH} levels deep")
         try:
             n = len(json.dumps(v, allow_nan=False))
         except ValueError:
@@ -654,6 +674,8 @@ def parse_job_request(data: Any) -> JobRequest:
         req = JobRequest.model_validate(data)
     except ValidationError as exc:
         raise SceneValidationError(field_errors_from_pydantic(exc)) from None
+    except RecursionError:
+        raise SceneValidationError([FieldError(loc=[], msg="input nested too deeply", type="too_deep")]) from None
     errors = validate_job(req.scene, req.instruction)
     if errors:
         raise SceneValidationError(errors)

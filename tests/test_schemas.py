@@ -280,3 +280,10 @@ def test_job_record_and_result():
     assert S.JobStatus.canceled.finished
     r = S.JobResult(files={"npz": b"1"}, metrics={"a": 1})
     assert r.error is None
+
+
+def test_deep_metadata_is_a_field_error_not_a_crash():
+    deep = json.loads("[" * 990 + "]" * 990)
+    errs = errors_of(job(metadata={"a": deep}))
+    assert errs[0]["loc"] == ["metadata"] and "nested" in errs[0]["msg"]
+    S.parse_job_request(job(metadata={"a": json.loads("[" * 20 + "]" * 20)}))
