@@ -283,7 +283,9 @@ def test_job_record_and_result():
 
 
 def test_deep_metadata_is_a_field_error_not_a_crash():
-    deep = json.loads("[" * 990 + "]" * 990)
+    deep: list = []
+    for _ in range(990):
+        deep = [deep]
     errs = errors_of(job(metadata={"a": deep}))
     assert errs[0]["loc"] == ["metadata"] and "nested" in errs[0]["msg"]
     S.parse_job_request(job(metadata={"a": json.loads("[" * 20 + "]" * 20)}))
