@@ -1,0 +1,487 @@
+"""Planning a walk: start snapping, goals (points, standing spots in front of
+seats), A* + smoothing + corner rounding, and the timed trajectory.
+
+Grid-level functions (`plan_path`, `plan_to_point`, `plan_to_seat`,
+`standing_spot`) take an `OccupancyGrid` and plain values; `ScenePlanner` builds
+the grid from a scene (dict or `services.schemas.Scene`) once and plans legs on it.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any, Sequence
+
+import numpy as np
+
+from planner.astar import (DEFAULT_CLEARANCE_WEIGHT, DEFAULT_SMOOTH_TOLERANCE, astar, round_corners,
+                           smooth_path)
+from planner.errors import PlanningError
+from planner.grid import (DEFAULT_BAND, DEFAULT_CELL, DEFAULT_MARGIN, DEFAULT_RADIUS, GridTooLarge,
+                          OccupancyGrid, auto_bounds, build_grid)
+from planner.scene import get, object_footprints, object_pose, object_seat, scene_obstacles
+from planner.trajectory import DEFAULT_ACCEL, DEFAULT_DT, DEFAULT_SPEED, Trajectory, timed_trajectory
+from services.errors import InputError
+from services.furniture import Seat
+
+DEFAULT_SNAP_RADIUS = 0.5  # how far a blocked start may be moved to the nearest free cell
+DEFAULT_STAND_DISTANCE = 0.55  # standing spot: this far in front of the seat's front edge
+DEFAULT_STAND_SEARCH = 0.8
+DEFAULT_ROUND_RADIUS = 0.35
+
+
+def _xy(p: Sequence[float]) -> tuple[float, float]:
+    return (float(p[0]), float(p[1]))
+
+
+def _fmt(p: Sequence[float]) -> str:
+    return f"({p[0]:.2f}, {p[1]:.2f})"
+
+
+@dataclass
+class PlannedPath:
+    waypoints: np.ndarray  # (N, 2) world, waypoints[0] = start, waypoints[-1] = goal
+    start: tuple[float, float]  # where the walk starts (snapped if needed)
+    requested_start: tuple[float, float]
+    goal: tuple[float, float]
+    start_snapped: bool
+    expanded: int
+    raw_cells: int
+    plan_ms: float
+
+    @property
+    def length(self) -> float:
+        return float(np.linalg.norm(np.diff(self.waypoints, axis=0), axis=1).sum()) if len(self.waypoints) > 1 else 0.0
+
+
+def snap_start(grid: OccupancyGrid, start: Sequence[float], snap_radius: float = DEFAULT_SNAP_RADIUS
+               ) -> tuple[tuple[float, float], bool]:
+    """The start itself if free, else the nearest free cell centre within
+    `snap_radius` (e.g. after getting up from a seat, inside its inflated
+    footprint); PlanningError("blocked_start") if none."""
+    s = _xy(start)
+    if not grid.contains(s):
+        raise PlanningError("blocked_start", f"start {_fmt(s)} is outside the planning area {_bounds_str(grid)}")
+    if grid.is_free(s):
+        return s, False
+    snapped = grid.nearest_free(s, snap_radius) if snap_radius > 0 else None
+    if snapped is None:
+        raise PlanningError("blocked_start", f"start {_fmt(s)} is inside an obstacle (within the body radius "
+                                             f"{grid.radius:g} m of it) and no free spot is within {snap_radius:g} m")
+    return snapped, True
+
+
+def _bounds_str(grid: OccupancyGrid) -> str:
+    b = grid.bounds
+    return f"[{b[0]:.2f}, {b[2]:.2f}] x [{b[1]:.2f}, {b[3]:.2f}]"
+
+
+def plan_path(grid: OccupancyGrid, start: Sequence[float], goal: Sequence[float], *,
+              snap_radius: float = DEFAULT_SNAP_RADIUS, goal_snap_radius: float = 0.0,
+              clearance_weight: float = DEFAULT_CLEARANCE_WEIGHT, smooth: bool = True,
+              round_radius: float = DEFAULT_ROUND_RADIUS,
+              smooth_tolerance: float = DEFAULT_SMOOTH_TOLERANCE) -> PlannedPath:
+    """A collision-free polyline from start to goal (world xy)."""
+    t0 = time.perf_counter()
+    req = _xy(start)
+    s, snapped = snap_start(grid, req, snap_radius)
+    g = _xy(goal)
+    if not grid.contains(g):
+        raise PlanningError("blocked_goal", f"goal {_fmt(g)} is outside the planning area {_bounds_str(grid)}")
+    if not grid.is_free(g):
+        alt = grid.nearest_free(g, goal_snap_radius) if goal_snap_radius > 0 else None
+        if alt is None:
+            raise PlanningError("blocked_goal", f"goal {_fmt(g)} is inside an obstacle (within the body radius "
+                                                f"{grid.radius:g} m of it)")
+        g = alt
+    if grid.region_of(s) != grid.region_of(g):
+        raise PlanningError("no_path", f"no collision-free path from {_fmt(s)} to {_fmt(g)}: they lie in "
+                                       f"separate free areas (gaps narrower than {2 * grid.radius:g} m are closed)")
+    cells, expanded, _ = astar(grid, grid.cell_of(s), grid.cell_of(g), clearance_weight=clearance_weight)
+    if len(cells) == 0:  # pragma: no cover - the region check above catches this
+        raise PlanningError("no_path", f"no collision-free path from {_fmt(s)} to {_fmt(g)}")
+    if smooth:
+        pts = smooth_path(grid, cells, s, g, tolerance=smooth_tolerance)
+        if round_radius > 0:
+            pts = round_corners(grid, pts, round_radius)
+    else:
+        pts = grid.centers(cells)
+        pts[0], pts[-1] = s, g
+    return PlannedPath(waypoints=pts, start=s, requested_start=req, goal=g, start_snapped=snapped,
+                       expanded=expanded, raw_cells=len(cells), plan_ms=(time.perf_counter() - t0) * 1e3)
+
+
+def plan_to_point(grid: OccupancyGrid, start: Sequence[float], goal: Sequence[float], **kw: Any) -> PlannedPath:
+    return plan_path(grid, start, goal, **kw)
+
+
+def standing_spot(seat_xy: Sequence[float], facing_yaw_deg: float, front_offset: float = 0.0, *,
+                  grid: OccupancyGrid | None = None, distance: float = DEFAULT_STAND_DISTANCE,
+                  search_radius: float = DEFAULT_STAND_SEARCH, region: int | None = None,
+                  approach_grid: OccupancyGrid | None = None, max_angle_deg: float = 70.0
+                  ) -> tuple[float, float]:
+    """Where to stand before sitting: `distance` in front of the seat's front edge
+    (seat centre + facing * (front_offset + distance)).
+
+    With a grid the spot must be free (and in connected `region`, when given);
+    with `approach_grid` (the same scene without the seat's own object) it must
+    also see the seat centre with a body-wide free corridor, so the character can
+    turn and sit. A spot that fails is replaced by the best free cell within
+    `search_radius` on the facing side (in front of the front edge, within
+    `max_angle_deg` of the facing direction, nearest the ideal spot);
+    PlanningError("blocked_goal") when there is none."""
+    a = math.radians(facing_yaw_deg)
+    f = np.array([math.cos(a), math.sin(a)])
+    c = np.asarray(seat_xy[:2], dtype=float)
+    ideal = c + f * (front_offset + distance)
+    spot = (float(ideal[0]), float(ideal[1]))
+    if grid is None:
+        return spot
+    from planner.astar import line_of_sight
+
+    def ok(p) -> bool:
+        if not grid.is_free(p) or (region is not None and grid.region_of(p) != region):
+            return False
+        return approach_grid is None or line_of_sight(approach_grid, p, c)
+
+    if ok(spot):
+        return spot
+    i0, j0 = grid.cell_of(spot)
+    k = int(math.ceil(search_radius / grid.cell)) + 1
+    nx, ny = grid.shape
+    ia, ib, ja, jb = max(0, i0 - k), min(nx, i0 + k + 1), max(0, j0 - k), min(ny, j0 + k + 1)
+    if ia < ib and ja < jb:
+        free = ~grid.blocked[ia:ib, ja:jb]
+        if region is not None:
+            free &= grid.labels()[ia:ib, ja:jb] == region
+        ii, jj = np.nonzero(free)
+        if len(ii):
+            pts = grid.centers(np.stack([ii + ia, jj + ja], axis=1))
+            rel = pts - c
+            ahead = rel @ f
+            ang = np.degrees(np.arccos(np.clip(ahead / np.maximum(np.linalg.norm(rel, axis=1), 1e-9), -1, 1)))
+            d = np.linalg.norm(pts - ideal, axis=1)
+            good = (ahead >= front_offset + 0.15) & (ang <= max_angle_deg) & (d <= search_radius)
+            score = np.where(good, d + 0.2 * np.radians(ang), np.inf)
+            for n in np.argsort(score):
+                if not np.isfinite(score[n]):
+                    break
+                p = (float(pts[n, 0]), float(pts[n, 1]))
+                if approach_grid is None or line_of_sight(approach_grid, p, c):
+                    return p
+    raise PlanningError("blocked_goal", f"no free standing spot in front of the seat at {_fmt(c)} "
+                                        f"(facing {facing_yaw_deg:.0f} deg): within {search_radius:g} m of "
+                                        f"{_fmt(ideal)} every spot is blocked, unreachable or has no clear "
+                                        f"way to the seat")
+
+
+def plan_to_seat(grid: OccupancyGrid, start: Sequence[float], seat: Seat, *,
+                 distance: float = DEFAULT_STAND_DISTANCE, search_radius: float = DEFAULT_STAND_SEARCH,
+                 approach_grid: OccupancyGrid | None = None, **kw: Any) -> PlannedPath:
+    """A path to the standing spot in front of a (world-space) seat; see
+    `standing_spot` for `approach_grid`."""
+    s, _ = snap_start(grid, start, kw.get("snap_radius", DEFAULT_SNAP_RADIUS))
+    goal = standing_spot(seat.center, seat.facing_yaw_deg, seat.front_offset, grid=grid, distance=distance,
+                         search_radius=search_radius, region=grid.region_of(s), approach_grid=approach_grid)
+    return plan_path(grid, start, goal, **kw)
+
+
+# ---------------------------------------------------------------------------
+# Scene level
+# ---------------------------------------------------------------------------
+
+
+@dataclass
+class PlanOptions:
+    speed: float = DEFAULT_SPEED
+    accel: float = DEFAULT_ACCEL
+    dt: float = DEFAULT_DT
+    cell_size: float = DEFAULT_CELL
+    radius: float = DEFAULT_RADIUS
+    z_min: float = DEFAULT_BAND[0]
+    z_max: float = DEFAULT_BAND[1]
+    margin: float = DEFAULT_MARGIN
+    snap_radius: float = DEFAULT_SNAP_RADIUS
+    clearance_weight: float = DEFAULT_CLEARANCE_WEIGHT
+    round_corners: bool = True
+    stand_distance: float = DEFAULT_STAND_DISTANCE
+
+    @classmethod
+    def from_any(cls, o: Any) -> "PlanOptions":
+        if o is None:
+            return cls()
+        if isinstance(o, cls):
+            return o
+        if hasattr(o, "model_dump"):
+            o = o.model_dump()
+        return cls(**{k: v for k, v in dict(o).items() if v is not None})
+
+
+@dataclass
+class PlanResult:
+    start: tuple[float, float]
+    requested_start: tuple[float, float]
+    start_snapped: bool
+    goal: tuple[float, float]
+    goal_object: str | None
+    goal_kind: str  # "point" | "seat" | "object" | "path"
+    face_yaw_deg: float | None  # for a seat: the yaw that looks at it from the goal
+    waypoints: np.ndarray
+    trajectory: Trajectory
+    timing_ms: dict = field(default_factory=dict)
+
+    @property
+    def length(self) -> float:
+        return self.trajectory.length
+
+    def to_dict(self) -> dict:
+        r = lambda p: [round(float(p[0]), 4), round(float(p[1]), 4)]  # noqa: E731
+        return {"start": r(self.start), "requested_start": r(self.requested_start),
+                "start_snapped": self.start_snapped, "goal": r(self.goal), "goal_object": self.goal_object,
+                "goal_kind": self.goal_kind,
+                "face_yaw_deg": None if self.face_yaw_deg is None else round(self.face_yaw_deg, 3),
+                "waypoints": [r(p) for p in self.waypoints], "length": round(self.length, 4),
+                "trajectory": self.trajectory.to_dict(),
+                "timing_ms": {k: round(v, 3) for k, v in self.timing_ms.items()}}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "PlanResult":
+        return cls(start=_xy(d["start"]), requested_start=_xy(d["requested_start"]),
+                   start_snapped=bool(d["start_snapped"]), goal=_xy(d["goal"]), goal_object=d.get("goal_object"),
+                   goal_kind=d.get("goal_kind", "point"), face_yaw_deg=d.get("face_yaw_deg"),
+                   waypoints=np.asarray(d["waypoints"], float).reshape(-1, 2),
+                   trajectory=Trajectory.from_dict(d["trajectory"]), timing_ms=dict(d.get("timing_ms", {})))
+
+
+def _objects(scene: Any) -> list:
+    return list(get(scene, "objects", []) or [])
+
+
+class ScenePlanner:
+    """Plans walks in one scene; the occupancy grid is built once (and rebuilt
+    larger if a start/goal falls outside automatically chosen bounds)."""
+
+    def __init__(self, scene: Any, options: Any = None, *, loc: Sequence = ("scene",)):
+        self.scene = scene
+        self.options = PlanOptions.from_any(options)
+        self.loc = list(loc)
+        o = self.options
+        t0 = time.perf_counter()
+        self.obstacles = scene_obstacles(_objects(scene), (o.z_min, o.z_max), self.loc + ["objects"])
+        self.footprint_ms = (time.perf_counter() - t0) * 1e3
+        self._grid: OccupancyGrid | None = None
+        self._grid_points: list[tuple[float, float]] = []
+        self.grid_ms = 0.0
+        self._index = {str(get(obj, "id")): (i, obj) for i, obj in enumerate(_objects(scene))}
+        self._without: dict[int, tuple] = {}
+
+    # -- grid ---------------------------------------------------------------
+    def _user_bounds(self) -> tuple[float, float, float, float] | None:
+        b = get(self.scene, "bounds")
+        if b is None:
+            return None
+        lo, hi = get(b, "min"), get(b, "max")
+        return (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
+
+    def _character_start(self) -> tuple[float, float] | None:
+        ch = get(self.scene, "character")
+        p = get(ch, "position")
+        return _xy(p) if p is not None else None
+
+    def grid(self, points: Sequence[Sequence[float]] = ()) -> OccupancyGrid:
+        """The grid, covering `points` too when the bounds are automatic."""
+        user = self._user_bounds()
+        pts = [_xy(p) for p in points]
+        if self._grid is not None and (user is not None or all(self._grid.contains(p) for p in pts)):
+            return self._grid
+        o = self.options
+        if user is not None:
+            bounds = user
+        else:
+            base = [p for p in [self._character_start()] if p is not None]
+            self._grid_points = list(dict.fromkeys(self._grid_points + base + pts))
+            bounds = auto_bounds([ob.polygon for ob in self.obstacles], self._grid_points, o.margin)
+        t0 = time.perf_counter()
+        try:
+            self._grid = build_grid([ob.polygon for ob in self.obstacles], bounds, cell=o.cell_size,
+                                    radius=o.radius)
+        except GridTooLarge as exc:
+            raise InputError(self.loc + (["bounds"] if user is not None else ["objects"]), str(exc)) from None
+        self.grid_ms = (time.perf_counter() - t0) * 1e3
+        return self._grid
+
+    def grid_without(self, index: int) -> OccupancyGrid:
+        """The same grid without object `index` (to check the way onto its seat)."""
+        grid = self.grid()
+        key = (index, id(grid))
+        cached = self._without.get(index)
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        polys = [ob.polygon for ob in self.obstacles if ob.index != index]
+        b = grid.bounds
+        g = build_grid(polys, b, cell=grid.cell, radius=grid.radius, comfort=grid.comfort)
+        self._without[index] = (key, g)
+        return g
+
+    # -- goals --------------------------------------------------------------
+    def object(self, object_id: str, loc: Sequence = ("goal", "object")) -> tuple[int, Any]:
+        if object_id not in self._index:
+            known = ", ".join(repr(k) for k in list(self._index)[:10]) or "none"
+            raise InputError(list(loc), f"unknown object id {object_id!r} (scene objects: {known})")
+        return self._index[object_id]
+
+    def seat(self, object_id: str) -> Seat:
+        i, obj = self.object(object_id)
+        return object_seat(obj, self.loc + ["objects", i])
+
+    def plan(self, goal: Any, start: Sequence[float] | None = None, *, goal_loc: Sequence = ("goal",)) -> PlanResult:
+        """goal: [x, y], {"point": [x, y]}, an object id, or {"object": id}. An object
+        with a seat is approached at its standing spot; other objects at the
+        nearest reachable free point to them."""
+        o = self.options
+        t0 = time.perf_counter()
+        if start is None:
+            start = self._character_start()
+            if start is None:
+                raise InputError(self.loc + ["character", "position"], "field required")
+        start = _xy(start)
+        point, object_id = _parse_goal(goal, list(goal_loc))
+        kw = dict(snap_radius=o.snap_radius, clearance_weight=o.clearance_weight,
+                  round_radius=DEFAULT_ROUND_RADIUS if o.round_corners else 0.0)
+        face = None
+        if object_id is None:
+            grid = self.grid([start, point])
+            path = plan_path(grid, start, point, **kw)
+            kind = "point"
+        else:
+            i, obj = self.object(object_id, list(goal_loc) + ["object"])
+            seat = None
+            if get(obj, "kind") in ("chair", "stool", "sofa", "mesh"):
+                try:
+                    seat = self.seat(object_id)
+                except InputError:
+                    if get(obj, "kind") != "mesh":
+                        raise
+                    seat = None  # a mesh without a seat: approach it like a box
+            if seat is not None:
+                probe = standing_spot(seat.center, seat.facing_yaw_deg, seat.front_offset, distance=o.stand_distance)
+                grid = self.grid([start, probe])
+                path = plan_to_seat(grid, start, seat, distance=o.stand_distance,
+                                    approach_grid=self.grid_without(i), **kw)
+                dx, dy = seat.center[0] - path.goal[0], seat.center[1] - path.goal[1]
+                face = math.degrees(math.atan2(dy, dx))
+                kind = "seat"
+            else:
+                polys = [ob.polygon for ob in self.obstacles if ob.index == i]
+                grid = self.grid([start] + [tuple(p) for poly in polys for p in poly])
+                path = self._approach(grid, start, obj, polys, kw)
+                kind = "object"
+        t1 = time.perf_counter()
+        traj = timed_trajectory(path.waypoints, o.speed, o.accel, o.dt)
+        t2 = time.perf_counter()
+        return PlanResult(start=path.start, requested_start=path.requested_start, start_snapped=path.start_snapped,
+                          goal=path.goal, goal_object=object_id, goal_kind=kind, face_yaw_deg=face,
+                          waypoints=path.waypoints, trajectory=traj,
+                          timing_ms={"footprints": self.footprint_ms, "grid": self.grid_ms,
+                                     "search": path.plan_ms, "plan_total": (t1 - t0) * 1e3,
+                                     "trajectory": (t2 - t1) * 1e3})
+
+    def plan_through(self, points: Sequence[Sequence[float]], start: Sequence[float] | None = None,
+                     *, loc: Sequence = ("path",)) -> PlanResult:
+        """Walk through user waypoints in order (a "follow" action): straight where a
+        leg is collision free, re-planned with A* where it is not; one trajectory
+        from rest to rest. PlanningError("blocked_goal") names a blocked point."""
+        o = self.options
+        t0 = time.perf_counter()
+        if start is None:
+            start = self._character_start()
+            if start is None:
+                raise InputError(self.loc + ["character", "position"], "field required")
+        pts = []
+        for k, p in enumerate(points):
+            try:
+                q = _xy(p)
+                if not all(math.isfinite(v) for v in q):
+                    raise ValueError
+            except (TypeError, ValueError, IndexError):
+                raise InputError(list(loc) + [k], "must be [x, y] (finite numbers)") from None
+            pts.append(q)
+        if not pts:
+            raise InputError(list(loc), "needs at least one point")
+        grid = self.grid([_xy(start)] + pts)
+        kw = dict(snap_radius=o.snap_radius, clearance_weight=o.clearance_weight, round_radius=0.0)
+        s, snapped = snap_start(grid, start, o.snap_radius)
+        for k, q in enumerate(pts):
+            if not grid.is_free(q):
+                raise PlanningError("blocked_goal", f"path point {k} {_fmt(q)} is inside an obstacle (within the "
+                                                    f"body radius {grid.radius:g} m of it) or outside the area")
+        way = [np.asarray([s])]
+        cur = s
+        search_ms = 0.0
+        for q in pts:
+            if grid.segment_free(cur, q):
+                way.append(np.asarray([q]))
+            else:
+                leg = plan_path(grid, cur, q, **kw)
+                search_ms += leg.plan_ms
+                way.append(leg.waypoints[1:])
+            cur = q
+        w = np.concatenate(way)
+        keep = np.r_[True, np.linalg.norm(np.diff(w, axis=0), axis=1) > 1e-9]
+        w = w[keep]
+        if o.round_corners:
+            w = round_corners(grid, w, DEFAULT_ROUND_RADIUS)
+        t1 = time.perf_counter()
+        traj = timed_trajectory(w, o.speed, o.accel, o.dt)
+        t2 = time.perf_counter()
+        return PlanResult(start=s, requested_start=_xy(start), start_snapped=snapped, goal=pts[-1],
+                          goal_object=None, goal_kind="path", face_yaw_deg=None, waypoints=w, trajectory=traj,
+                          timing_ms={"footprints": self.footprint_ms, "grid": self.grid_ms, "search": search_ms,
+                                     "plan_total": (t1 - t0) * 1e3, "trajectory": (t2 - t1) * 1e3})
+
+    def _approach(self, grid: OccupancyGrid, start, obj, polys, kw) -> PlannedPath:
+        """Walk to the reachable free cell closest to the object's footprint."""
+        from planner.grid import polygon_distance
+
+        s, _ = snap_start(grid, start, kw["snap_radius"])
+        if not polys:  # nothing of it in the height band (a rug): its position
+            pos, _ = object_pose(obj)
+            polys = [np.array([pos[:2]])]
+        ii, jj = np.nonzero(grid.labels() == grid.region_of(s))
+        pts = grid.centers(np.stack([ii, jj], axis=1))
+        d = np.min([polygon_distance(pts, p) for p in polys], axis=0)
+        near = d <= d.min() + grid.cell / 2  # as close to the object as it gets ...
+        travel = np.where(near, np.linalg.norm(pts - np.asarray(s), axis=1), np.inf)
+        n = int(np.argmin(travel))  # ... and of those, the one nearest the start
+        return plan_path(grid, start, (float(pts[n, 0]), float(pts[n, 1])), **kw)
+
+
+def _parse_goal(goal: Any, loc: list) -> tuple[tuple[float, float] | None, str | None]:
+    if isinstance(goal, str):
+        return None, goal
+    if hasattr(goal, "model_dump"):
+        goal = goal.model_dump()
+    if isinstance(goal, dict):
+        point, obj = goal.get("point", goal.get("position")), goal.get("object")
+        if (point is None) == (obj is None):
+            raise InputError(loc, 'needs exactly one of "point" or "object"')
+        if obj is not None:
+            return None, str(obj)
+        goal = point
+        loc = loc + ["point"]
+    try:
+        p = _xy(goal)
+        if len(goal) != 2 or not all(math.isfinite(v) for v in p):
+            raise ValueError
+    except (TypeError, ValueError, IndexError):
+        raise InputError(loc, "must be [x, y] (finite numbers)") from None
+    return p, None
+
+
+def plan(scene: Any, goal: Any, start: Sequence[float] | None = None, options: Any = None) -> PlanResult:
+    """One walk in a scene (builds the grid; use ScenePlanner to plan several legs)."""
+    return ScenePlanner(scene, options).plan(goal, start)
+
+
+__all__ = ["PlannedPath", "PlanOptions", "PlanResult", "ScenePlanner", "snap_start", "plan_path",
+           "plan_to_point", "plan_to_seat", "standing_spot", "plan", "object_footprints"]
