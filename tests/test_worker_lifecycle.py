@@ -43,6 +43,30 @@ SHORT = [{"do": "walk_to", "position": [1.0, 0.0]}]
 LONG = [{"do": "idle", "seconds": 30.0}]  # long enough to act on while it runs
 
 
+@pytest.fixture(scope="module", autouse=True)
+def pipeline_can_run_these_jobs():
+    """The real pipeline needs trained policies (models/manifest.json). Until the
+    ones these jobs need exist, say so and skip, rather than fail on a missing
+    model; any other problem preparing the jobs is a real failure."""
+    if not _PIPELINE.startswith("worker.pipeline:"):
+        return
+    from services.errors import InputError
+    from services.schemas import parse_job_request
+    from worker import pipeline
+
+    prepare = getattr(pipeline, "prepare", None)
+    if prepare is None:
+        return
+    for actions in (SHORT, LONG):
+        req = parse_job_request(job_body(actions))
+        try:
+            prepare(req.scene, req.instruction)
+        except InputError as exc:
+            if "policy" in exc.msg:
+                pytest.skip(f"real pipeline cannot run the test jobs yet: {exc}")
+            raise
+
+
 def wait_for(client: httpx.Client, job_id: str, pred, timeout: float, procs, what: str) -> dict:
     deadline = time.monotonic() + timeout
     rec = None
