@@ -66,7 +66,9 @@ class JobControl:
     def __init__(self, queue: JobQueue, d: Delivery, consumer: str, settings: Settings,
                  wall_clock_s: float, shutting_down: bool = False):
         self.queue, self.d, self.consumer, self.settings = queue, d, consumer, settings
-        self.deadline = time.monotonic() + wall_clock_s
+        # A little after the limit itself: the pipeline enforces the same limit and
+        # ends with a partial clip; this is the backstop when it does not.
+        self.deadline = time.monotonic() + wall_clock_s + min(5.0, 0.05 * wall_clock_s)
         self.wall_clock_s = wall_clock_s
         self.flags: set[str] = {"shutdown"} if shutting_down else set()
         self._progress: float | None = None
