@@ -13,6 +13,7 @@ import shutil
 import tempfile
 from abc import ABC, abstractmethod
 from pathlib import Path
+from typing import Iterator
 
 from services.config import Settings, get_settings
 
@@ -65,6 +66,10 @@ class Storage(ABC):
     @abstractmethod
     def delete(self, job_id: str, name: str | None = None) -> None:
         """Delete one object, or every object of the job when name is None."""
+
+    @abstractmethod
+    def iter_jobs(self) -> Iterator[tuple[str, float]]:
+        """(job id, last modification as epoch seconds) of every stored job."""
 
     def path(self, job_id: str, name: str) -> Path | None:
         """A local file path for the object when the backend has one."""
@@ -152,6 +157,17 @@ class LocalStorage(Storage):
     def path(self, job_id: str, name: str) -> Path | None:
         p = self._resolve(job_id, name)
         return p if p.is_file() else None
+
+    def iter_jobs(self) -> Iterator[tuple[str, float]]:
+        if not self.root.is_dir():
+            return
+        for d in self.root.iterdir():
+            if d.is_dir() and not d.is_symlink() and _JOB_ID.match(d.name):
+                try:
+                    newest = max([d.stat().st_mtime] + [p.stat().st_mtime for p in d.rglob("*")])
+                except FileNotFoundError:  # deleted meanwhile
+                    continue
+                yield d.name, newest
 
 
 def get_storage(settings: Settings | None = None) -> Storage:

@@ -391,3 +391,20 @@ def test_max_jobs(service_env, tmp_path):
     ids = [q.submit(request(seed=i))[0] for i in range(3)]
     assert w.run(max_jobs=2) == 2
     assert [q.get(i).status for i in ids] == [JobStatus.succeeded, JobStatus.succeeded, JobStatus.queued]
+
+
+def test_sweep_deletes_results_of_expired_jobs_only(service_env, tmp_path):
+    import os
+
+    from worker.main import sweep_results
+
+    settings, q, storage = make(service_env, tmp_path)
+    live, _ = q.submit(request())
+    old = time.time() - 10 * 24 * 3600
+    for job_id in (live, "expired0000000000000000", "recent000000000000000000"):
+        storage.put(job_id, "1-aa/clip.npz", b"x")
+    for job_id in (live, "expired0000000000000000"):
+        for p in [tmp_path / "results" / job_id, *(tmp_path / "results" / job_id).rglob("*")]:
+            os.utime(p, (old, old))
+    assert sweep_results(q, storage, 7 * 24 * 3600) == 1
+    assert sorted(j for j, _ in storage.iter_jobs()) == sorted([live, "recent000000000000000000"])

@@ -51,6 +51,7 @@ log = logging.getLogger("interscene.worker")
 
 _FORMAT = re.compile(r"^[a-z0-9]{1,16}$")
 TICK_S = 0.5  # progress/cancel poll period of the heartbeat thread
+SWEEP_EVERY_S = 3600.0  # housekeeping of expired results, when idle
 
 
 def load_pipeline(spec: str) -> Callable[..., Any]:
@@ -168,6 +169,7 @@ class Worker:
         self.name = name or f"{socket.gethostname()}-{os.getpid()}"
         self._stopping = threading.Event()
         self._current: JobControl | None = None
+        self._next_sweep = time.monotonic() + 60.0  # first sweep a minute after start
 
     # --- control -------------------------------------------------------------------
     def stop(self) -> None:
@@ -197,6 +199,7 @@ class Worker:
                 backoff = min(backoff * 2, 10.0)
                 continue
             if d is None:
+                self._maybe_sweep()
                 continue
             try:
                 if self.process(d) is not None:
@@ -206,6 +209,18 @@ class Worker:
                 log.warning("redis error while handling job %s: %s", d.job_id, exc)
         log.info("worker %s stopping after %d job(s)", self.name, done)
         return done
+
+    def _maybe_sweep(self) -> None:
+        now = time.monotonic()
+        if now < self._next_sweep:
+            return
+        self._next_sweep = now + SWEEP_EVERY_S
+        try:
+            n = sweep_results(self.queue, self.storage, self.settings.finished_ttl_s)
+            if n:
+                log.info("deleted the results of %d expired job(s)", n)
+        except Exception as exc:  # housekeeping must never stop the worker
+            log.warning("result sweep failed: %s", exc)
 
     # --- one job ----------------------------------------------------------------------
     def process(self, d: Delivery) -> str | None:
@@ -332,6 +347,18 @@ class Worker:
                     self.storage.delete(job_id, name)
         except Exception as exc:  # cosmetic; never fail a finished job over it
             log.warning("job %s: could not clean old attempts: %s", job_id, exc)
+
+
+def sweep_results(queue: JobQueue, storage: Storage, older_than_s: float) -> int:
+    """Delete stored results whose job record is gone (expired after finishing)
+    and that nothing touched for `older_than_s`. Returns the number of jobs."""
+    cutoff = time.time() - older_than_s
+    n = 0
+    for job_id, mtime in list(storage.iter_jobs()):
+        if mtime < cutoff and not queue.r.exists(queue.job_key(job_id)):
+            storage.delete(job_id)
+            n += 1
+    return n
 
 
 def run_worker(name: str | None = None, max_jobs: int | None = None,
