@@ -103,6 +103,15 @@ def lua_script(path: Path, delay_ms: float | None = None) -> Path:
     return path
 
 
+def cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a process (Linux /proc)."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
+        return float("nan")
+
+
 def server_side(metrics: str) -> dict:
     """In-process latency of POST /v1/jobs from the API's own histogram (all runs,
     warm-up included): share of requests within 5 and 25 ms."""
@@ -164,7 +173,12 @@ def main(argv: list[str] | None = None) -> int:
         lua = lua_script(tmp / "post.lua")
         run_wrk(base + "/v1/jobs", lua, 2, args.connections, args.threads)  # warm-up
         # 1. saturation: as fast as the server goes with N connections
+        api_pid, redis_pid = procs[1].pid, procs[0].pid
+        cpu0 = cpu_seconds(api_pid), cpu_seconds(redis_pid)
         res = run_wrk(base + "/v1/jobs", lua, args.duration, args.connections, args.threads)
+        cpu1 = cpu_seconds(api_pid), cpu_seconds(redis_pid)
+        res["api_cpu_ms"] = (cpu1[0] - cpu0[0]) * 1000.0 / max(res["requests"] or 1, 1)
+        res["redis_cpu_ms"] = (cpu1[1] - cpu0[1]) * 1000.0 / max(res["requests"] or 1, 1)
         # 2. paced at about the target rate: latency where the service should run
         conns = 10
         paced_lua = lua_script(tmp / "paced.lua", delay_ms=max(conns / args.rate * 1000.0 - 1.5, 0.0))
@@ -199,6 +213,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f"  paced ({conns} connections, ~{args.rate:.0f}/s): {paced['rps']:8.1f} submits/s; "
           f"p50 {paced.get('p50_ms', nan):.2f} ms, p90 {paced.get('p90_ms', nan):.2f} ms, "
           f"p99 {paced.get('p99_ms', nan):.2f} ms  (target <= {TARGET_P99_MS:.0f} ms) {'OK' if ok_p99 else 'MISSED'}")
+    print(f"  CPU per submit (saturation run, contention-independent): API process {res['api_cpu_ms']:.3f} ms, "
+          f"redis-server {res['redis_cpu_ms']:.3f} ms  (=> ~{1000.0 / res['api_cpu_ms']:.0f} submits/s per API core)")
     if server:
         print(f"  server-side (API histogram, {server['count']} submits): {server['le_5ms'] * 100:.2f}% within 5 ms, "
               f"{server['le_25ms'] * 100:.2f}% within 25 ms")
