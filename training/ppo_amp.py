@@ -34,7 +34,7 @@ class AmpPpoConfig:
     lr: float = 1e-4
     disc_lr: float = 1e-4
     max_grad_norm: float = 1.0
-    action_std: float = 0.1  # fixed exploration noise in action units
+    action_std: float = 0.055  # fixed exploration noise in action units (about 9 deg on a hip)
     actor_hidden: tuple[int, ...] = (512, 256)
     critic_hidden: tuple[int, ...] = (512, 256)
     disc_hidden: tuple[int, ...] = (512, 256)
