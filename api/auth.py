@@ -25,6 +25,7 @@ async def require_api_key(request: Request) -> str:
     """FastAPI dependency. Returns a client id ('' when auth is off)."""
     keys = request.app.state.settings.api_keys
     if not keys:
+        request.state.client = ""
         return ""
     header = request.headers.get("authorization", "")
     scheme, _, token = header.partition(" ")
@@ -32,4 +33,5 @@ async def require_api_key(request: Request) -> str:
     if scheme.lower() != "bearer" or not token or not check_key(token, keys):
         raise HTTPException(status_code=401, detail="missing or invalid API key",
                             headers={"WWW-Authenticate": "Bearer"})
-    return client_id_for(token)
+    request.state.client = client_id_for(token)
+    return request.state.client

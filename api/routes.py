@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from fastapi import APIRouter, Depends, Header, Query, Request, Response
+from fastapi import APIRouter, Depends, Query, Request, Response
 from fastapi.responses import FileResponse, JSONResponse, PlainTextResponse, RedirectResponse
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 from typing import Literal
@@ -44,19 +44,30 @@ ERRORS = {
 }
 
 
-@api.post("/jobs", status_code=202, response_model=JobSubmitted, tags=["jobs"],
-          responses={**ERRORS, 409: {"description": "Idempotency-Key reused with a different body"},
+_SUBMIT_DOC = _body_doc(JobRequest, "scene + instruction + options")
+_SUBMIT_DOC["parameters"] = [{
+    "name": "Idempotency-Key", "in": "header", "required": False, "schema": {"type": "string", "maxLength": 255},
+    "description": "repeat a submit safely: the same key (per API key) returns the same job for 24 h"}]
+
+
+@api.post("/jobs", status_code=202, tags=["jobs"],
+          responses={**ERRORS, 202: {"model": JobSubmitted, "description": "queued"},
+                     409: {"description": "Idempotency-Key reused with a different body"},
                      413: {"description": "body too large"}},
-          openapi_extra=_body_doc(JobRequest, "scene + instruction + options"))
-async def submit_job(response: Response, request: Request, body: bytes = Depends(raw_body),
-               idempotency_key: str | None = Header(None, alias="Idempotency-Key"),
-               client: str = Depends(require_api_key)):
+          openapi_extra=_SUBMIT_DOC)
+async def submit_job(request: Request):
     """Queue a motion-synthesis job. Poll `GET /v1/jobs/{id}` for its status."""
-    job_id, status, created = await service.submit_job(request.app.state.aqueue, body, idempotency_key, client)
-    response.headers["Location"] = f"/v1/jobs/{job_id}"
+    # The hot path: body and header read directly (no per-request dependency
+    # solving), the response built by hand.
+    body = await request.body()
+    job_id, status, created = await service.submit_job(
+        request.app.state.aqueue, body, request.headers.get("idempotency-key"),
+        getattr(request.state, "client", ""))
+    headers = {"Location": f"/v1/jobs/{job_id}"}
     if not created:
-        response.headers["Idempotent-Replayed"] = "true"
-    return JobSubmitted(id=job_id, status=status)
+        headers["Idempotent-Replayed"] = "true"
+    return Response(b'{"id":"%s","status":"%s"}' % (job_id.encode(), status.value.encode()), status_code=202,
+                    media_type="application/json", headers=headers)
 
 
 @api.get("/jobs", response_model=JobList, tags=["jobs"], responses=ERRORS)
