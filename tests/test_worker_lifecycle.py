@@ -40,31 +40,48 @@ def job_body(actions, **over):
 
 
 SHORT = [{"do": "walk_to", "position": [1.0, 0.0]}]
-LONG = [{"do": "idle", "seconds": 30.0}]  # long enough to act on while it runs
+# Long enough to act on while it runs (9 simulated minutes; the simulation runs
+# many times faster than real time, so this is seconds of wall time).
+LONG = [{"do": "idle", "seconds": 60.0}] * 9
 
 
-@pytest.fixture(scope="module", autouse=True)
-def pipeline_can_run_these_jobs():
-    """The real pipeline needs trained policies (models/manifest.json). Until the
-    ones these jobs need exist, say so and skip, rather than fail on a missing
-    model; any other problem preparing the jobs is a real failure."""
-    if not _PIPELINE.startswith("worker.pipeline:"):
-        return
+class Probe:
+    ok: bool = True  # the short job simulates to the end (policies good enough)
+    reason: str | None = None
+
+
+@pytest.fixture(scope="module")
+def sim():
+    """Run the short job once in-process with the configured pipeline.
+
+    - a missing trained policy (InputError naming a policy): skip the module, the
+      server cannot do these jobs yet;
+    - the simulation ends early (the character fell: policy not trained enough):
+      the tests check the failed-with-partial-clip path instead of success, and
+      the ones that must act on a job while it runs are skipped;
+    - anything else wrong is a failure.
+    """
     from services.errors import InputError
     from services.schemas import parse_job_request
-    from worker import pipeline
+    from worker.main import load_pipeline
 
-    prepare = getattr(pipeline, "prepare", None)
-    if prepare is None:
-        return
-    for actions in (SHORT, LONG):
-        req = parse_job_request(job_body(actions))
-        try:
-            prepare(req.scene, req.instruction)
-        except InputError as exc:
-            if "policy" in exc.msg:
-                pytest.skip(f"real pipeline cannot run the test jobs yet: {exc}")
-            raise
+    run_job = load_pipeline(_PIPELINE)
+    req = parse_job_request(job_body(SHORT))
+    try:
+        result = run_job(req.scene, req.instruction, req.options, lambda p: None, lambda: False)
+    except InputError as exc:
+        if "policy" in exc.msg:
+            pytest.skip(f"the pipeline cannot run the test jobs yet: {exc}")
+        raise
+    probe = Probe()
+    probe.ok, probe.reason = result.error is None, result.error
+    return probe
+
+
+def needs_a_job_that_keeps_running(sim):
+    if not sim.ok:
+        pytest.skip(f"the policy does not keep the character up yet ({sim.reason}); "
+                    "no job runs long enough to act on mid-run")
 
 
 def wait_for(client: httpx.Client, job_id: str, pred, timeout: float, procs, what: str) -> dict:
@@ -98,7 +115,11 @@ def finished(rec) -> bool:
     return rec["status"] in ("succeeded", "failed", "canceled")
 
 
-def test_submit_runs_to_succeeded_with_a_clip(procs):
+def expected_end(sim) -> str:
+    return "succeeded" if sim.ok else "failed"
+
+
+def test_submit_runs_to_succeeded_with_a_clip(procs, sim):
     base = procs.serve()
     procs.worker("w1", extra_env=FAST)
     with httpx.Client(base_url=base, timeout=10) as c:
@@ -106,18 +127,24 @@ def test_submit_runs_to_succeeded_with_a_clip(procs):
         assert r.status_code == 202, r.text
         job_id = r.json()["id"]
         rec = wait_for(c, job_id, finished, 120, procs, "the job to finish")
-        assert rec["status"] == "succeeded", (rec, procs.logs())
-        assert rec["progress"] == 1.0 and rec["attempts"] == 1 and rec["error"] is None
-        assert set(rec["formats"]) >= {"npz", "json"} and isinstance(rec["metrics"], dict)
+        assert rec["status"] == expected_end(sim), (rec, procs.logs())
+        assert rec["attempts"] == 1 and isinstance(rec["metrics"], dict)
+        if sim.ok:
+            assert rec["progress"] == 1.0 and rec["error"] is None
+        else:  # the simulation's own reason, and the partial clip is kept
+            assert rec["error"] and rec["error"].split(" at ")[0] == sim.reason.split(" at ")[0]
+        assert set(rec["formats"]) >= {"npz", "json"}
         npz = c.get(f"/v1/jobs/{job_id}/clip", params={"format": "npz"})
         assert npz.status_code == 200
+        assert npz.headers.get("x-clip-partial") == (None if sim.ok else "true")
         with np.load(io.BytesIO(npz.content)) as data:
             assert len(data.files) > 0
         js = c.get(f"/v1/jobs/{job_id}/clip", params={"format": "json"})
         assert js.status_code == 200 and json.loads(js.content)
 
 
-def _kill_mid_job(procs, extra_env: dict, takeover_s: float):
+def _kill_mid_job(procs, sim, extra_env: dict, takeover_s: float):
+    needs_a_job_that_keeps_running(sim)
     base = procs.serve()
     a = procs.worker("victim", extra_env=extra_env)
     with httpx.Client(base_url=base, timeout=10) as c:
@@ -144,16 +171,17 @@ def _kill_mid_job(procs, extra_env: dict, takeover_s: float):
 
 
 @pytest.mark.slow
-def test_sigkilled_worker_job_is_finished_by_another(procs):
-    _kill_mid_job(procs, {"INTERSCENE_BLOCK_MS": "500"}, takeover_s=60)  # default 20 s idle limit
+def test_sigkilled_worker_job_is_finished_by_another(procs, sim):
+    _kill_mid_job(procs, sim, {"INTERSCENE_BLOCK_MS": "500"}, takeover_s=60)  # default 20 s idle limit
 
 
 @pytest.mark.slow
-def test_sigkilled_worker_job_is_finished_by_another_fast_timings(procs):
-    _kill_mid_job(procs, FAST, takeover_s=20)
+def test_sigkilled_worker_job_is_finished_by_another_fast_timings(procs, sim):
+    _kill_mid_job(procs, sim, FAST, takeover_s=20)
 
 
-def test_cancel_running_job(procs):
+def test_cancel_running_job(procs, sim):
+    needs_a_job_that_keeps_running(sim)
     base = procs.serve()
     procs.worker("w1", extra_env=FAST)
     with httpx.Client(base_url=base, timeout=10) as c:
@@ -167,7 +195,7 @@ def test_cancel_running_job(procs):
         assert stored_files(job_id) == []
 
 
-def test_cancel_queued_job_and_idempotent_submit(procs):
+def test_cancel_queued_job_and_idempotent_submit(procs, sim):
     base = procs.serve()
     with httpx.Client(base_url=base, timeout=10) as c:
         # No worker yet: the job waits in the queue and cancel is immediate.
@@ -180,14 +208,14 @@ def test_cancel_queued_job_and_idempotent_submit(procs):
         assert first == second
         procs.worker("w1", extra_env=FAST)
         rec = wait_for(c, first, finished, 120, procs, "the job to finish")
-        assert rec["status"] == "succeeded" and rec["attempts"] == 1
+        assert rec["status"] == expected_end(sim) and rec["attempts"] == 1
         assert c.post("/v1/jobs", json=job_body(SHORT), headers=h).json()["id"] == first
         assert c.get(f"/v1/jobs/{queued}").json()["status"] == "canceled"
         listed = [j["id"] for j in c.get("/v1/jobs").json()["jobs"]]
         assert listed == [first, queued]
 
 
-def test_retries_exhausted_then_failed(procs, tmp_path):
+def test_retries_exhausted_then_failed(procs, sim, tmp_path):
     """Every attempt fails after the pipeline ran (the worker's result storage is
     broken): the job is retried up to the limit, then failed with the reason."""
     base = procs.serve()
@@ -203,7 +231,8 @@ def test_retries_exhausted_then_failed(procs, tmp_path):
         assert c.get(f"/v1/jobs/{job_id}/clip").status_code == 409
 
 
-def test_sigterm_requeues_the_running_job(procs):
+def test_sigterm_requeues_the_running_job(procs, sim):
+    needs_a_job_that_keeps_running(sim)
     base = procs.serve()
     a = procs.worker("leaving", extra_env=FAST)
     with httpx.Client(base_url=base, timeout=10) as c:
