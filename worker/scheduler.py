@@ -1,0 +1,797 @@
+"""The rule-based scheduler: the user's actions expanded into controller steps, and
+a small finite-state machine that runs them one after the other.
+
+Expansion (`expand_actions`) tracks where the character will be (standing at a
+point, or seated on an object) and inserts what the user left out:
+
+- `sit X`: get up first if seated elsewhere, walk (A* via the planner) to the
+  standing spot in front of X's seat, then sit (sit policy, root target 10 cm
+  above the seat-top centre). Sitting on the seat one already sits on is a no-op.
+- `get_up`: the get-up policy towards services.observations.getup_target (fixed
+  when the step starts: standing root height just ahead of the feet along the
+  seat's facing); a no-op when standing.
+- `walk_to object`: get up if seated; walk to the object's standing spot (seats) or
+  the nearest reachable free point beside it. `walk_to position`: walk there.
+- `follow path`: get up if seated; walk to the path's start if it is more than
+  0.5 m away; then the path itself, resampled to a timed trajectory at walking
+  speed by the planner's trajectory function.
+- `idle s`: the follow policy on a stationary trajectory (all points at the
+  current position), or the sit policy on its seat target when seated.
+
+Every walk is planned at expansion time from the predicted start, so planning
+failures surface as InputError at the action before any simulation; a walk is
+planned again at its start if the character is not where expansion predicted.
+
+Running (`Scheduler`): each step has a `Phase`; `update(k, bs)` is called once per
+control step with the character's body states and fires the triggers of the
+explicit `TRANSITIONS` table:
+
+    PENDING  --start-->    ACTIVE
+    ACTIVE   --enter-->    SETTLING    (inside the target threshold)
+    SETTLING --leave-->    ACTIVE
+    SETTLING --hold-->     DONE        (stayed inside for HOLD_S)  -> next step
+    ACTIVE   --replan-->   ACTIVE      (walks: off the trajectory, or path ahead blocked)
+    ACTIVE | SETTLING --timeout--> TIMED_OUT -> job failed
+    ACTIVE | SETTLING --fall-->    FELL      -> job failed
+    any unfinished   --abort-->    ABORTED   (time limit, NaN, cancel)
+
+Thresholds: sit / get-up end when the root stays within 0.2 m of the target for
+0.5 s (timeouts 10 s / 6 s); walks and follows when, after the trajectory's time has
+elapsed, the root stays within 0.3 m of its end point for 0.5 s (timeout: duration
++ 5 s); idles end after their seconds. Falls: while standing, training's test (head
+below 0.9 m or pelvis below 0.5 m); while sitting or getting up, head below 0.6 m;
+always, the pelvis, torso or head touching the floor.
+
+Goal features come from services.observations only: follow ->
+follow_goal(bs, future_points(traj, steps since the trajectory started)); sit /
+get-up / seated idle -> object_goal(bs, object, bbox corners, target).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import Any, Protocol, Sequence
+
+import numpy as np
+
+from services import humanoid as H
+from services import observations as O
+from services.errors import InputError
+from training.tasks.common import fallen_standing  # the fall test training uses (numpy only)
+
+# --- tunables ------------------------------------------------------------------
+WALK_SPEED = 1.0  # m/s, the planner's default
+OBJECT_RADIUS = 0.2  # sit / get-up: root within this of the target
+FOLLOW_END_RADIUS = 0.3  # walks: root within this of the end point
+HOLD_S = 0.5  # ... for this long
+SIT_TIMEOUT_S = 10.0
+GETUP_TIMEOUT_S = 6.0
+FOLLOW_EXTRA_S = 5.0  # walk timeout = trajectory duration + this
+REPLAN_DEVIATION = 0.5  # m from where the trajectory says the root should be
+REPLAN_MIN_INTERVAL_S = 1.0
+MAX_REPLANS_PER_STEP = 8
+BLOCK_CHECK_EVERY = 10  # control steps between checks of the path ahead
+BLOCK_LOOKAHEAD_S = 1.5
+START_REPLAN_DISTANCE = 0.3  # replan a walk at its start when the root is this far from the planned start
+FOLLOW_JOIN_DISTANCE = 0.5  # walk to a follow path's first point when farther than this
+MIN_WALK = 0.05  # a walk shorter than this is skipped
+GETUP_FORWARD = O.GETUP_STEP_FORWARD  # services.observations.getup_target's step ahead of the feet
+SEATED_HEAD_MIN = 0.6
+PREDICTED_FEET_AHEAD = 0.15  # expansion: seated feet this far ahead of the seat's front edge
+HEAD = H.BODY_NAMES.index("head")
+DT = H.CONTROL_DT
+
+POLICY_OF_KIND = {"walk": "follow", "follow": "follow", "idle": "follow", "sit": "sit", "getup": "getup"}
+
+
+# ---------------------------------------------------------------------------
+# The planner, as the scheduler uses it
+# ---------------------------------------------------------------------------
+
+
+@dataclass
+class Leg:
+    """A planned walk: waypoints (M, 2), the timed trajectory (K, 2) at TRAJ_DT and
+    the time it reaches its end."""
+
+    waypoints: np.ndarray
+    trajectory: np.ndarray
+    duration: float
+    goal: np.ndarray  # (2,)
+
+
+class PathPlanner(Protocol):
+    def to_point(self, start: Sequence[float], goal: Sequence[float]) -> Leg: ...
+
+    def to_object(self, start: Sequence[float], object_id: str) -> Leg: ...
+
+    def along(self, waypoints: np.ndarray) -> Leg: ...
+
+    def path_free(self, points: np.ndarray) -> bool: ...
+
+
+class ScenePathPlanner:
+    """The project's planner (planner.plan.ScenePlanner: the grid is built once per
+    scene and shared by every leg and replan of a job; trajectories from
+    planner.trajectory.timed_trajectory at TRAJ_DT)."""
+
+    def __init__(self, scene: Any, speed: float = WALK_SPEED):
+        from planner.plan import PlanOptions, ScenePlanner
+
+        self.speed = speed
+        self.options = PlanOptions(speed=speed, dt=O.TRAJ_DT)
+        self._sp = ScenePlanner(scene, self.options)
+
+    @staticmethod
+    def _leg(res) -> Leg:
+        tr = res.trajectory
+        return Leg(np.asarray(res.waypoints, float).reshape(-1, 2), _two_points(tr.positions), float(tr.duration),
+                   np.asarray(res.goal, float))
+
+    def to_point(self, start, goal) -> Leg:
+        return self._leg(self._sp.plan([float(goal[0]), float(goal[1])], [float(start[0]), float(start[1])]))
+
+    def to_object(self, start, object_id: str) -> Leg:
+        return self._leg(self._sp.plan({"object": object_id}, [float(start[0]), float(start[1])]))
+
+    def along(self, waypoints: np.ndarray) -> Leg:
+        from planner.trajectory import timed_trajectory
+
+        w = np.asarray(waypoints, float).reshape(-1, 2)
+        tr = timed_trajectory(w, self.options.speed, self.options.accel, O.TRAJ_DT)
+        return Leg(w, _two_points(tr.positions), float(tr.duration), w[-1].copy())
+
+    def path_free(self, points: np.ndarray) -> bool:
+        grid = self._sp.grid()
+        pts = np.asarray(points, float).reshape(-1, 2)
+        if not all(grid.contains(p) for p in pts):
+            return True  # outside the planned area: nothing known there
+        if len(pts) == 1:
+            return bool(grid.is_free(pts[0]))
+        return bool(grid.polyline_free(pts))
+
+
+def _two_points(traj: np.ndarray) -> np.ndarray:
+    t = np.asarray(traj, float).reshape(-1, 2)
+    return np.concatenate([t, t[-1:]]) if len(t) < 2 else t
+
+
+def planning_error_types() -> tuple[type, ...]:
+    try:
+        from planner.errors import PlanningError
+
+        return (PlanningError,)
+    except Exception:  # pragma: no cover
+        return ()
+
+
+# ---------------------------------------------------------------------------
+# Steps and their expansion
+# ---------------------------------------------------------------------------
+
+
+@dataclass
+class Step:
+    index: int
+    kind: str  # walk | follow | sit | getup | idle
+    action_index: int  # the user's action it serves
+    label: str
+    inserted: bool = False  # added by the scheduler, not asked for directly
+    object_id: str | None = None
+    leg: Leg | None = None  # walk / follow: the trajectory planned at expansion
+    plan_start: np.ndarray | None = None  # where expansion expected the step to start
+    seconds: float = 0.0  # idle duration
+    seated: bool = False  # idle on a seat
+    timeout_s: float = 0.0
+    loc: list = field(default_factory=list)
+
+    @property
+    def policy(self) -> str:
+        return "sit" if (self.kind == "idle" and self.seated) else POLICY_OF_KIND[self.kind]
+
+    def to_dict(self) -> dict:
+        return {"index": self.index, "kind": self.kind, "policy": self.policy, "action_index": self.action_index,
+                "label": self.label, "inserted": self.inserted, "object": self.object_id,
+                "timeout_s": round(self.timeout_s, 3),
+                "planned_duration_s": None if self.leg is None else round(self.leg.duration, 3),
+                "seconds": self.seconds if self.kind == "idle" else None}
+
+
+def describe_action(act: Any) -> str:
+    do = act.do
+    if do == "sit":
+        return f"sit on {act.object}"
+    if do == "get_up":
+        return "get up"
+    if do == "walk_to":
+        return f"walk to {act.object}" if act.object is not None else \
+            f"walk to ({act.position[0]:.2f}, {act.position[1]:.2f})"
+    if do == "follow":
+        return f"follow a path of {len(act.path)} points"
+    if do == "idle":
+        return f"idle {act.seconds:g} s"
+    return str(do)
+
+
+def _fmt(p: Sequence[float]) -> str:
+    return f"({p[0]:.2f}, {p[1]:.2f})"
+
+
+def predicted_standing_spot(seat) -> np.ndarray:
+    """Where expansion expects the character after getting up from `seat` (a
+    SeatRecord): the get-up target for feet just ahead of the seat's front edge."""
+    f = seat.facing
+    feet = seat.front_center + f * PREDICTED_FEET_AHEAD
+    return feet + f * GETUP_FORWARD
+
+
+def expand_actions(actions: Sequence[Any], scene_model, planner: PathPlanner, start_xy: Sequence[float], *,
+                   loc_prefix: Sequence = ("instruction",), follow_join: float = FOLLOW_JOIN_DISTANCE
+                   ) -> list[Step]:
+    """The controller steps for the user's actions (see the module docstring).
+
+    Raises InputError with loc [*loc_prefix, "actions", j, ...] when an action
+    cannot be carried out in this scene (unknown object, no seat, no path)."""
+    plan_errors = planning_error_types()
+    steps: list[Step] = []
+    pos = np.asarray(start_xy, float)[:2].copy()
+    seated_on: str | None = None
+
+    def add(kind: str, j: int, label: str, **kw) -> Step:
+        s = Step(index=len(steps), kind=kind, action_index=j, label=label, **kw)
+        steps.append(s)
+        return s
+
+    def info(j: int, object_id: str):
+        oi = scene_model.objects.get(object_id)
+        if oi is None:
+            known = ", ".join(repr(k) for k in list(scene_model.objects)[:10]) or "none"
+            raise InputError(list(loc_prefix) + ["actions", j, "object"],
+                             f"unknown object id {object_id!r} (scene objects: {known})")
+        return oi
+
+    def seat_of(j: int, object_id: str):
+        oi = info(j, object_id)
+        loc = list(loc_prefix) + ["actions", j, "object"]
+        if not oi.seatable:
+            raise InputError(loc, f"object {object_id!r} is a {oi.kind}; sit needs a chair, stool, sofa or mesh")
+        try:
+            return oi.require_seat(loc)
+        except InputError as exc:
+            raise InputError(loc, f"object {object_id!r} has no usable seat: {exc.msg}") from None
+
+    def plan(j: int, what: str, fn, *args, loc_tail: Sequence = ()) -> Leg:
+        try:
+            return fn(*args)
+        except plan_errors as exc:
+            raise InputError(list(loc_prefix) + ["actions", j] + list(loc_tail),
+                             f"cannot plan the walk {what}: {exc.msg}") from None
+        except InputError as exc:
+            raise InputError(list(loc_prefix) + ["actions", j] + list(loc_tail),
+                             f"cannot plan the walk {what}: {exc.msg}") from None
+
+    def walk(j: int, leg: Leg, label: str, inserted: bool, object_id: str | None = None) -> None:
+        nonlocal pos
+        if np.linalg.norm(leg.goal - pos) >= MIN_WALK or len(leg.waypoints) > 2:
+            add("walk", j, label, inserted=inserted, object_id=object_id, leg=leg, plan_start=pos.copy(),
+                timeout_s=leg.duration + FOLLOW_EXTRA_S, loc=list(loc_prefix) + ["actions", j])
+        pos = leg.goal.copy()
+
+    def stand_up(j: int) -> None:
+        nonlocal pos, seated_on
+        if seated_on is None:
+            return
+        seat = scene_model.objects[seated_on].seat
+        add("getup", j, f"get up from {seated_on}", inserted=True, object_id=seated_on, timeout_s=GETUP_TIMEOUT_S,
+            loc=list(loc_prefix) + ["actions", j])
+        pos = predicted_standing_spot(seat)
+        seated_on = None
+
+    for j, act in enumerate(actions):
+        do = act.do
+        loc = list(loc_prefix) + ["actions", j]
+        if do == "sit":
+            seat_of(j, act.object)
+            if seated_on == act.object:
+                continue  # already there
+            stand_up(j)
+            leg = plan(j, f"to {act.object}", planner.to_object, pos, act.object, loc_tail=["object"])
+            walk(j, leg, f"walk to {act.object}", True, act.object)
+            add("sit", j, f"sit on {act.object}", object_id=act.object, timeout_s=SIT_TIMEOUT_S, loc=loc)
+            seated_on = act.object
+        elif do == "get_up":
+            if seated_on is None:
+                continue
+            obj = seated_on
+            stand_up(j)
+            steps[-1].inserted = False
+            steps[-1].label = f"get up from {obj}"
+        elif do == "walk_to":
+            stand_up(j)
+            if act.object is not None:
+                info(j, act.object)
+                leg = plan(j, f"to {act.object}", planner.to_object, pos, act.object, loc_tail=["object"])
+                walk(j, leg, f"walk to {act.object}", False, act.object)
+            else:
+                goal = np.asarray(act.position, float)
+                leg = plan(j, f"to {_fmt(goal)}", planner.to_point, pos, goal, loc_tail=["position"])
+                walk(j, leg, f"walk to {_fmt(goal)}", False)
+        elif do == "follow":
+            stand_up(j)
+            path = np.asarray(act.path, float).reshape(-1, 2)
+            if np.linalg.norm(path[0] - pos) > follow_join:
+                leg = plan(j, f"to the path's start {_fmt(path[0])}", planner.to_point, pos, path[0],
+                           loc_tail=["path", 0])
+                walk(j, leg, f"walk to the path's start {_fmt(path[0])}", True)
+            try:
+                leg = planner.along(np.concatenate([pos[None], path]) if np.linalg.norm(path[0] - pos) > 1e-6
+                                    else path)
+            except ValueError as exc:
+                raise InputError(loc + ["path"], f"cannot time the path: {exc}") from None
+            add("follow", j, f"follow the path ({len(path)} points)", leg=leg, plan_start=pos.copy(),
+                timeout_s=leg.duration + FOLLOW_EXTRA_S, loc=loc)
+            pos = leg.goal.copy()
+        elif do == "idle":
+            if seated_on is not None:
+                add("idle", j, f"idle {act.seconds:g} s on {seated_on}", object_id=seated_on, seconds=float(act.seconds),
+                    seated=True, timeout_s=float(act.seconds), loc=loc)
+            else:
+                add("idle", j, f"idle {act.seconds:g} s", seconds=float(act.seconds), plan_start=pos.copy(),
+                    timeout_s=float(act.seconds), loc=loc)
+        else:  # the schema forbids it
+            raise InputError(loc + ["do"], f"unknown action {do!r}")
+    return steps
+
+
+def required_policies(steps: Sequence[Step]) -> dict[str, int]:
+    """Policy name -> the first user action index that needs it."""
+    out: dict[str, int] = {}
+    for s in steps:
+        out.setdefault(s.policy, s.action_index)
+    return out
+
+
+# ---------------------------------------------------------------------------
+# The state machine
+# ---------------------------------------------------------------------------
+
+
+class Phase(str, Enum):
+    PENDING = "pending"
+    ACTIVE = "active"
+    SETTLING = "settling"
+    DONE = "done"
+    TIMED_OUT = "timed_out"
+    FELL = "fell"
+    ABORTED = "aborted"
+
+
+class Trigger(str, Enum):
+    START = "start"
+    ENTER = "enter"
+    LEAVE = "leave"
+    HOLD = "hold"
+    REPLAN = "replan"
+    TIMEOUT = "timeout"
+    FALL = "fall"
+    ABORT = "abort"
+
+
+TRANSITIONS: dict[tuple[Phase, Trigger], Phase] = {
+    (Phase.PENDING, Trigger.START): Phase.ACTIVE,
+    (Phase.ACTIVE, Trigger.ENTER): Phase.SETTLING,
+    (Phase.SETTLING, Trigger.LEAVE): Phase.ACTIVE,
+    (Phase.SETTLING, Trigger.HOLD): Phase.DONE,
+    (Phase.ACTIVE, Trigger.REPLAN): Phase.ACTIVE,
+    (Phase.ACTIVE, Trigger.TIMEOUT): Phase.TIMED_OUT,
+    (Phase.SETTLING, Trigger.TIMEOUT): Phase.TIMED_OUT,
+    (Phase.ACTIVE, Trigger.FALL): Phase.FELL,
+    (Phase.SETTLING, Trigger.FALL): Phase.FELL,
+    (Phase.PENDING, Trigger.ABORT): Phase.ABORTED,
+    (Phase.ACTIVE, Trigger.ABORT): Phase.ABORTED,
+    (Phase.SETTLING, Trigger.ABORT): Phase.ABORTED,
+}
+FINAL_PHASES = (Phase.DONE, Phase.TIMED_OUT, Phase.FELL, Phase.ABORTED)
+
+
+class JobState(str, Enum):
+    READY = "ready"
+    RUNNING = "running"
+    SUCCEEDED = "succeeded"
+    FAILED = "failed"
+
+
+class TransitionError(RuntimeError):
+    pass
+
+
+@dataclass
+class StepRun:
+    """The runtime record of one step."""
+
+    step: Step
+    phase: Phase = Phase.PENDING
+    k_start: int = -1
+    k_end: int = -1
+    k_traj0: int = -1  # control step at which the current trajectory started
+    k_settle: int = -1
+    deadline_k: int = 0
+    hard_deadline_k: int = 0
+    traj: np.ndarray | None = None  # (1, K, 2)
+    traj_duration: float = 0.0
+    target: np.ndarray | None = None  # (1, 3)  sit / get-up / seated idle
+    obj_pos: np.ndarray | None = None  # (1, 3)
+    obj_yaw: np.ndarray | None = None  # (1,)
+    corners: np.ndarray | None = None  # (1, 8, 3)
+    hold_xy: np.ndarray | None = None  # standing idle
+    distance: float = float("nan")
+    replans: int = 0
+    start_replans: int = 0
+    failed_replans: int = 0
+    last_replan_k: int = -10**9
+    max_penetration: float = 0.0
+    penetration_object: str | None = None
+    fell: bool = False
+    reason: str | None = None
+    history: list = field(default_factory=list)  # (k, trigger, new phase)
+
+    @property
+    def finished(self) -> bool:
+        return self.phase in FINAL_PHASES
+
+    @property
+    def succeeded(self) -> bool:
+        return self.phase is Phase.DONE
+
+    def metrics(self) -> dict:
+        s = self.step
+        dur = (self.k_end - self.k_start) * DT if self.k_start >= 0 and self.k_end >= 0 else 0.0
+        return {**s.to_dict(), "status": self.phase.value, "success": self.succeeded,
+                "start_s": round(self.k_start * DT, 4) if self.k_start >= 0 else None,
+                "duration_s": round(dur, 4),
+                "final_root_target_distance_m": None if not math.isfinite(self.distance) else round(self.distance, 4),
+                "max_penetration_m": round(self.max_penetration, 5), "penetration_object": self.penetration_object,
+                "fell": self.fell, "replans": self.replans, "start_replans": self.start_replans,
+                "failed_replans": self.failed_replans, "reason": self.reason}
+
+
+def _traj_point(traj: np.ndarray, t: float) -> tuple[float, float]:
+    """trajectory_at for one (K, 2) trajectory and one time, in plain Python."""
+    k = traj.shape[0]
+    u = min(max(t / O.TRAJ_DT, 0.0), k - 1.0)
+    i0 = min(int(u), k - 2)
+    w = u - i0
+    a, b = traj[i0], traj[i0 + 1]
+    return (a[0] * (1 - w) + b[0] * w, a[1] * (1 - w) + b[1] * w)
+
+
+class Scheduler:
+    """Runs expanded steps: `begin(k, bs)`, then per control step `update(k, bs)`,
+    `policy` and `goal(bs)`; `state` tells when it is over and `failure` why."""
+
+    def __init__(self, steps: Sequence[Step], scene_model, planner: PathPlanner | None = None, *,
+                 hold_s: float = HOLD_S):
+        self.steps = list(steps)
+        self.scene_model = scene_model
+        self.planner = planner
+        self.hold_k = int(round(hold_s / DT))
+        self.runs = [StepRun(s) for s in self.steps]
+        self.index = -1
+        self.state = JobState.READY
+        self.failure: str | None = None
+        self.k = 0
+        self.paths: list[dict] = []
+        self.events: list[dict] = []
+        self._steps_arr = np.zeros(1, dtype=np.int64)
+        for s in self.steps:
+            if s.leg is not None:
+                self._record_path(s, "planned", "expansion", s.leg, k=None)
+
+    # -- accessors ------------------------------------------------------------
+    @property
+    def current(self) -> StepRun | None:
+        return self.runs[self.index] if 0 <= self.index < len(self.runs) else None
+
+    @property
+    def policy(self) -> str:
+        return self.current.step.policy
+
+    @property
+    def step_index(self) -> int:
+        return self.index if self.current is not None else -1
+
+    @property
+    def action_index(self) -> int:
+        c = self.current
+        return c.step.action_index if c is not None else -1
+
+    @property
+    def replans(self) -> int:
+        return sum(r.replans for r in self.runs)
+
+    # -- transitions ------------------------------------------------------------
+    def fire(self, run: StepRun, trigger: Trigger, k: int | None = None) -> Phase:
+        """Apply one transition of TRANSITIONS to `run` (TransitionError if not allowed)."""
+        new = TRANSITIONS.get((run.phase, trigger))
+        if new is None:
+            raise TransitionError(f"step {run.step.index} ({run.step.label}): no transition from "
+                                  f"{run.phase.value} on {trigger.value}")
+        k = self.k if k is None else k
+        run.history.append((k, trigger.value, new.value))
+        run.phase = new
+        if new in FINAL_PHASES:
+            run.k_end = k
+        return new
+
+    def _event(self, kind: str, **kw) -> None:
+        self.events.append({"k": self.k, "t": round(self.k * DT, 4), "event": kind, **kw})
+
+    # -- running --------------------------------------------------------------
+    def begin(self, k: int, bs: O.BodyStates) -> JobState:
+        if self.state is not JobState.READY:
+            raise TransitionError("begin() called twice")
+        self.k = k
+        self.state = JobState.RUNNING
+        if not self.runs:
+            self.state = JobState.SUCCEEDED
+            return self.state
+        self._start(0, k, bs)
+        return self.state
+
+    def _start(self, i: int, k: int, bs: O.BodyStates) -> None:
+        self.index = i
+        run = self.runs[i]
+        s = run.step
+        run.k_start = k
+        root = bs.pos[0, 0]
+        if s.kind in ("walk", "follow"):
+            leg = s.leg
+            if (s.plan_start is not None and self.planner is not None
+                    and math.hypot(root[0] - s.plan_start[0], root[1] - s.plan_start[1]) > START_REPLAN_DISTANCE):
+                new = self._replan_leg(run, root[:2])
+                if new is not None:
+                    leg = new
+                    run.start_replans += 1
+                    self._record_path(s, "replanned", "start", leg, k)
+            self._set_traj(run, leg, k)
+            run.deadline_k = k + int(math.ceil((leg.duration + FOLLOW_EXTRA_S) / DT))
+            run.hard_deadline_k = k + int(math.ceil(3 * (leg.duration + FOLLOW_EXTRA_S) / DT))
+        elif s.kind == "idle" and not s.seated:
+            run.hold_xy = root[:2].copy()
+            run.traj = np.repeat(run.hold_xy[None, None, :], 2, axis=1)
+            run.traj_duration = 0.0
+            run.k_traj0 = k
+            run.deadline_k = k + int(round(s.seconds / DT))
+        else:
+            oi = self.scene_model.objects[s.object_id]
+            seat = oi.seat
+            run.obj_pos = np.asarray(oi.goal_pos, float).reshape(1, 3)
+            run.obj_yaw = np.array([oi.goal_yaw])
+            run.corners = np.asarray(oi.bbox_corners, float).reshape(1, 8, 3)
+            if s.kind == "getup":
+                run.target = O.getup_target(bs, seat.facing[None, :])
+                run.deadline_k = k + int(round(s.timeout_s / DT))
+            else:
+                run.target = np.asarray(seat.sit_target, float).reshape(1, 3)
+                secs = s.seconds if s.kind == "idle" else s.timeout_s
+                run.deadline_k = k + int(round(secs / DT))
+        self.fire(run, Trigger.START, k)
+        self._event("start", step=i, label=s.label)
+
+    def _set_traj(self, run: StepRun, leg: Leg, k: int) -> None:
+        run.traj = np.asarray(leg.trajectory, float).reshape(1, -1, 2)
+        run.traj_duration = float(leg.duration)
+        run.k_traj0 = k
+
+    def _record_path(self, s: Step, kind: str, reason: str, leg: Leg, k: int | None) -> None:
+        self.paths.append({"step_index": s.index, "action_index": s.action_index, "kind": kind, "reason": reason,
+                           "time": None if k is None else round(k * DT, 4),
+                           "points": np.asarray(leg.waypoints, float).copy(),
+                           "trajectory": np.asarray(leg.trajectory, float).copy(),
+                           "duration": round(float(leg.duration), 4)})
+
+    def _replan_leg(self, run: StepRun, root_xy: np.ndarray, *, blocked_from: float | None = None) -> Leg | None:
+        """A new leg from the root to the step's goal: walks go to the same end
+        point; a follow rejoins the user's path ahead (past `blocked_from` seconds of
+        the current trajectory when the path ahead is blocked) and goes on along it."""
+        s = run.step
+        try:
+            if s.kind == "walk":
+                return self.planner.to_point(root_xy, run.traj[0, -1] if run.traj is not None else s.leg.goal)
+            traj = s.leg.trajectory if run.traj is None else run.traj[0]
+            t_rel = (self.k - run.k_traj0) * DT if run.traj is not None else 0.0
+            i_now = int(min(max(t_rel / O.TRAJ_DT, 0), len(traj) - 1))
+            j = min(len(traj) - 1, i_now + int(round(1.0 / O.TRAJ_DT)))
+            if blocked_from is not None:
+                j = min(len(traj) - 1, int(round(blocked_from / O.TRAJ_DT)))
+                while j < len(traj) - 1 and not self.planner.path_free(traj[j:j + 1]):
+                    j += 1
+            join = self.planner.to_point(root_xy, traj[j])
+            rest = traj[j + 1:]
+            pts = np.concatenate([join.waypoints, rest]) if len(rest) else join.waypoints
+            return self.planner.along(pts)
+        except planning_error_types() + (InputError, ValueError) as exc:
+            run.failed_replans += 1
+            self._event("replan_failed", step=s.index, reason=str(exc))
+            return None
+
+    def _replan(self, run: StepRun, root_xy: np.ndarray, reason: str, k: int, blocked_from: float | None = None
+                ) -> bool:
+        run.last_replan_k = k
+        leg = self._replan_leg(run, root_xy, blocked_from=blocked_from)
+        if leg is None:
+            return False
+        self.fire(run, Trigger.REPLAN, k)
+        run.replans += 1
+        self._set_traj(run, leg, k)
+        run.deadline_k = min(max(run.deadline_k, k + int(math.ceil((leg.duration + FOLLOW_EXTRA_S) / DT))),
+                             run.hard_deadline_k)
+        self._record_path(run.step, "replanned", reason, leg, k)
+        self._event("replan", step=run.step.index, reason=reason)
+        return True
+
+    def _fallen(self, run: StepRun, bs: O.BodyStates, fall_contact: bool) -> str | None:
+        head = float(bs.pos[0, HEAD, 2])
+        pelvis = float(bs.pos[0, 0, 2])
+        if fall_contact:
+            return f"the pelvis, torso or head touched the floor (head {head:.2f} m, pelvis {pelvis:.2f} m)"
+        standing = run.step.policy == "follow"
+        if standing:
+            if bool(fallen_standing(bs)[0]):
+                return f"head {head:.2f} m / pelvis {pelvis:.2f} m below the standing limits (0.9 / 0.5 m)"
+        elif head < SEATED_HEAD_MIN:
+            return f"head {head:.2f} m below {SEATED_HEAD_MIN} m"
+        return None
+
+    def update(self, k: int, bs: O.BodyStates, fall_contact: bool = False) -> JobState:
+        """Advance the machine with the state after control step `k`."""
+        if self.state is not JobState.RUNNING:
+            return self.state
+        self.k = k
+        run = self.current
+        s = run.step
+        why = self._fallen(run, bs, fall_contact)
+        if why is not None:
+            run.fell = True
+            run.reason = f"fell: {why}"
+            self.fire(run, Trigger.FALL, k)
+            self._fail(f"the character fell during step {s.index} ({s.label}) at t={k * DT:.2f} s: {why}")
+            return self.state
+        root = bs.pos[0, 0]
+        elapsed_k = k - run.k_start
+        if s.kind in ("walk", "follow"):
+            traj = run.traj[0]
+            end = traj[-1]
+            d = math.hypot(root[0] - end[0], root[1] - end[1])
+            t_rel = (k - run.k_traj0) * DT
+            inside = t_rel >= run.traj_duration - 1e-9 and d < FOLLOW_END_RADIUS
+            run.distance = d
+            if run.phase is Phase.ACTIVE and self.planner is not None:
+                ex, ey = _traj_point(traj, t_rel)
+                dev = math.hypot(root[0] - ex, root[1] - ey)
+                can = (k - run.last_replan_k) * DT >= REPLAN_MIN_INTERVAL_S and run.replans < MAX_REPLANS_PER_STEP
+                if can and dev > REPLAN_DEVIATION:
+                    self._replan(run, root[:2].copy(), f"off the trajectory by {dev:.2f} m", k)
+                elif (can and s.kind == "follow" and elapsed_k % BLOCK_CHECK_EVERY == 0
+                      and t_rel < run.traj_duration):
+                    # a user's path may cross obstacles; planned walks are free by construction
+                    t_end = min(t_rel + BLOCK_LOOKAHEAD_S, run.traj_duration)
+                    i0 = int(t_rel / O.TRAJ_DT)
+                    i1 = min(len(traj), int(math.ceil(t_end / O.TRAJ_DT)) + 1)
+                    ahead = traj[i0:i1]
+                    if len(ahead) >= 2 and not self.planner.path_free(ahead):
+                        self._replan(run, root[:2].copy(), "path ahead blocked", k, blocked_from=t_end)
+        elif s.kind == "idle":
+            if s.seated:
+                run.distance = float(np.linalg.norm(root - run.target[0]))
+            else:
+                run.distance = math.hypot(root[0] - run.hold_xy[0], root[1] - run.hold_xy[1])
+            if k >= run.deadline_k:
+                self.fire(run, Trigger.ENTER, k)
+                self.fire(run, Trigger.HOLD, k)
+                self._finish_step(k, bs)
+            return self.state
+        else:
+            t = run.target[0]
+            d = math.sqrt((root[0] - t[0]) ** 2 + (root[1] - t[1]) ** 2 + (root[2] - t[2]) ** 2)
+            run.distance = d
+            inside = d < OBJECT_RADIUS
+        if run.phase is Phase.ACTIVE and inside:
+            self.fire(run, Trigger.ENTER, k)
+            run.k_settle = k
+        elif run.phase is Phase.SETTLING and not inside:
+            self.fire(run, Trigger.LEAVE, k)
+        if run.phase is Phase.SETTLING and k - run.k_settle >= self.hold_k:
+            self.fire(run, Trigger.HOLD, k)
+            self._finish_step(k, bs)
+            return self.state
+        if k >= run.deadline_k:
+            run.reason = f"timed out after {(k - run.k_start) * DT:.1f} s, {run.distance:.2f} m from the target"
+            self.fire(run, Trigger.TIMEOUT, k)
+            self._fail(f"step {s.index} ({s.label}) timed out after {(k - run.k_start) * DT:.1f} s; "
+                       f"the root was {run.distance:.2f} m from its target")
+        return self.state
+
+    def _finish_step(self, k: int, bs: O.BodyStates) -> None:
+        self._event("done", step=self.index)
+        if self.index + 1 < len(self.runs):
+            self._start(self.index + 1, k, bs)
+        else:
+            self.state = JobState.SUCCEEDED
+            self._event("finished")
+
+    def _fail(self, reason: str) -> None:
+        self.state = JobState.FAILED
+        self.failure = reason
+        self._event("failed", reason=reason)
+
+    def abort(self, reason: str, k: int | None = None) -> None:
+        """Stop from outside (time limit, NaN, cancel): the running and pending steps
+        become ABORTED and the job fails with `reason`."""
+        if k is not None:
+            self.k = k
+        for run in self.runs:
+            if not run.finished:
+                if run.phase is not Phase.PENDING:
+                    run.reason = reason
+                self.fire(run, Trigger.ABORT, self.k)
+        if self.state in (JobState.RUNNING, JobState.READY):
+            self._fail(reason)
+
+    def note_penetration(self, depth: float, object_id: str | None) -> None:
+        run = self.current
+        if run is not None and depth > run.max_penetration:
+            run.max_penetration = depth
+            run.penetration_object = object_id
+
+    # -- policy input -----------------------------------------------------------
+    def goal(self, bs: O.BodyStates) -> np.ndarray:
+        """The current step's goal features (1, goal_dim) for its policy."""
+        run = self.current
+        if run.step.policy == "follow":
+            self._steps_arr[0] = self.k - run.k_traj0
+            return O.follow_goal(bs, O.future_points(run.traj, self._steps_arr))
+        return O.object_goal(bs, run.obj_pos, run.obj_yaw, run.corners, run.target)
+
+    # -- results ------------------------------------------------------------------
+    def step_metrics(self) -> list[dict]:
+        return [r.metrics() for r in self.runs]
+
+    def action_metrics(self, actions: Sequence[Any]) -> list[dict]:
+        """Per user action: its steps together (success when all of them succeeded;
+        an action that needed no step, e.g. get_up while standing, succeeds at once)."""
+        out = []
+        for j, act in enumerate(actions):
+            runs = [r for r in self.runs if r.step.action_index == j]
+            started = [r for r in runs if r.k_start >= 0]
+            main = runs[-1] if runs else None
+            if runs:
+                t0 = min((r.k_start for r in started), default=-1)
+                t1 = max((r.k_end for r in started if r.k_end >= 0), default=-1)
+                dur = (t1 - t0) * DT if t0 >= 0 and t1 >= 0 else 0.0
+            else:
+                dur = 0.0
+            pen = max((r.max_penetration for r in runs), default=0.0)
+            pen_obj = next((r.penetration_object for r in runs if r.max_penetration == pen and pen > 0), None)
+            d = main.distance if main is not None else float("nan")
+            out.append({
+                "index": j, "do": act.do, "label": describe_action(act),
+                "status": ("skipped" if not runs else "succeeded" if all(r.succeeded for r in runs)
+                           else next((r.phase.value for r in runs if not r.succeeded), "failed")),
+                "success": all(r.succeeded for r in runs),
+                "steps": [r.step.index for r in runs],
+                "duration_s": round(dur, 4),
+                "final_root_target_distance_m": round(d, 4) if math.isfinite(d) else None,
+                "max_penetration_m": round(pen, 5), "penetration_object": pen_obj,
+                "fell": any(r.fell for r in runs), "replans": sum(r.replans for r in runs),
+                "note": None if runs else "nothing to do (already in that state)",
+            })
+        return out
+
+
+__all__ = [
+    "Step", "Leg", "PathPlanner", "ScenePathPlanner", "StepRun", "Scheduler", "Phase", "Trigger", "TRANSITIONS",
+    "JobState", "TransitionError", "expand_actions", "required_policies", "describe_action",
+    "predicted_standing_spot",
+]
