@@ -1,0 +1,278 @@
+"""The synthesis pipeline: body states and contacts from MuJoCo, input errors with
+their locations, and whole jobs with the real follow policy (skipped until
+models/follow.onnx exists): a finished walk's clip, NaN injection, cancel, the
+simulated-time limit, determinism and the embedded CLI."""
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from services import humanoid as H
+from services.clip import OTHER_FLOOR, Clip
+from services.errors import InputError, JobCanceled
+from services.scene_model import build_scene_model
+from services.schemas import Instruction, JobOptions, Scene
+from worker import pipeline as PL
+from worker.policy import PolicySet
+
+REPO = Path(__file__).resolve().parents[1]
+MODELS = Path(os.environ.get("INTERSCENE_MODELS_DIR", REPO / "models"))
+EXAMPLES = REPO / "examples"
+
+CHAIR = {"id": "chair_1", "kind": "chair", "pose": {"position": [2.5, 0.0, 0.0], "yaw_deg": 180.0}}
+CRATE = {"id": "crate", "kind": "box", "size": [0.6, 0.6, 0.5], "pose": {"position": [1.0, -1.5, 0.0]}}
+
+
+def scene(*objects, start=(0.0, 0.0), yaw=0.0) -> Scene:
+    return Scene.model_validate({"character": {"position": list(start), "yaw_deg": yaw}, "objects": list(objects)})
+
+
+def instruction(*acts) -> Instruction:
+    return Instruction.model_validate({"actions": list(acts)})
+
+
+@pytest.fixture(scope="module")
+def follow_policies():
+    if not (MODELS / "follow.onnx").is_file():
+        pytest.skip(f"{MODELS}/follow.onnx is not there yet (the follow policy is still training)")
+    ps = PolicySet.load(MODELS)
+    if "follow" not in ps:
+        pytest.skip(f"{MODELS}/manifest.json has no follow policy yet")
+    return ps
+
+
+# ---------------------------------------------------------------------------
+# Without policies
+# ---------------------------------------------------------------------------
+
+
+def test_mujoco_body_states_equal_the_observation_module():
+    sm = build_scene_model(scene(CHAIR, CRATE))
+    m = sm.model
+    d = mujoco.MjData(m)
+    reader = PL.MujocoBodyStates(m, d)
+    rng = np.random.default_rng(3)
+    for i in range(6):
+        d.qpos[:] = H.standing_qpos(*rng.uniform(-1, 1, 2), rng.uniform(-3, 3))
+        quat = rng.normal(size=4)
+        d.qpos[3:7] = quat / np.linalg.norm(quat)
+        d.qpos[7:] = rng.uniform(H.JOINT_LOWER, H.JOINT_UPPER)
+        d.qvel[:] = rng.normal(size=m.nv) * 2.0
+        if i % 2:  # after physics steps too (xpos is stale after mj_step; read() refreshes it)
+            d.ctrl[:] = 0.0
+            mujoco.mj_step(m, d, 4)
+        err = PL.check_body_states(reader.read(), d.qpos, d.qvel, tol=1e-9)
+        assert err < 1e-9
+        np.testing.assert_allclose(d.xpos[1:16], reader.bs.pos[0])
+
+
+def test_contact_probe_attributes_bodies_objects_and_floor_falls():
+    sm = build_scene_model(scene(CRATE, start=(-2.0, 0.0)))
+    m = sm.model
+    d = mujoco.MjData(m)
+    probe = PL.ContactProbe(sm, capacity=4)  # small: it grows
+    d.qpos[:H.QPOS_SIZE] = H.standing_qpos(1.0, -1.2)  # the right leg stands inside the crate's edge
+    d.qpos[2] -= 0.01
+    mujoco.mj_forward(m, d)
+    assert not probe.read(d, 0)
+    # lying on the floor: the pelvis touches it
+    q = H.standing_qpos(-2.0, 0.0)
+    q[2] = 0.08
+    q[3:7] = [np.cos(np.pi / 4), 0.0, np.sin(np.pi / 4), 0.0]  # pitched 90 degrees: lying face down
+    d.qpos[:H.QPOS_SIZE] = q
+    mujoco.mj_forward(m, d)
+    assert probe.read(d, 1)
+    rows, depth, obj = probe.finish(2)
+    crate = sm.objects["crate"].index
+    shin, foot = H.BODY_NAMES.index("right_shin"), H.BODY_NAMES.index("right_foot")
+    first = {(b, o) for f, b, o in rows.tolist() if f == 0}
+    assert (shin, crate) in first and (foot, crate) in first and (H.BODY_NAMES.index("left_foot"), OTHER_FLOOR) in first
+    assert len(first) == len(rows[rows[:, 0] == 0])  # unique per frame
+    second = {(b, o) for f, b, o in rows.tolist() if f == 1}
+    assert (0, OTHER_FLOOR) in second  # the pelvis
+    assert depth[0] > 0.05 and obj[0] == crate and depth[1] == 0.0 and obj[1] == -1
+    probe.truncate(1)
+    rows, depth, obj = probe.finish(1)
+    assert set(rows[:, 0].tolist()) == {0}
+
+
+@pytest.mark.parametrize("sc,acts,loc,words", [
+    (scene(CHAIR), [{"do": "sit", "object": "chair_9"}], ["instruction", "actions", 0, "object"], "unknown object"),
+    (scene(CRATE), [{"do": "sit", "object": "crate"}], ["instruction", "actions", 0, "object"], "box"),
+    (scene(CRATE), [{"do": "walk_to", "position": [1.0, -1.5]}], ["instruction", "actions", 0, "position"],
+     "cannot plan the walk"),
+    # just behind the seat: clear of the schema's seat rectangle, but inside the backrest
+    (scene(CHAIR, start=(2.74, 0.0)), [{"do": "idle", "seconds": 1.0}], ["scene", "character", "position"],
+     "inside object 'chair_1'"),
+    (scene({**CHAIR, "dims": {"seat_height": 1.3}}), [{"do": "idle", "seconds": 1.0}],
+     ["scene", "objects", 0, "dims", "seat_height"], "between"),
+])
+def test_bad_inputs_raise_input_error_with_loc(sc, acts, loc, words):
+    with pytest.raises(InputError) as e:
+        PL.run_job(sc, instruction(*acts), JobOptions(), None, None, policies=PolicySet.load(MODELS))
+    assert e.value.loc == loc and words in e.value.msg, (e.value.loc, e.value.msg)
+
+
+def test_a_missing_policy_is_an_input_error_at_the_action():
+    ps = PolicySet.load("models")
+    if "sit" in ps:
+        pytest.skip("models/manifest.json has a sit policy now")
+    with pytest.raises(InputError) as e:
+        PL.run_job(scene(CHAIR), instruction({"do": "walk_to", "position": [1, 1]}, {"do": "sit", "object": "chair_1"}),
+                   JobOptions(), None, None, policies=ps)
+    # the first step whose policy is missing: the walk's when even follow is missing
+    missing, j = ("sit", 1) if "follow" in ps else ("follow", 0)
+    assert e.value.loc == ["instruction", "actions", j]
+    assert f"no {missing} policy in models/manifest.json" in e.value.msg
+
+
+def test_cli_bad_input_prints_the_field_and_exits_2(tmp_path, capsys):
+    (tmp_path / "scene.json").write_text(json.dumps({"character": {"position": [0, 0]},
+                                                     "objects": [{**CHAIR, "pose": {"position": [1, "x", 0]}}]}))
+    (tmp_path / "instr.json").write_text(json.dumps({"actions": [{"do": "sit", "object": "chair_1"}]}))
+    rc = PL.synthesize_cli(str(tmp_path / "scene.json"), str(tmp_path / "instr.json"), str(tmp_path / "out"),
+                           progress=False)
+    err = capsys.readouterr().err
+    assert rc == 2 and "scene.objects.0.pose.position.1" in err
+    (tmp_path / "instr.json").write_text(json.dumps({"actions": [{"do": "sit", "object": "nobody"}]}))
+    (tmp_path / "scene.json").write_text(json.dumps({"character": {"position": [0, 0]}, "objects": [CHAIR]}))
+    rc = PL.synthesize_cli(str(tmp_path / "scene.json"), str(tmp_path / "instr.json"), str(tmp_path / "out"),
+                           progress=False)
+    assert rc == 2 and "instruction.actions.0.object: unknown object id 'nobody'" in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
+
+
+# ---------------------------------------------------------------------------
+# Whole jobs with the real follow policy
+# ---------------------------------------------------------------------------
+
+
+def test_walk_to_job_finishes_with_a_clip_of_the_right_shapes(follow_policies):
+    calls = []
+    sc = scene(CHAIR, CRATE)
+    res = PL.run_job(sc, instruction({"do": "walk_to", "position": [1.2, 0.3]}), JobOptions(), calls.append,
+                     lambda: False, policies=follow_policies)
+    m = res.metrics
+    assert set(res.files) == {"npz", "json"}
+    clip = Clip.from_npz_bytes(res.files["npz"])
+    f = clip.num_frames
+    assert f == m["frames"] and f > 30
+    np.testing.assert_allclose(clip.time, np.arange(f) / 30.0, atol=1e-9)
+    assert clip.root_pos.shape == (f, 3) and clip.root_quat.shape == (f, 4) and clip.joints.shape == (f, 28)
+    assert clip.body_pos.shape == (f, 15, 3) and clip.body_quat.shape == (f, 15, 4)
+    np.testing.assert_allclose(np.linalg.norm(clip.body_quat, axis=-1), 1.0, atol=1e-5)
+    np.testing.assert_allclose(clip.body_pos[:, 0], clip.root_pos, atol=1e-5)
+    assert (clip.action_index == 0).all() and (clip.step_index == 0).all()
+    feet = {H.BODY_NAMES.index("right_foot"), H.BODY_NAMES.index("left_foot")}
+    assert clip.contacts.shape[1] == 3 and {b for _, b, o in clip.contacts if o == OTHER_FLOOR} & feet
+    assert [p["kind"] for p in clip.paths][:1] == ["planned"] and clip.paths[0]["points"].shape[1] == 2
+    assert clip.steps[0]["kind"] == "walk" and clip.actions[0]["do"] == "walk_to"
+    assert m["max_penetration_m"] >= 0.0 and m["observations"] == "mujoco_kinematics"
+    js = json.loads(res.files["json"])
+    assert len(js["frames"]["time"]) == f and js["body_names"] == list(H.BODY_NAMES)
+    assert len(js["frames"]["contacts"]) == f
+    # progress: a few calls a second at most, ending at 1
+    assert calls[-1] == 1.0 and len(calls) <= m["wall_s"] / PL.PROGRESS_INTERVAL_S + 2
+    assert all(a <= b for a, b in zip(calls, calls[1:]))
+    if m["status"] != "succeeded":
+        # The job ran to its end and says why; only the policy's skill is missing.
+        assert m["fell"] or "timed out" in m["failure"], m["failure"]
+        it = follow_policies.get("follow").iteration
+        pytest.xfail(f"the follow policy (iteration {it}) did not make the walk: {m['failure']}")
+    am = m["actions"][0]
+    assert am["success"] and am["final_root_target_distance_m"] < 0.3 and not am["fell"]
+    assert np.linalg.norm(clip.root_pos[-1, :2] - [1.2, 0.3]) < 0.3
+
+
+def test_nan_injection_fails_with_the_reason_and_a_partial_clip(follow_policies):
+    def inject(k, data):
+        if k == 20:
+            data.qvel[0] = np.nan
+
+    res = PL.run_job(scene(CHAIR), instruction({"do": "idle", "seconds": 5.0}), JobOptions(), None, None,
+                     policies=follow_policies, hooks={"before_step": inject})
+    assert res.error is not None and "diverged" in res.error and "t=0.70 s" in res.error
+    m = res.metrics
+    assert m["status"] == "failed" and m["diverged"] and m["frames"] == 21 and m["physics_steps"] == 80
+    clip = Clip.from_npz_bytes(res.files["npz"])
+    assert clip.num_frames == 21 and np.isfinite(clip.qpos).all()
+    assert m["steps"][0]["status"] == "aborted"
+
+
+def test_cancel_raises_job_canceled(follow_policies):
+    n = {"calls": 0}
+
+    def cancel():
+        n["calls"] += 1
+        return n["calls"] > 10
+
+    with pytest.raises(JobCanceled):
+        PL.run_job(scene(CHAIR), instruction({"do": "idle", "seconds": 5.0}), JobOptions(), None, cancel,
+                   policies=follow_policies)
+    assert n["calls"] == 11  # checked every control step
+
+
+def test_simulated_time_limit_stops_with_a_partial_clip(follow_policies):
+    res = PL.run_job(scene(CHAIR), instruction({"do": "idle", "seconds": 5.0}), JobOptions(max_seconds=0.5),
+                     None, None, policies=follow_policies)
+    assert res.error == "reached the simulated-time limit of 0.5 s"
+    assert res.metrics["frames"] == 16 and Clip.from_npz_bytes(res.files["npz"]).num_frames == 16
+    assert res.metrics["steps"][0]["status"] == "aborted"
+
+
+def test_same_seed_same_clip(follow_policies):
+    sc, ins = scene(CHAIR), instruction({"do": "idle", "seconds": 0.5})
+    a = PL.run_job(sc, ins, JobOptions(seed=4, formats=["npz"]), None, None, policies=follow_policies)
+    b = PL.run_job(sc, ins, JobOptions(seed=4, formats=["npz"]), None, None, policies=follow_policies)
+    c = PL.run_job(sc, ins, JobOptions(seed=5, formats=["npz"]), None, None, policies=follow_policies)
+    assert set(a.files) == {"npz"}
+    ca, cb, cc = (Clip.from_npz_bytes(r.files["npz"]) for r in (a, b, c))
+    np.testing.assert_array_equal(ca.joints, cb.joints)
+    assert np.abs(ca.joints - cc.joints).max() > 0
+
+
+def test_exact_observations_agree_with_the_fast_path(follow_policies):
+    sc, ins = scene(CHAIR), instruction({"do": "walk_to", "position": [0.8, 0.4]})
+    fast = PL.run_job(sc, ins, JobOptions(formats=["npz"], max_seconds=1.0), None, None, policies=follow_policies)
+    slow = PL.run_job(sc, ins, JobOptions(formats=["npz"], max_seconds=1.0), None, None, policies=follow_policies,
+                      exact_observations=True)
+    a, b = (Clip.from_npz_bytes(r.files["npz"]) for r in (fast, slow))
+    assert slow.metrics["observations"] == "numpy_fk"
+    np.testing.assert_allclose(a.root_pos, b.root_pos, atol=1e-4)
+
+
+def test_cli_writes_clip_and_metrics(follow_policies, tmp_path, capsys):
+    (tmp_path / "scene.json").write_text(json.dumps({"character": {"position": [0, 0]}, "objects": [CHAIR]}))
+    (tmp_path / "instr.json").write_text(json.dumps({"actions": [{"do": "idle", "seconds": 0.5}]}))
+    rc = PL.synthesize_cli(str(tmp_path / "scene.json"), str(tmp_path / "instr.json"), str(tmp_path / "out"),
+                           seed=1, progress=True)
+    err = capsys.readouterr().err
+    assert rc == 0, err
+    assert "100%" in err and "succeeded" in err
+    out = tmp_path / "out"
+    assert {p.name for p in out.iterdir()} == {"clip.npz", "clip.json", "metrics.json"}
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["status"] == "succeeded" and metrics["seed"] == 1
+    assert Clip.from_npz_bytes((out / "clip.npz").read_bytes()).num_frames == metrics["frames"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["corridor_walk", "two_chairs", "living_room"])
+def test_examples_end_to_end(follow_policies, name):
+    d = EXAMPLES / name
+    if not (d / "scene.json").is_file():
+        pytest.skip(f"examples/{name} is not there yet")
+    sc = Scene.model_validate_json((d / "scene.json").read_text())
+    ins = Instruction.model_validate_json((d / "instruction.json").read_text())
+    try:
+        res = PL.run_job(sc, ins, JobOptions(formats=["npz"]), None, None, policies=follow_policies)
+    except InputError as exc:
+        if "policy in" in exc.msg:
+            pytest.skip(exc.msg)
+        raise
+    assert res.metrics["status"] == "succeeded", res.metrics["failure"]
