@@ -11,7 +11,6 @@ x-app: &app
     INTERSCENE_STORAGE_DIR: /data/results
     INTERSCENE_MESH_DIR: /data/meshes
     INTERSCENE_CACHE_DIR: /data/cache
-    INTERSCENE_PLANNER_URL: http://planner:8001
     # Comma-separated API keys; empty = no auth. Set it in a .env file, not here.
     INTERSCENE_API_KEYS: ${INTERSCENE_API_KEYS:-}
   volumes:
@@ -46,6 +45,8 @@ services:
       timeout: 5s
       retries: 5
 
+  # The path planner as an HTTP service (interscene planner); the worker plans
+  # in-process today, so this one serves other clients.
   planner:
     <<: *app
     command: ["interscene", "planner", "--host", "0.0.0.0", "--port", "8001"]
@@ -58,8 +59,6 @@ services:
     depends_on:
       redis:
         condition: service_healthy
-      planner:
-        condition: service_started
     # SIGTERM asks the running job to stop and puts it back in the queue; give it
     # time before the SIGKILL (a killed job is taken over by another worker anyway).
     stop_signal: SIGTERM
