@@ -170,8 +170,13 @@ def main(argv=None) -> int:
     m = clip.metrics
     print(f"example {args.example}: {sim_s:.2f} s simulated ({clip.num_frames} frames, {steps} physics steps), "
           f"status {m['status']}{': ' + m['failure'] if m['failure'] else ''}")
-    if m["fell"] or args.keep_going:
-        print(f"  (keep-going: {args.keep_going}; the character fell: {m['fell']})")
+    head = clip.body_pos[:, H.BODY_NAMES.index("head"), 2]
+    down = float(np.mean(head < 0.9))
+    if args.keep_going:
+        print(f"  keep-going: falls and step timeouts do not end the clip; the head is below 0.9 m in "
+              f"{100 * down:.0f}% of the frames (the character is down for that share of the physics)")
+    elif m["fell"]:
+        print("  the character fell: the clip ends there (try --keep-going to measure the full length)")
     print(f"pipeline     : {p:.3f} CPU-s  -> {sim_s / p:7.1f} x real time per core "
           f"(target >= {TARGET_REALTIME:g}x)")
     print(f"bare physics : {b:.3f} CPU-s  -> {sim_s / b:7.1f} x real time per core")

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from services import humanoid as H
-from services.clip import OTHER_FLOOR, Clip
+from services.clip import OTHER_FLOOR, Clip, ClipRecorder
 from services.errors import InputError, JobCanceled
 from services.scene_model import build_scene_model
 from services.schemas import Instruction, JobOptions, Scene
@@ -99,6 +99,34 @@ def test_contact_probe_attributes_bodies_objects_and_floor_falls():
     probe.truncate(1)
     rows, depth, obj = probe.finish(1)
     assert set(rows[:, 0].tolist()) == {0}
+
+
+def test_clip_round_trips_through_npz_and_json():
+    rng = np.random.default_rng(0)
+    rec = ClipRecorder(2, ["chair_1", "crate"])  # grows past its capacity
+    for f in range(5):
+        q = H.standing_qpos(*rng.normal(size=2), rng.normal())
+        q[7:] = rng.uniform(H.JOINT_LOWER, H.JOINT_UPPER)
+        quat = rng.normal(size=(15, 4))
+        rec.record(f / 30, 0 if f < 3 else 1, f // 2, q, rng.normal(size=(15, 3)), quat / np.linalg.norm(quat, axis=1,
+                                                                                                            keepdims=True))
+    contacts = np.array([[0, 11, OTHER_FLOOR], [2, 9, 1], [4, 0, -2]], dtype=np.int32)
+    paths = [{"step_index": 0, "action_index": 0, "kind": "planned", "reason": "expansion", "time": None,
+              "points": np.array([[0.0, 0.0], [1.0, 2.0]]), "trajectory": np.zeros((3, 2)), "duration": 0.2}]
+    clip = rec.finish(contacts=contacts, actions=[{"index": 0, "do": "walk_to", "label": "x"}],
+                      steps=[{"index": 0, "label": "walk"}], paths=paths,
+                      metrics={"success": False, "d": float("nan"), "n": np.int64(3)}, meta={"seed": 1})
+    assert clip.num_frames == 5 and clip.qpos.shape == (5, H.QPOS_SIZE)
+    a = Clip.from_npz_bytes(clip.to_npz_bytes())
+    np.testing.assert_allclose(a.joints, clip.joints, atol=1e-6)
+    np.testing.assert_array_equal(a.contacts, contacts)
+    np.testing.assert_array_equal(a.step_index, clip.step_index)
+    assert a.paths[0]["points"].shape == (2, 2) and a.metrics == {"success": False, "d": None, "n": 3}
+    assert a.contacts_of_frame(2) == [("right_thigh", "crate")] and a.label_of_frame(0) == "walk"
+    b = Clip.from_json_bytes(clip.to_json_bytes())
+    np.testing.assert_allclose(b.body_pos, clip.body_pos, atol=1e-4)
+    np.testing.assert_array_equal(b.contacts, contacts)
+    assert json.loads(clip.metrics_json_bytes())["d"] is None
 
 
 @pytest.mark.parametrize("sc,acts,loc,words", [

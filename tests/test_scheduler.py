@@ -328,3 +328,15 @@ def test_transition_table_is_closed():
         assert src not in finals
         assert dst in S.Phase
     assert all((p, t) not in S.TRANSITIONS for p in finals for t in S.Trigger)
+
+
+def test_follow_goal_is_the_observation_modules_for_every_step(world):
+    sched, steps = walk_sched(world, {"do": "walk_to", "position": [1.5, 0.5]})
+    sched.begin(0, standing_bs(0, 0))
+    traj = sched.current.traj
+    n_end = int(np.ceil((traj.shape[1] - 1) * O.TRAJ_DT / H.CONTROL_DT))
+    for k in (0, 1, 7, n_end - 1, n_end, n_end + 40):
+        sched.k = k
+        bs = standing_bs(0.1 * k / 30, 0.02, yaw=0.3)
+        want = O.follow_goal(bs, O.future_points(traj, np.array([k])))
+        np.testing.assert_allclose(sched.goal(bs), want, atol=1e-12)

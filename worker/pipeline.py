@@ -621,7 +621,7 @@ def synthesize_cli(scene_path: str, instruction_path: str, out_dir: str, seed: i
     m = result.metrics
     (out / "metrics.json").write_text(json.dumps(_json_safe(m), indent=2) + "\n")
     if result.error:
-        print(f"failed: {result.error}", file=err)
+        print(f"reason: {result.error}", file=err)
     print(f"{m.get('status')}: {m.get('duration_s')} s simulated in {m.get('wall_s')} s "
           f"({m.get('frames')} frames, {m.get('replans')} replans); wrote {out}", file=err)
     return 1 if result.error else 0

@@ -425,6 +425,7 @@ class StepRun:
     obj_yaw: np.ndarray | None = None  # (1,)
     corners: np.ndarray | None = None  # (1, 8, 3)
     hold_xy: np.ndarray | None = None  # standing idle
+    future: np.ndarray | None = None  # (n, 10, 2) the follow goal's points per control step of traj
     distance: float = float("nan")
     replans: int = 0
     start_replans: int = 0
@@ -456,6 +457,16 @@ class StepRun:
                 "failed_replans": self.failed_replans, "reason": self.reason}
 
 
+def _future_table(traj: np.ndarray, duration: float) -> np.ndarray:
+    """services.observations.future_points of a trajectory (1, K, 2) for every
+    control step until all ten points rest on its end, computed in one batch when
+    the trajectory starts: row j is future_points(traj, [j])[0]; later steps use the
+    last row (identical from there on)."""
+    k = traj.shape[1]
+    n = int(math.ceil(max(duration, (k - 1) * O.TRAJ_DT) / DT)) + 2
+    return O.future_points(np.broadcast_to(traj, (n,) + traj.shape[1:]), np.arange(n))
+
+
 def _traj_point(traj: np.ndarray, t: float) -> tuple[float, float]:
     """trajectory_at for one (K, 2) trajectory and one time, in plain Python."""
     k = traj.shape[0]
@@ -483,7 +494,6 @@ class Scheduler:
         self.k = 0
         self.paths: list[dict] = []
         self.events: list[dict] = []
-        self._steps_arr = np.zeros(1, dtype=np.int64)
         for s in self.steps:
             if s.leg is not None:
                 self._record_path(s, "planned", "expansion", s.leg, k=None)
@@ -562,6 +572,7 @@ class Scheduler:
             run.traj = np.repeat(run.hold_xy[None, None, :], 2, axis=1)
             run.traj_duration = 0.0
             run.k_traj0 = k
+            run.future = _future_table(run.traj, 0.0)
             run.deadline_k = k + int(round(s.seconds / DT))
         else:
             oi = self.scene_model.objects[s.object_id]
@@ -583,6 +594,7 @@ class Scheduler:
         run.traj = np.asarray(leg.trajectory, float).reshape(1, -1, 2)
         run.traj_duration = float(leg.duration)
         run.k_traj0 = k
+        run.future = _future_table(run.traj, run.traj_duration)
 
     def _record_path(self, s: Step, kind: str, reason: str, leg: Leg, k: int | None) -> None:
         self.paths.append({"step_index": s.index, "action_index": s.action_index, "kind": kind, "reason": reason,
@@ -750,8 +762,8 @@ class Scheduler:
         """The current step's goal features (1, goal_dim) for its policy."""
         run = self.current
         if run.step.policy == "follow":
-            self._steps_arr[0] = self.k - run.k_traj0
-            return O.follow_goal(bs, O.future_points(run.traj, self._steps_arr))
+            j = min(self.k - run.k_traj0, len(run.future) - 1)
+            return O.follow_goal(bs, run.future[j:j + 1])
         return O.object_goal(bs, run.obj_pos, run.obj_yaw, run.corners, run.target)
 
     # -- results ------------------------------------------------------------------
