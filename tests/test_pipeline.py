@@ -304,3 +304,46 @@ def test_examples_end_to_end(follow_policies, name):
             pytest.skip(exc.msg)
         raise
     assert res.metrics["status"] == "succeeded", res.metrics["failure"]
+
+
+@pytest.fixture(scope="module")
+def stand_in_policies(tmp_path_factory, follow_policies):
+    """The real follow policy plus untrained sit/get-up actors exported the way
+    training exports them (real ONNX run by onnxruntime; they just cannot sit yet)."""
+    torch = pytest.importorskip("torch", reason="torch (the train extra) exports the stand-in policies")
+    import shutil
+
+    from training.export import export_actor, register
+
+    d = tmp_path_factory.mktemp("models")
+    entry = dict(follow_policies.get("follow").entry)
+    shutil.copy(follow_policies.get("follow").path, d / "follow.onnx")
+    (d / "manifest.json").write_text(json.dumps({"version": 1, "policies": {"follow": entry}}))
+    torch.manual_seed(0)
+    for task in ("sit", "getup"):
+        net = torch.nn.Sequential(torch.nn.Linear(261, 64), torch.nn.Tanh(), torch.nn.Linear(64, 28))
+        export_actor(net, 261, d / f"{task}.onnx", check_samples=8)
+        register(task, d / f"{task}.onnx", "object_goal", 38, {"iteration": 0, "note": "untrained stand-in"})
+    return PolicySet.load(d, use_cache=False)
+
+
+def test_sit_runs_the_object_goal_path_with_stand_in_policies(stand_in_policies):
+    sc = scene(CHAIR)
+    sm = build_scene_model(sc)
+    from worker.scheduler import ScenePathPlanner
+
+    leg = ScenePathPlanner(sc).to_object((0.0, 0.0), "chair_1")
+    start = leg.goal  # the chair's standing spot: no walk needed
+    sc = scene(CHAIR, start=tuple(start), yaw=0.0)
+    res = PL.run_job(sc, instruction({"do": "sit", "object": "chair_1"}, {"do": "get_up"}), JobOptions(), None,
+                     None, policies=stand_in_policies)
+    m = res.metrics
+    assert [s["kind"] for s in m["steps"]] == ["sit", "getup"]
+    assert m["steps"][0]["policy"] == "sit" and m["steps"][0]["status"] in ("fell", "timed_out", "done")
+    clip = Clip.from_npz_bytes(res.files["npz"])
+    assert clip.num_frames == m["frames"] and (clip.step_index[1:] >= 0).all()
+    if m["status"] != "succeeded":
+        assert "sit on chair_1" in m["failure"] or "get up from chair_1" in m["failure"]
+    d = m["steps"][0]["final_root_target_distance_m"]
+    assert d is not None and d >= 0.0
+    assert np.linalg.norm(sm.objects["chair_1"].seat.sit_target[:2] - start) > 0.5

@@ -113,6 +113,8 @@ def test_idle_while_seated_uses_the_sit_policy(world):
     ({"do": "sit", "object": "crate"}, ["instruction", "actions", 0, "object"], "is a box"),
     ({"do": "walk_to", "position": [1.5, -1.5]}, ["instruction", "actions", 0, "position"], "cannot plan"),
     ({"do": "walk_to", "object": "ghost"}, ["instruction", "actions", 0, "object"], "unknown object id"),
+    ({"do": "follow", "path": [[0.0, -0.5], [1.5, -1.5]]}, ["instruction", "actions", 0, "path", 1],
+     "inside an obstacle"),
 ])
 def test_expansion_errors_name_the_action(world, act, loc, words):
     with pytest.raises(InputError) as e:

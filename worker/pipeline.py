@@ -337,7 +337,7 @@ def run_job(scene: Scene, instruction: Instruction, options: JobOptions | None,
     for fmt in options.formats:
         files[fmt] = clip.to_npz_bytes() if fmt == "npz" else clip.to_json_bytes()
     progress(1.0)
-    return JobResult(files=files, metrics=metrics, error=metrics.get("failure"))
+    return JobResult(files=files, metrics=_json_safe(metrics), error=metrics.get("failure"))
 
 
 class Simulation:
@@ -453,6 +453,8 @@ class Simulation:
                 k -= 1
                 break
             bs = reader.read()
+            if k == 1 and not self.exact:  # once with velocities too
+                check_body_states(bs, d.qpos, d.qvel)
             fall_contact = probe.read(d, k)
             sched.update(k, bs, fall_contact)
             rec.record(k * dt, sched.action_index, sched.step_index, qpos_v, xpos_v, xquat_v)

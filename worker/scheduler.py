@@ -324,6 +324,10 @@ def expand_actions(actions: Sequence[Any], scene_model, planner: PathPlanner, st
                 leg = plan(j, f"to the path's start {_fmt(path[0])}", planner.to_point, pos, path[0],
                            loc_tail=["path", 0])
                 walk(j, leg, f"walk to the path's start {_fmt(path[0])}", True)
+            if not planner.path_free(path[-1:]):
+                raise InputError(loc + ["path", len(path) - 1],
+                                 f"the path ends at {_fmt(path[-1])}, inside an obstacle (or within the body "
+                                 f"radius of one)")
             try:
                 leg = planner.along(np.concatenate([pos[None], path]) if np.linalg.norm(path[0] - pos) > 1e-6
                                     else path)
