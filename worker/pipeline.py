@@ -30,7 +30,9 @@ import json
 import math
 import os
 import sys
+import threading
 import time
+from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Sequence
@@ -286,7 +288,7 @@ def prepare(scene: Scene, instruction: Instruction, *, policies: PolicySet | Non
     sm = build_scene_model(scene)
     validate_geometry(scene, sm)
     t1 = time.perf_counter()
-    planner = planner if planner is not None else ScenePathPlanner(scene)
+    planner = planner if planner is not None else scene_planner(scene, sm)
     start = scene.character.position
     steps = expand_actions(instruction.actions, sm, planner, start)
     t2 = time.perf_counter()
@@ -301,6 +303,28 @@ def prepare(scene: Scene, instruction: Instruction, *, policies: PolicySet | Non
                              f"{describe_action(act)!r}); this server cannot do that yet")
     t3 = time.perf_counter()
     return Prepared(sm, steps, planner, policies, {"scene_s": t1 - t0, "planning_s": t2 - t1, "policies_s": t3 - t2})
+
+
+_PLANNERS: "OrderedDict[str, ScenePathPlanner]" = OrderedDict()
+_PLANNERS_LOCK = threading.Lock()
+PLANNER_CACHE_SIZE = 8
+
+
+def scene_planner(scene: Scene, sm: SceneModel) -> ScenePathPlanner:
+    """One planner (its occupancy grid) per scene content and bounds, shared by the
+    jobs of a batch; a start outside an automatic grid grows it when planned from."""
+    key = sm.content_hash + "|" + json.dumps(scene.bounds.model_dump() if scene.bounds is not None else None)
+    with _PLANNERS_LOCK:
+        p = _PLANNERS.get(key)
+        if p is not None:
+            _PLANNERS.move_to_end(key)
+            return p
+    p = ScenePathPlanner(scene)
+    with _PLANNERS_LOCK:
+        _PLANNERS[key] = p
+        while len(_PLANNERS) > PLANNER_CACHE_SIZE:
+            _PLANNERS.popitem(last=False)
+    return p
 
 
 def _expected_seconds(step) -> float:

@@ -117,11 +117,14 @@ class ScenePathPlanner:
     planner.trajectory.timed_trajectory at TRAJ_DT)."""
 
     def __init__(self, scene: Any, speed: float = WALK_SPEED):
+        import threading
+
         from planner.plan import PlanOptions, ScenePlanner
 
         self.speed = speed
         self.options = PlanOptions(speed=speed, dt=O.TRAJ_DT)
         self._sp = ScenePlanner(scene, self.options)
+        self._lock = threading.RLock()  # the grid may be rebuilt larger by a plan
 
     @staticmethod
     def _leg(res) -> Leg:
@@ -130,10 +133,12 @@ class ScenePathPlanner:
                    np.asarray(res.goal, float))
 
     def to_point(self, start, goal) -> Leg:
-        return self._leg(self._sp.plan([float(goal[0]), float(goal[1])], [float(start[0]), float(start[1])]))
+        with self._lock:
+            return self._leg(self._sp.plan([float(goal[0]), float(goal[1])], [float(start[0]), float(start[1])]))
 
     def to_object(self, start, object_id: str) -> Leg:
-        return self._leg(self._sp.plan({"object": object_id}, [float(start[0]), float(start[1])]))
+        with self._lock:
+            return self._leg(self._sp.plan({"object": object_id}, [float(start[0]), float(start[1])]))
 
     def along(self, waypoints: np.ndarray) -> Leg:
         from planner.trajectory import timed_trajectory
@@ -143,7 +148,8 @@ class ScenePathPlanner:
         return Leg(w, _two_points(tr.positions), float(tr.duration), w[-1].copy())
 
     def path_free(self, points: np.ndarray) -> bool:
-        grid = self._sp.grid()
+        with self._lock:
+            grid = self._sp.grid()
         pts = np.asarray(points, float).reshape(-1, 2)
         if not all(grid.contains(p) for p in pts):
             return True  # outside the planned area: nothing known there
