@@ -18,7 +18,7 @@ character then spends time on the floor, where contacts make the physics itself
 dearer: the ratio is then flattering, the x-real-time figure a little pessimistic).
 
     .venv/bin/python bench/bench_synthesis.py [--example corridor_walk] [--seconds 30]
-        [--repeat 3] [--keep-going] [--profile] [--check]
+        [--repeat 3] [--keep-going] [--profile] [--exact] [--check]
 
 --check exits 1 when a target is missed.
 """
@@ -146,6 +146,8 @@ def main(argv=None) -> int:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--keep-going", action="store_true", help="falls do not end the clip")
     ap.add_argument("--profile", action="store_true", help="also print the per-step cost of each part")
+    ap.add_argument("--exact", action="store_true",
+                    help="also time the loop with services.observations.body_states (numpy FK) for the body states")
     ap.add_argument("--check", action="store_true", help="exit 1 when a target is missed")
     args = ap.parse_args(argv)
 
@@ -183,6 +185,11 @@ def main(argv=None) -> int:
     print(f"ratio        : {p / b:.2f} x bare physics (target <= {TARGET_RATIO:g}x)")
     print(f"per control step: pipeline {1e6 * p / len(ctrls):.0f} us, bare physics {1e6 * b / len(ctrls):.0f} us "
           f"(median of {len(pipe_cpu)} runs)")
+    if args.exact:
+        sim_x, clip_x, _ = run_pipeline(scene, instr, args.seconds, args.keep_going, exact=True)
+        px = sim_x.timings["loop_cpu_s"]
+        sx = (clip_x.num_frames - 1) * H.CONTROL_DT
+        print(f"numpy-FK body states: {px:.3f} CPU-s for {sx:.2f} s -> {sx / px:7.1f} x real time per core")
     if args.profile:
         prof = profile_step(lambda: make_sim(scene, instr, args.seconds, True))
         print("per control step, microseconds (instrumented run):")
