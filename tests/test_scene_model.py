@@ -8,7 +8,6 @@ import math
 import mujoco
 import numpy as np
 import pytest
-import trimesh
 
 from services import furniture as F
 from services import humanoid as H

@@ -173,6 +173,15 @@ class Policy:
                 "env_steps": self.entry.get("env_steps")}
 
 
+def _label(d: Path) -> str:
+    """How messages name the manifest: relative to the repository when inside it
+    ("models/manifest.json"), else its absolute path."""
+    try:
+        return str((d / MANIFEST_NAME).relative_to(DEFAULT_MODELS_DIR.parent))
+    except ValueError:
+        return str(d / MANIFEST_NAME)
+
+
 def _session(path: Path):
     import onnxruntime as ort
 
@@ -217,7 +226,7 @@ class PolicySet:
         if not d.is_absolute() and not d.exists() and (DEFAULT_MODELS_DIR.parent / d).exists():
             d = DEFAULT_MODELS_DIR.parent / d
         d = d.resolve()
-        label = f"{models_dir}/{MANIFEST_NAME}" if str(models_dir) else MANIFEST_NAME
+        label = _label(d)
         mpath = d / MANIFEST_NAME
         attempt = 0
         while True:
