@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import time
 from pathlib import Path
 
 import numpy as np
@@ -32,12 +33,19 @@ def _real_follow() -> tuple[Path, dict]:
 @pytest.fixture
 def models_copy(tmp_path):
     """A models directory with the real follow policy and its manifest entry only."""
-    onnx, entry = _real_follow()
     d = tmp_path / "models"
     d.mkdir()
-    shutil.copy(onnx, d / "follow.onnx")
-    entry = dict(entry)
-    P.validate_entry("follow", entry, MODELS)  # the real entry itself is valid
+    for attempt in range(3):  # training rewrites the file, then the manifest: retry a read in between
+        onnx, entry = _real_follow()
+        shutil.copy(onnx, d / "follow.onnx")
+        entry = dict(entry)
+        try:
+            P.validate_entry("follow", entry, d)  # the real entry itself is valid
+            break
+        except P.PolicyError as exc:
+            if exc.field != "sha256" or attempt == 2:
+                raise
+            time.sleep(1.0)
     (d / "manifest.json").write_text(json.dumps({"version": 1, "policies": {"follow": entry}}))
     return d
 
