@@ -180,10 +180,17 @@ def test_cli_bad_input_prints_the_field_and_exits_2(tmp_path, capsys):
 # ---------------------------------------------------------------------------
 
 
+def example_scene(name: str, fallback: Scene) -> Scene:
+    path = EXAMPLES / name / "scene.json"
+    return Scene.model_validate_json(path.read_text()) if path.is_file() else fallback
+
+
 def test_walk_to_job_finishes_with_a_clip_of_the_right_shapes(follow_policies):
     calls = []
-    sc = scene(CHAIR, CRATE)
-    res = PL.run_job(sc, instruction({"do": "walk_to", "position": [1.2, 0.3]}), JobOptions(), calls.append,
+    sc = example_scene("two_chairs", scene(CHAIR, CRATE, start=(0.0, -1.5)))
+    start = np.array(sc.character.position)
+    goal = start + [0.6, 0.9]
+    res = PL.run_job(sc, instruction({"do": "walk_to", "position": goal.tolist()}), JobOptions(), calls.append,
                      lambda: False, policies=follow_policies)
     m = res.metrics
     assert set(res.files) == {"npz", "json"}
@@ -214,7 +221,7 @@ def test_walk_to_job_finishes_with_a_clip_of_the_right_shapes(follow_policies):
         pytest.xfail(f"the follow policy (iteration {it}) did not make the walk: {m['failure']}")
     am = m["actions"][0]
     assert am["success"] and am["final_root_target_distance_m"] < 0.3 and not am["fell"]
-    assert np.linalg.norm(clip.root_pos[-1, :2] - [1.2, 0.3]) < 0.3
+    assert np.linalg.norm(clip.root_pos[-1, :2] - goal) < 0.3
 
 
 def test_nan_injection_fails_with_the_reason_and_a_partial_clip(follow_policies):
