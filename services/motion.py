@@ -7,6 +7,7 @@ so a clip cannot disagree with itself.
 """
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -22,6 +23,9 @@ class Motion:
     fps: float
     qpos: np.ndarray  # (T, 35)
     tags: tuple[str, ...] = field(default_factory=tuple)
+    # Optional JSON-serialisable extras (e.g. the seat a sit clip was made for);
+    # stored as one JSON string in the npz, absent in older files.
+    meta: dict = field(default_factory=dict)
 
     @property
     def num_frames(self) -> int:
@@ -35,14 +39,17 @@ class Motion:
         return qpos_to_qvel(self.qpos, self.fps)
 
     def save(self, path: str | Path) -> None:
+        extra = {"meta": np.array(json.dumps(self.meta, sort_keys=True))} if self.meta else {}
         np.savez_compressed(path, name=self.name, fps=self.fps, qpos=self.qpos.astype(np.float32),
-                            tags=np.array(self.tags, dtype=object) if self.tags else np.array([]))
+                            tags=np.array(self.tags, dtype=object) if self.tags else np.array([]),
+                            **extra)
 
     @staticmethod
     def load(path: str | Path) -> "Motion":
         with np.load(path, allow_pickle=True) as z:
             tags = tuple(str(t) for t in z["tags"]) if "tags" in z else ()
-            return Motion(str(z["name"]), float(z["fps"]), z["qpos"].astype(np.float64), tags)
+            meta = json.loads(str(z["meta"])) if "meta" in z else {}
+            return Motion(str(z["name"]), float(z["fps"]), z["qpos"].astype(np.float64), tags, meta)
 
 
 def quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -125,7 +132,7 @@ def resample(motion: Motion, fps: float, time_scale: float = 1.0, name: str | No
     ang = np.linalg.norm(rel, axis=-1, keepdims=True)
     half = np.concatenate([np.cos(ang / 2), rel * np.where(ang > 1e-9, np.sin(ang / 2) / np.maximum(ang, 1e-12), 0.5)], -1)
     q[:, 3:7] = quat_mul(q0, half)
-    return Motion(name or motion.name, fps, q, motion.tags)
+    return Motion(name or motion.name, fps, q, motion.tags, dict(motion.meta))
 
 
 __all__ = ["Motion", "qpos_to_qvel", "euler_xyz_from_matrix", "lowest_point", "resample",
