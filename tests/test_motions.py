@@ -1,0 +1,220 @@
+"""Reference motions: clip format (meta), IK, quality checks, and the library itself."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from services import furniture as F
+from services import humanoid as H
+from services.motion import Motion, lowest_point
+from training.motion_lib import CLIP_DIR, MotionLibrary
+from training.motions import generate as G
+from training.motions import ik
+from training.motions.build_library import LIMITS, check_clip, clip_stats, foot_slide
+
+
+def _dof(name):
+    return 7 + H.JOINT_NAMES.index(name)
+
+
+# -- clip format --------------------------------------------------------------
+
+
+def test_meta_round_trip_and_old_files_load(tmp_path):
+    q = np.tile(H.standing_qpos(), (4, 1))
+    m = Motion("x", 30.0, q, ("sit",), meta={"seat": {"center": [1.0, 2.0, 0.42]}})
+    m.save(tmp_path / "x.npz")
+    back = Motion.load(tmp_path / "x.npz")
+    assert back.meta == m.meta and back.tags == ("sit",)
+    # A clip written before `meta` existed (no such key) still loads, with {}.
+    np.savez_compressed(tmp_path / "old.npz", name="old", fps=30.0, qpos=q.astype(np.float32),
+                        tags=np.array(["idle"], dtype=object))
+    old = Motion.load(tmp_path / "old.npz")
+    assert old.meta == {} and old.tags == ("idle",)
+    # No meta: nothing extra is written.
+    Motion("y", 30.0, q).save(tmp_path / "y.npz")
+    with np.load(tmp_path / "y.npz", allow_pickle=True) as z:
+        assert "meta" not in z
+
+
+# -- IK -----------------------------------------------------------------------
+
+
+def test_ik_reaches_feet_hands_and_head_within_limits():
+    s = G.solver()
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        qt = H.standing_qpos()
+        qt[2] = 0.78
+        qt[7:] = rng.uniform(H.JOINT_LOWER, H.JOINT_UPPER) * 0.35
+        qt[7 + H.JOINT_NAMES.index("right_knee")] = 0.5
+        qt[7 + H.JOINT_NAMES.index("left_knee")] = 0.6
+        feet = {sd: s.body_pose(qt, f"{sd}_foot") for sd in ik.SIDES}
+        hands = {sd: s.body_pose(qt, f"{sd}_hand")[0] for sd in ik.SIDES}
+        head = s.body_pose(qt, "head")[1][:, 0]
+        t = ik.Targets(pelvis_pos=qt[:3], pelvis_rot=np.eye(3), feet=feet, hands=hands,
+                       head_dir=head, posture=qt[7:] * 0.5)
+        q, info = s.solve(H.standing_qpos(), t, max_iters=80)
+        assert info.foot_pos_err < 5e-4 and info.foot_rot_err < 5e-3
+        for sd in ik.SIDES:
+            np.testing.assert_allclose(s.body_pose(q, f"{sd}_foot")[0], feet[sd][0], atol=5e-4)
+            assert np.linalg.norm(s.body_pose(q, f"{sd}_hand")[0] - hands[sd]) < 0.03
+        assert np.all(q[7:] >= H.JOINT_LOWER - 1e-9) and np.all(q[7:] <= H.JOINT_UPPER + 1e-9)
+
+
+def test_foot_pose_keeps_the_sole_edge_on_the_floor():
+    s = G.solver()
+    q = H.standing_qpos()
+    q[2] = 0.84
+    for pitch in (0.0, 0.5, -0.25):
+        feet = {"right": ik.foot_pose(0.1, -0.1, 0.2, pitch), "left": ik.foot_pose(-0.1, 0.1, 0.0)}
+        q, _ = s.solve(q, ik.Targets(pelvis_pos=q[:3], pelvis_rot=np.eye(3), feet=feet))
+        assert abs(lowest_point(q[None])[0]) < 1e-4
+        corners = ik.sole_corners(q[None])["right"][0]
+        edge = corners[[2, 3]] if pitch > 0 else corners[[0, 1]]  # toe edge / heel edge
+        if pitch != 0.0:
+            assert np.all(np.abs(edge[:, 2]) < 1e-4)
+            assert np.all(corners[:, 2] > -1e-4)
+
+
+def test_lock_feet_removes_skating():
+    m = G.turn_in_place(90)
+    q = m.qpos.copy()
+    # Drag the whole clip sideways by up to 2 cm with a wobble: the feet skate.
+    wobble = 0.02 * np.sin(np.linspace(0, 3 * np.pi, len(q)))
+    q[:, 1] += wobble
+    assert foot_slide(q)[0] > 0.01
+    fixed = ik.lock_feet(q)
+    assert foot_slide(fixed)[0] < 1e-3
+    np.testing.assert_allclose(fixed[:, :7], q[:, :7])  # the root is left alone
+
+
+# -- checks -------------------------------------------------------------------
+
+
+def _stand_clip(n=30):
+    return G.turn_in_place(90)  # a real, clean clip to break in various ways
+
+
+def test_check_clip_flags_each_kind_of_problem():
+    good = _stand_clip()
+    assert check_clip(good) == []
+
+    bad = Motion("slide", good.fps, good.qpos.copy())
+    bad.qpos[:, 0] += np.linspace(0, 0.05, good.num_frames)  # everything drifts 5 cm
+    assert any("foot slide" in p for p in check_clip(bad))
+
+    bad = Motion("sink", good.fps, good.qpos.copy())
+    bad.qpos[:, 2] -= 0.02
+    assert any("floor penetration" in p for p in check_clip(bad))
+
+    bad = Motion("limit", good.fps, good.qpos.copy())
+    bad.qpos[:, _dof("right_knee")] = -0.2
+    assert any("joint limit" in p for p in check_clip(bad))
+
+    bad = Motion("spike", good.fps, good.qpos.copy())
+    bad.qpos[40, _dof("left_elbow")] -= 1.2
+    probs = check_clip(bad)
+    assert any("spike" in p for p in probs)
+
+    bad = Motion("cross", good.fps, good.qpos.copy())
+    bad.qpos[:, _dof("right_hip_x")] = 0.26  # thighs swing into each other
+    bad.qpos[:, _dof("left_hip_x")] = -0.26
+    assert any("self penetration" in p for p in check_clip(bad))
+
+
+def test_check_clip_sees_the_furniture_in_meta():
+    m = G.seated_idle(0.42, seconds=1.0)
+    assert check_clip(m) == []
+    sunk = Motion(m.name, m.fps, m.qpos.copy(), m.tags, m.meta)
+    sunk.qpos[:, 2] -= 0.05  # buttocks 5 cm into the seat
+    assert any("object penetration" in p for p in check_clip(sunk))
+
+
+def test_generation_is_deterministic():
+    a, b = G.side_steps(1), G.side_steps(1)
+    np.testing.assert_array_equal(a.qpos, b.qpos)
+
+
+# -- the library --------------------------------------------------------------
+
+LIBRARY = sorted(CLIP_DIR.glob("*.npz"))
+
+
+def test_library_has_the_expected_families():
+    names = {p.stem for p in LIBRARY}
+    for n in ("walk", "walk_slow", "turn_left0", "idle_stand", "idle_stand_b",  # existing
+              "walk_start_stop", "turn_left_90", "turn_right_90", "turn_left_180",
+              "turn_right_180", "side_step_left", "side_step_right", "back_step"):
+        assert n in names, n
+    for h in ("035", "042", "050", "060"):
+        for n in (f"sit_down_h{h}", f"sit_down_h{h}_b", f"seated_idle_h{h}", f"get_up_h{h}"):
+            assert n in names, n
+    lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
+    assert {"walk", "idle_stand", "walk_start_stop", "back_step"} <= {m.name for m in lib.motions}
+    sit = MotionLibrary.from_dir(tags=("sit",))
+    assert {m.name for m in sit.motions} >= {"sit_down_h042", "seated_idle_h042"}
+    assert all("seated" in m.tags for m in sit.motions if m.name.startswith("seated_idle"))
+    getup = MotionLibrary.from_dir(tags=("getup",))
+    assert all(m.name.startswith("get_up") for m in getup.motions) and getup.motions
+    assert sit.amp_transitions().shape[1] == getup.amp_transitions().shape[1]
+
+
+@pytest.mark.parametrize("path", LIBRARY, ids=[p.stem for p in LIBRARY])
+def test_every_library_clip_passes_the_checks(path):
+    m = Motion.load(path)
+    assert m.fps == 30.0
+    assert check_clip(m) == []
+
+
+@pytest.mark.parametrize("path", [p for p in LIBRARY if p.stem.startswith(("sit_down", "seated", "get_up"))],
+                         ids=lambda p: p.stem)
+def test_sit_clips_carry_a_matching_seat(path):
+    m = Motion.load(path)
+    seat, obj = m.meta["seat"], m.meta["object"]
+    furniture = F.build_furniture(obj["kind"], F.FurnitureDims(**obj["dims"]))
+    posed = furniture.seat.posed(obj["position"], obj["yaw_deg"])
+    np.testing.assert_allclose(posed.center, seat["center"], atol=1e-6)
+    assert abs(posed.facing_yaw_deg - seat["facing_yaw_deg"]) < 1e-6
+    assert abs(seat["height"] - obj["dims"]["seat_height"]) < 1e-9
+    # Seated frames: pelvis 4-10 cm above the seat top, over the seat, facing its way.
+    seated = m.qpos[-1] if m.name.startswith(("sit_down", "seated")) else m.qpos[0]
+    above = seated[2] - seat["height"]
+    assert 0.04 <= above <= 0.10, above
+    half = 0.5 * max(obj["dims"]["seat_depth"], obj["dims"]["seat_width"])
+    assert np.linalg.norm(seated[:2] - np.array(seat["center"][:2])) < half
+    w, z = seated[3], seated[6]
+    yaw = 2 * math.atan2(z, w)
+    assert abs((yaw - math.radians(seat["facing_yaw_deg"]) + math.pi) % (2 * math.pi) - math.pi) < 0.15
+    np.testing.assert_allclose(m.meta["seated_pelvis"], G.sit_scene(seat["height"]).to_world(
+        G.seat_layout(seat["height"]).pelvis), atol=1e-6)
+
+
+def test_sit_down_phases_look_like_sitting():
+    m = Motion.load(CLIP_DIR / "sit_down_h042.npz")
+    s = clip_stats(m)
+    assert s["foot_slide"] < LIMITS["foot_slide"]
+    seated_from = m.meta["phases"]["seated_from"]
+    q = m.qpos
+    # Before lowering it stands; seated it has hips and knees near 90 degrees.
+    assert q[0, 2] > 0.85
+    for side in ik.SIDES:
+        hip = -math.degrees(q[seated_from:, _dof(f"{side}_hip_y")].mean())
+        knee = math.degrees(q[seated_from:, _dof(f"{side}_knee")].mean())
+        assert 65 < hip < 115 and 75 < knee < 115, (hip, knee)
+    # The trunk leans forward while lowering (pelvis pitch + spine).
+    abd = q[:seated_from, _dof("abdomen_y")]
+    assert abd.max() > 0.15
+    # It turned around: the clip starts facing +x and sits facing the seat's way (-x).
+    assert abs(2 * math.atan2(q[-1, 6], q[-1, 3])) > 2.8
+
+
+def test_get_up_has_weight_over_the_feet_at_seat_off():
+    m = Motion.load(CLIP_DIR / "get_up_h042.npz")
+    i = m.meta["phases"]["seat_off"]
+    lay = G.sit_scene(m.meta["seat"]["height"])
+    com = lay.to_seat(G.solver().com(m.qpos[i]))
+    assert com[0] >= lay.foot_x + ik.HEEL_X  # centre of mass over the feet (seat frame)
+    assert m.qpos[-1, 2] > 0.85  # it ends standing
