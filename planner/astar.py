@@ -24,16 +24,8 @@ import numpy as np
 
 from planner.grid import OccupancyGrid
 
-try:  # pragma: no cover - exercised implicitly
-    import numba
-
-    _jit = numba.njit(cache=True, nogil=True)
-    HAVE_NUMBA = True
-except Exception:  # pragma: no cover
-    def _jit(f):
-        return f
-
-    HAVE_NUMBA = False
+from planner._jit import HAVE_NUMBA
+from planner._jit import jit as _jit
 
 DEFAULT_CLEARANCE_WEIGHT = 1.5
 # Penalty a smoothed segment may always reach: 0.25 is half the comfort margin

@@ -21,6 +21,8 @@ from typing import Iterable, Sequence
 import numpy as np
 from scipy import ndimage
 
+from planner._jit import HAVE_NUMBA, jit
+
 DEFAULT_CELL = 0.05
 DEFAULT_RADIUS = 0.25
 DEFAULT_BAND = (0.05, 1.8)
@@ -163,6 +165,46 @@ def polygon_distance(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
     return d
 
 
+@jit
+def _raster_kernel(blocked, x0, y0, cell, poly, radius, ia, ib, ja, jb):
+    """Mark cells of blocked[ia:ib, ja:jb] whose centre is within `radius` of the
+    convex counter-clockwise polygon (inside counts as distance 0)."""
+    k = poly.shape[0]
+    r2 = radius * radius
+    for i in range(ia, ib):
+        px = x0 + (i + 0.5) * cell
+        for j in range(ja, jb):
+            if blocked[i, j]:
+                continue
+            py = y0 + (j + 0.5) * cell
+            inside = k >= 3
+            dmin = np.inf
+            for e in range(k):
+                ax = poly[e, 0]
+                ay = poly[e, 1]
+                bx = poly[(e + 1) % k, 0]
+                by = poly[(e + 1) % k, 1]
+                ex = bx - ax
+                ey = by - ay
+                wx = px - ax
+                wy = py - ay
+                if ex * wy - ey * wx < -1e-12:
+                    inside = False
+                l2 = ex * ex + ey * ey
+                t = (wx * ex + wy * ey) / l2 if l2 > 1e-18 else 0.0
+                if t < 0.0:
+                    t = 0.0
+                elif t > 1.0:
+                    t = 1.0
+                dx = wx - t * ex
+                dy = wy - t * ey
+                d2 = dx * dx + dy * dy
+                if d2 < dmin:
+                    dmin = d2
+            if inside or dmin <= r2:
+                blocked[i, j] = True
+
+
 def _ccw(poly: np.ndarray) -> np.ndarray:
     p = np.asarray(poly, dtype=float)
     if len(p) >= 3:
@@ -218,6 +260,9 @@ def build_grid(polygons: Iterable[np.ndarray], bounds: Sequence[float], *, cell:
         ja = max(0, int(math.floor((lo[1] - ymin) / cell - 0.5)))
         jb = min(ny, int(math.ceil((hi[1] - ymin) / cell - 0.5)) + 1)
         if ia >= ib or ja >= jb:
+            continue
+        if HAVE_NUMBA:
+            _raster_kernel(blocked, xmin, ymin, float(cell), np.ascontiguousarray(p), float(radius), ia, ib, ja, jb)
             continue
         xs = xmin + (np.arange(ia, ib) + 0.5) * cell
         ys = ymin + (np.arange(ja, jb) + 0.5) * cell

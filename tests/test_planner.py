@@ -453,3 +453,16 @@ def test_example_walks_are_plannable(folder):
         assert_collision_free(sp.grid(), r.waypoints)
         assert len(r.trajectory) >= 1
     assert legs >= 2
+
+
+def test_compiled_and_numpy_rasterisation_agree(monkeypatch):
+    import planner.grid as G
+
+    objs = [box("t", 1.0, 1.0, 1.2, 0.8, 0.75, yaw=30.0),
+            {"id": "s", "kind": "stool", "pose": {"position": [3.0, 1.0, 0.0], "yaw_deg": 0.0}},
+            {"id": "c", "kind": "sofa", "pose": {"position": [2.0, 3.5, 0.0], "yaw_deg": 200.0}}]
+    polys = [o.polygon for o in scene_obstacles(objs)]
+    a = G.build_grid(polys, (-1, -1, 5, 5))
+    monkeypatch.setattr(G, "HAVE_NUMBA", False)
+    b = G.build_grid(polys, (-1, -1, 5, 5))
+    assert (a.blocked == b.blocked).all() and a.blocked.any()
