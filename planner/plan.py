@@ -19,7 +19,7 @@ from planner.astar import (DEFAULT_CLEARANCE_WEIGHT, DEFAULT_SMOOTH_TOLERANCE, a
 from planner.errors import PlanningError
 from planner.grid import (DEFAULT_BAND, DEFAULT_CELL, DEFAULT_MARGIN, DEFAULT_RADIUS, GridTooLarge,
                           OccupancyGrid, auto_bounds, build_grid)
-from planner.scene import get, object_footprints, object_pose, object_seat, scene_obstacles
+from planner.scene import get, object_pose, object_seat, scene_obstacles
 from planner.trajectory import DEFAULT_ACCEL, DEFAULT_DT, DEFAULT_SPEED, Trajectory, timed_trajectory
 from services.errors import InputError
 from services.furniture import Seat
@@ -214,7 +214,11 @@ class PlanOptions:
             return o
         if hasattr(o, "model_dump"):
             o = o.model_dump()
-        return cls(**{k: v for k, v in dict(o).items() if v is not None})
+        o = {k: v for k, v in dict(o).items() if v is not None}
+        unknown = sorted(set(o) - set(cls.__dataclass_fields__))
+        if unknown:
+            raise ValueError(f"unknown planner option(s): {', '.join(unknown)}")
+        return cls(**o)
 
 
 @dataclass
@@ -335,9 +339,16 @@ class ScenePlanner:
         return object_seat(obj, self.loc + ["objects", i])
 
     def plan(self, goal: Any, start: Sequence[float] | None = None, *, goal_loc: Sequence = ("goal",)) -> PlanResult:
-        """goal: [x, y], {"point": [x, y]}, an object id, or {"object": id}. An object
-        with a seat is approached at its standing spot; other objects at the
-        nearest reachable free point to them."""
+        """goal: [x, y], {"point": [x, y]}, an object id, {"object": id}, or
+        {"path": [[x, y], ...]} (see `plan_through`). An object with a seat is
+        approached at its standing spot; other objects at the nearest reachable
+        free point to them."""
+        if hasattr(goal, "model_dump"):
+            goal = goal.model_dump(exclude_none=True)
+        if isinstance(goal, dict) and goal.get("path") is not None:
+            if len([k for k in ("point", "position", "object") if goal.get(k) is not None]):
+                raise InputError(list(goal_loc), 'needs exactly one of "point", "object" or "path"')
+            return self.plan_through(goal["path"], start, loc=list(goal_loc) + ["path"])
         o = self.options
         t0 = time.perf_counter()
         if start is None:
@@ -484,4 +495,4 @@ def plan(scene: Any, goal: Any, start: Sequence[float] | None = None, options: A
 
 
 __all__ = ["PlannedPath", "PlanOptions", "PlanResult", "ScenePlanner", "snap_start", "plan_path",
-           "plan_to_point", "plan_to_seat", "standing_spot", "plan", "object_footprints"]
+           "plan_to_point", "plan_to_seat", "standing_spot", "plan"]

@@ -4,8 +4,8 @@ A scene object of kind "mesh" names its geometry either by `{"path": ...}` (a
 relative path under the mesh root: `INTERSCENE_MESH_ROOT`, else the settings'
 `mesh_dir` / `INTERSCENE_MESH_DIR`, default ./data/meshes) or by
 `{"data": <base64>, "format": "obj"|"glb"|"stl"}`. Vertices are read as metres,
-z up, in the object frame (GLB files are taken as trimesh reads them, without a
-y-up conversion), then multiplied by `scale`.
+z up, in the object frame, then multiplied by `scale`. GLB files follow the glTF
+convention (+y up) and are turned to +z up on loading: (x, y, z) -> (x, -z, y).
 
 Limits are checked before heavy work: the file / decoded size
 (`INTERSCENE_MESH_MAX_BYTES`, default 20 MB) before parsing, the face count from the
@@ -226,6 +226,9 @@ def _quick_face_count(raw: bytes, fmt: str) -> int | None:
     return None
 
 
+GLTF_TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])  # (x, y, z) -> (x, -z, y)
+
+
 def _parse(raw: bytes, fmt: str, sloc: list) -> trimesh.Trimesh:
     try:
         loaded = trimesh.load(io.BytesIO(raw), file_type=fmt, force="mesh", process=False)
@@ -235,6 +238,9 @@ def _parse(raw: bytes, fmt: str, sloc: list) -> trimesh.Trimesh:
         loaded = loaded.to_mesh() if len(loaded.geometry) else trimesh.Trimesh()
     if not isinstance(loaded, trimesh.Trimesh):
         raise InputError(sloc, f"the {fmt} file holds no triangle mesh")
+    if fmt == "glb" and len(loaded.vertices):
+        v = np.asarray(loaded.vertices, dtype=float)
+        loaded = trimesh.Trimesh(vertices=v @ GLTF_TO_Z_UP.T, faces=loaded.faces, process=False)
     return loaded
 
 
@@ -417,7 +423,8 @@ def find_seat(mesh: trimesh.Trimesh, loc: Sequence = ("seat",), *, band: tuple[f
     if best is None:
         raise InputError(list(loc), "no seat surface found: no flat, upward-facing area of at least "
                                     f"{min_size:.2f} m across with its top {band[0]:.2f}-{band[1]:.2f} m "
-                                    "above the object origin; give \"seat\" explicitly")
+                                    "above the object origin (meshes are read z-up, GLB y-up as glTF "
+                                    "defines); give \"seat\" explicitly")
     _, comp, dist = best
     seat_h = float(np.median(H[comp]))
     ridge = dist >= dist.max() - 1.0

@@ -24,6 +24,9 @@ def _dirs(tmp_path, monkeypatch):
 
 
 def b64(mesh: trimesh.Trimesh, fmt: str) -> dict:
+    if fmt == "glb":  # glTF files are +y up: write what a modelling tool would
+        mesh = mesh.copy()
+        mesh.vertices = mesh.vertices @ M.GLTF_TO_Z_UP  # the inverse (transpose) of the loader's turn
     raw = mesh.export(file_type=fmt)
     if isinstance(raw, str):
         raw = raw.encode()
@@ -49,6 +52,15 @@ def test_chair_round_trip_and_seat(fmt):
     assert len(hulls) == len(f.parts)  # every part is already convex: no CoACD needed
     for h in hulls:
         assert h.is_convex and h.volume > 0
+
+
+def test_glb_is_read_y_up():
+    m = chair()
+    raw = m.export(file_type="glb")  # z-up vertices written as they are: lies on its back as glTF
+    loaded = M.load_mesh({"data": base64.b64encode(raw).decode(), "format": "glb"})
+    assert loaded.extents[1] == pytest.approx(m.extents[2]) and loaded.extents[2] == pytest.approx(m.extents[1])
+    with pytest.raises(InputError, match="y-up"):
+        M.find_seat(loaded)
 
 
 def test_seat_facing_follows_the_backrest():
