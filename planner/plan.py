@@ -310,7 +310,8 @@ class ScenePlanner:
             self._grid = build_grid([ob.polygon for ob in self.obstacles], bounds, cell=o.cell_size,
                                     radius=o.radius)
         except GridTooLarge as exc:
-            raise InputError(self.loc + (["bounds"] if user is not None else ["objects"]), str(exc)) from None
+            hint = "" if user is not None else " (set smaller scene bounds, or a larger cell_size)"
+            raise InputError(self.loc + ["bounds"], f"{exc}{hint}") from None
         self.grid_ms = (time.perf_counter() - t0) * 1e3
         return self._grid
 

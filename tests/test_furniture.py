@@ -131,3 +131,12 @@ def test_split_deterministic_and_disjoint():
     with pytest.raises(ValueError):
         furniture_split("val", 3)
     assert isinstance(a[0].build().dims, FurnitureDims)
+
+
+def test_part_counts_fit_training_geom_slots():
+    # training/tasks/sit.py gives every env model fixed slots: 14 boxes, 6 cylinders
+    for split in ("train", "test"):
+        for kind in KINDS:
+            for s in furniture_split(split, 40, kind=kind):
+                shapes = [p.shape for p in s.build().parts]
+                assert shapes.count("box") <= 14 and shapes.count("cylinder") <= 6

@@ -259,6 +259,10 @@ def test_goal_objects_and_input_errors():
         sp.plan({"point": [1, 2], "object": "table"})
     with pytest.raises(InputError):
         sp.plan([float("nan"), 0])
+    far = ScenePlanner(scene([box("x", 400.0, 400.0, 1, 1)], start=(-400.0, -400.0)))
+    with pytest.raises(InputError) as e:
+        far.plan([0.0, 0.0])
+    assert e.value.loc == ["scene", "bounds"] and "cells" in e.value.msg
     bad = {"id": "c", "kind": "chair", "pose": {"position": [0, 0, 0]}, "dims": {"seat_height": 0.01}}
     with pytest.raises(InputError) as e:
         scene_obstacles([box("x", 5, 5, 1, 1), bad])
