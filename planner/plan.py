@@ -223,6 +223,11 @@ class PlanOptions:
 
 @dataclass
 class PlanResult:
+    """A planned walk. `waypoints` is the polyline the trajectory follows: from
+    `requested_start` (where the character is) through `start` (the snapped start,
+    when the character stood within the body radius of an obstacle; the same point
+    otherwise) to `goal`; every segment after the first step-out is collision free."""
+
     start: tuple[float, float]
     requested_start: tuple[float, float]
     start_snapped: bool
@@ -389,11 +394,12 @@ class ScenePlanner:
                 path = self._approach(grid, start, obj, polys, kw)
                 kind = "object"
         t1 = time.perf_counter()
-        traj = timed_trajectory(path.waypoints, o.speed, o.accel, o.dt)
+        way = _from_requested_start(path.waypoints, path.requested_start, path.start_snapped)
+        traj = timed_trajectory(way, o.speed, o.accel, o.dt)
         t2 = time.perf_counter()
         return PlanResult(start=path.start, requested_start=path.requested_start, start_snapped=path.start_snapped,
                           goal=path.goal, goal_object=object_id, goal_kind=kind, face_yaw_deg=face,
-                          waypoints=path.waypoints, trajectory=traj,
+                          waypoints=way, trajectory=traj,
                           timing_ms={"footprints": self.footprint_ms, "grid": self.grid_ms,
                                      "search": path.plan_ms, "plan_total": (t1 - t0) * 1e3,
                                      "trajectory": (t2 - t1) * 1e3})
@@ -444,6 +450,7 @@ class ScenePlanner:
         if o.round_corners:
             w = round_corners(grid, w, DEFAULT_ROUND_RADIUS)
         t1 = time.perf_counter()
+        w = _from_requested_start(w, _xy(start), snapped)
         traj = timed_trajectory(w, o.speed, o.accel, o.dt)
         t2 = time.perf_counter()
         return PlanResult(start=s, requested_start=_xy(start), start_snapped=snapped, goal=pts[-1],
@@ -466,6 +473,15 @@ class ScenePlanner:
         travel = np.where(near, np.linalg.norm(pts - np.asarray(s), axis=1), np.inf)
         n = int(np.argmin(travel))  # ... and of those, the one nearest the start
         return plan_path(grid, start, (float(pts[n, 0]), float(pts[n, 1])), **kw)
+
+
+def _from_requested_start(waypoints: np.ndarray, requested: tuple[float, float], snapped: bool) -> np.ndarray:
+    """A snapped start (the character stood inside an inflated footprint) is
+    walked from where the character really is: the trajectory begins there and
+    steps out to the snapped start first."""
+    if not snapped:
+        return waypoints
+    return np.vstack([np.asarray([requested], dtype=float), waypoints])
 
 
 def _parse_goal(goal: Any, loc: list) -> tuple[tuple[float, float] | None, str | None]:

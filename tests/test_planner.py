@@ -188,6 +188,10 @@ def test_blocked_start_snaps_or_fails():
     assert r.start_snapped and r.requested_start == (0.3, 0.0)
     assert np.linalg.norm(np.subtract(r.start, (0.3, 0.0))) < 0.5
     assert sp.grid().is_free(r.start)
+    # the walk starts where the character is and steps out to the snapped start
+    assert np.allclose(r.waypoints[0], (0.3, 0.0)) and np.allclose(r.waypoints[1], r.start)
+    assert np.allclose(r.trajectory.positions[0], (0.3, 0.0))
+    assert_collision_free(sp.grid(), r.waypoints[1:])
     with pytest.raises(PlanningError) as e:
         sp.plan([2.0, 3.0], start=(5.0, 0.0))  # in the middle of a 3 m block
     assert e.value.kind == "blocked_start"
@@ -454,7 +458,7 @@ def test_example_walks_are_plannable(folder):
         else:
             continue
         legs += 1
-        assert_collision_free(sp.grid(), r.waypoints)
+        assert_collision_free(sp.grid(), r.waypoints[1:] if r.start_snapped else r.waypoints)
         assert len(r.trajectory) >= 1
     assert legs >= 2
 
