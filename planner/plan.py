@@ -377,9 +377,9 @@ class ScenePlanner:
                 try:
                     seat = self.seat(object_id)
                 except InputError:
-                    if get(obj, "kind") != "mesh":
+                    if get(obj, "kind") != "mesh" or get(obj, "seat") is not None:
                         raise
-                    seat = None  # a mesh without a seat: approach it like a box
+                    seat = None  # no seat surface found on a mesh: approach it like a box
             if seat is not None:
                 probe = standing_spot(seat.center, seat.facing_yaw_deg, seat.front_offset, distance=o.stand_distance)
                 grid = self.grid([start, probe])
