@@ -22,6 +22,11 @@ from services.furniture import Seat
 REPO = Path(__file__).resolve().parents[1]
 
 
+@pytest.fixture(autouse=True)
+def _cache_dir(tmp_path, monkeypatch):
+    monkeypatch.setenv("INTERSCENE_CACHE_DIR", str(tmp_path / "cache"))
+
+
 def box(id_, x, y, sx, sy, sz=1.0, yaw=0.0, z=0.0):
     return {"id": id_, "kind": "box", "size": [sx, sy, sz], "pose": {"position": [x, y, z], "yaw_deg": yaw}}
 
@@ -61,8 +66,7 @@ def test_height_band_decides_what_blocks():
     assert np.allclose(rot.min(axis=0), (0.5, 0.0)) and np.allclose(rot.max(axis=0), (1.5, 2.0))
 
 
-def test_chair_footprint_and_mesh_hulls_sliced_to_band(tmp_path, monkeypatch):
-    monkeypatch.setenv("INTERSCENE_CACHE_DIR", str(tmp_path))
+def test_chair_footprint_and_mesh_hulls_sliced_to_band():
     chair = {"id": "c", "kind": "chair", "pose": {"position": [1.0, 2.0, 0.0], "yaw_deg": 90.0}}
     polys = object_footprints(chair)
     pts = np.concatenate(polys)
@@ -263,6 +267,15 @@ def test_goal_objects_and_input_errors():
         sp.plan({"point": [1, 2], "object": "table"})
     with pytest.raises(InputError):
         sp.plan([float("nan"), 0])
+    crate = trimesh.creation.box([1.0, 1.0, 1.0], trimesh.transformations.translation_matrix([0, 0, 0.5]))
+    mesh_obj = {"id": "crate", "kind": "mesh", "pose": {"position": [0.0, 3.0, 0.0], "yaw_deg": 0.0},
+                "mesh": {"data": base64.b64encode(crate.export(file_type="stl")).decode(), "format": "stl"}}
+    r = ScenePlanner(scene([mesh_obj], start=(0.0, 0.0))).plan("crate")  # no seat on it: walk up to it
+    assert r.goal_kind == "object" and abs(r.goal[1] - (2.5 - 0.25)) <= 0.05
+    mesh_obj["seat"] = {"position": [0.0, 0.0, 5.0], "facing_yaw_deg": 0.0}
+    with pytest.raises(InputError) as e:
+        ScenePlanner(scene([mesh_obj], start=(0.0, 0.0))).plan("crate")
+    assert e.value.loc == ["scene", "objects", 0, "seat", "position"]
     far = ScenePlanner(scene([box("x", 400.0, 400.0, 1, 1)], start=(-400.0, -400.0)))
     with pytest.raises(InputError) as e:
         far.plan([0.0, 0.0])
