@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.interpolate import PchipInterpolator
-from scipy.ndimage import gaussian_filter1d
+from scipy.ndimage import gaussian_filter1d, maximum_filter1d
 
 from services import humanoid as H
 from services.motion import Motion, lowest_point
@@ -587,16 +587,12 @@ def walk_steps(start: dict[str, Placement], t0: float, lengths: list[float], fir
         p = base + new_along * h + sign * half_width * lat
         ramp = 1.0 + slow_start * max(0, 2 - k)
         sw = swing * ramp
-        nxt_travel = (lengths[k + 1] + L) if k + 1 < len(lengths) else 0.0
-        st = Step(s, t, t + sw, float(p[0]), float(p[1]), yaw, clearance=0.035,
-                  heel_off=0.0, heel_strike=0.22 * min(1.0, travel / 1.1), strike_time=0.12)
-        # The heel of a trailing foot rolls up before it swings through a long step.
-        st.heel_off = 0.8 * min(1.0, max(0.0, travel - 0.3) / 0.8)
-        st.heel_off_time = 0.25
-        steps.append(st)
+        # A long step lands on the heel, and the trailing foot's heel rolls up first.
+        steps.append(Step(s, t, t + sw, float(p[0]), float(p[1]), yaw, clearance=0.035,
+                          heel_off=0.8 * min(1.0, max(0.0, travel - 0.3) / 0.8), heel_off_time=0.25,
+                          heel_strike=0.22 * min(1.0, travel / 1.1), strike_time=0.12))
         along[s] = new_along
         t += sw + double * ramp
-        del nxt_travel
     if close:
         s = seq[-1][0]
         s = "left" if s == "right" else "right"
@@ -694,6 +690,14 @@ class SeatLayout:
         return out
 
     def meta(self) -> dict:
+        """What a clip stores about its seat (world frame of the clip, metres, degrees):
+
+        seat: center [x, y, z] (seat-top centre, z = height), facing_yaw_deg (the way a
+        seated person faces), height, front_offset (centre to front edge); object:
+        kind + dims (`services.furniture.FurnitureDims` fields) and the pose that
+        places `build_furniture(kind, FurnitureDims(**dims))` under that seat:
+        position [x, y, 0] (floor under the seat centre) and yaw_deg;
+        seated_pelvis: the pelvis position once seated."""
         c = [float(self.centre[0]), float(self.centre[1]), float(self.height)]
         yaw_deg = math.degrees(self.facing)
         front = 0.5 * float(self.dims["seat_width"] if self.dims.get("round_seat")
@@ -745,18 +749,6 @@ def seat_layout(height: float, centre=(0.0, 0.0), facing: float = 0.0) -> SeatLa
     b = _LAYOUTS[key]
     return SeatLayout(b.height, b.kind, dict(b.dims), b.pelvis.copy(), b.foot_x,
                       np.array(centre, float), facing)
-
-
-def _thigh_capsule_points(q: np.ndarray) -> list[tuple[np.ndarray, float]]:
-    s = solver()
-    pts = []
-    for side in ik.SIDES:
-        pos, rot = s.body_pose(q, f"{side}_thigh")
-        g = H.BODIES[H.BODY_NAMES.index(f"{side}_thigh")].geoms[0]
-        r, half = g.size
-        for u in np.linspace(-1, 1, 9):
-            pts.append((pos + rot @ (np.array(g.pos) + np.array([0, 0, u * half])), r))
-    return pts
 
 
 def _seated_targets(lay: SeatLayout, pelvis_seat: np.ndarray, pitch: float = 0.0) -> ik.Targets:
@@ -829,10 +821,6 @@ SEATED_PITCH = -0.05  # the pelvis tips back a little when seated
 SEATED_ABDOMEN = 0.10  # and the spine leans forward a little
 
 
-def _com(q: np.ndarray) -> np.ndarray:
-    return solver().com(q)
-
-
 def _hand_on_thigh(q: np.ndarray, side: str, along: float = 0.62, out: float = 0.012) -> np.ndarray:
     """A hand centre resting on top of its thigh, `along` of the way to the knee."""
     pos, rot = solver().body_pose(q, f"{side}_thigh")
@@ -856,24 +844,16 @@ def _balance(plan: Plan, lay: SeatLayout, need: np.ndarray, margin: float = 0.03
     mass would be behind the heels while the frame needs the feet to carry the
     weight (`need`), and solve again."""
     heel = lay.foot_x + ik.HEEL_X + margin
-    extra = np.zeros(plan.num_frames)
     for _ in range(rounds):
         q = solve_plan(plan, q0)
-        com_x = np.array([lay.to_seat(_com(qi))[0] for qi in q])
+        com_x = np.array([lay.to_seat(solver().com(qi))[0] for qi in q])
         deficit = np.where(need, np.maximum(heel - com_x, 0.0), 0.0)
         if deficit.max() < 0.004:
             break
-        add = _smooth(maximum_filter(deficit, 5) / 0.12, 2.0)
-        extra += add
+        add = _smooth(maximum_filter1d(deficit, 5, mode="nearest") / 0.12, 2.0)
         plan.pelvis_ypr[:, 1] += 0.55 * add
         plan.posture[:, _h("abdomen_y")] += 0.45 * add
     return q
-
-
-def maximum_filter(x: np.ndarray, size: int) -> np.ndarray:
-    from scipy.ndimage import maximum_filter1d
-
-    return maximum_filter1d(x, size, mode="nearest")
 
 
 def _hands_plan(plan: Plan, q: np.ndarray, weight: np.ndarray, along: float = 0.62) -> None:
@@ -901,10 +881,6 @@ def _seated_channels(plan: Plan, lay: SeatLayout, m: np.ndarray, rng: np.random.
     plan.posture[m, _h("abdomen_z")] += sway(0.05, 0.07, 0.13)
     plan.head_yaw[m] += sway(0.35, 0.06, 0.15)
     plan.head_pitch[m] += sway(0.12, 0.08, 0.21)
-
-
-def _sit_tags(kind: str) -> tuple[str, ...]:
-    return ("sit",)
 
 
 APPROACH = (0.3, 0.5, 0.55, 0.45)  # walking steps up to a seat
