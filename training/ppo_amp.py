@@ -31,7 +31,9 @@ class AmpPpoConfig:
     minibatches: int = 4
     clip: float = 0.2
     value_clip: float = 0.2
-    lr: float = 1e-4
+    lr: float = 1e-4  # initial; adapted to keep the policy's KL step near desired_kl
+    desired_kl: float = 0.01
+    lr_bounds: tuple[float, float] = (1e-6, 1e-3)
     disc_lr: float = 1e-4
     max_grad_norm: float = 1.0
     action_std: float = 0.055  # fixed exploration noise in action units (about 9 deg on a hip)
@@ -45,7 +47,9 @@ class AmpPpoConfig:
     disc_weight_decay: float = 1e-4
     disc_replay_size: int = 200_000
     obs_clip: float = 5.0
-    bf16: bool = True  # autocast the learner on CPUs with AMX
+    # Autocast the discriminator to bf16 on CPUs with AMX. Never the actor: bf16's
+    # 8-bit mantissa turns the PPO ratio of a 28-D Gaussian with std 0.055 into noise.
+    disc_bf16: bool = True
     seed: int = 0
     torch_threads: int = 1  # the learner on one core: robust when the other core is busy
     checkpoint_minutes: float = 10.0
@@ -140,6 +144,7 @@ class Rollout:
 
     obs: torch.Tensor
     actions: torch.Tensor
+    means: torch.Tensor  # action means at collection, for the KL of each update
     logp: torch.Tensor
     values: torch.Tensor
     rewards: torch.Tensor
@@ -150,7 +155,8 @@ class Rollout:
     @staticmethod
     def allocate(horizon, n, obs_dim, act_dim, amp_dim) -> "Rollout":
         z = lambda *s: torch.zeros(*s)
-        return Rollout(z(horizon, n, obs_dim), z(horizon, n, act_dim), z(horizon, n), z(horizon, n),
+        return Rollout(z(horizon, n, obs_dim), z(horizon, n, act_dim), z(horizon, n, act_dim),
+                       z(horizon, n), z(horizon, n),
                        z(horizon, n), z(horizon, n), z(horizon, n), z(horizon, n, amp_dim))
 
 
@@ -185,6 +191,7 @@ class AmpPpo:
         self.critic = Critic(obs_dim, cfg.critic_hidden, cfg.obs_clip)
         self.disc = Discriminator(amp_dim, cfg.disc_hidden, demo_amp.mean(0), demo_amp.std(0))
         self.demo = torch.as_tensor(demo_amp, dtype=torch.float32)
+        self.lr = cfg.lr
         self.opt = torch.optim.Adam(list(self.actor.parameters()) + list(self.critic.parameters()), lr=cfg.lr)
         self.disc_opt = torch.optim.Adam(self.disc.parameters(), lr=cfg.disc_lr)
         self.replay = torch.zeros(cfg.disc_replay_size, amp_dim)
@@ -216,6 +223,7 @@ class AmpPpo:
             action = dist.sample()
             s.obs[t] = self.obs
             s.actions[t] = action
+            s.means[t] = dist.mean
             s.logp[t] = dist.log_prob(action).sum(-1)
             s.values[t] = self._value(self.obs)
             self.state, out = self.env.step(self.rng, self.state, action.numpy().astype(np.float64))
@@ -250,7 +258,7 @@ class AmpPpo:
 
     # -- learning ---------------------------------------------------------------------
     def _autocast(self):
-        return torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.bf16)
+        return torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.disc_bf16)
 
     def update(self) -> dict:
         cfg, s = self.cfg, self.storage
@@ -262,7 +270,7 @@ class AmpPpo:
             self.critic.ret_std.copy_(0.9 * self.critic.ret_std + 0.1 * returns.std().clamp(min=1e-2))
         n = cfg.horizon * cfg.num_envs
         flat = lambda x: x.reshape(n, *x.shape[2:])
-        obs, actions, old_logp = flat(s.obs), flat(s.actions), flat(s.logp)
+        obs, actions, old_logp, old_means = flat(s.obs), flat(s.actions), flat(s.logp), flat(s.means)
         old_values, adv, returns = flat(s.values), flat(adv), flat(returns)
         adv = (adv - adv.mean()) / (adv.std() + 1e-8)
         amp_policy = flat(s.amp_obs)
@@ -271,24 +279,34 @@ class AmpPpo:
         returns_n = (returns - v_shift) / v_scale
         mb = n // cfg.minibatches
         log = {"policy_loss": 0.0, "value_loss": 0.0, "disc_loss": 0.0, "disc_demo": 0.0,
-               "disc_policy": 0.0, "grad_penalty": 0.0, "clip_frac": 0.0}
+               "disc_policy": 0.0, "grad_penalty": 0.0, "clip_frac": 0.0, "kl": 0.0}
         count = 0
         for _ in range(cfg.epochs):
             perm = torch.randperm(n)
             for k in range(cfg.minibatches):
                 idx = perm[k * mb:(k + 1) * mb]
-                with self._autocast():
-                    mean = self.actor(obs[idx])
-                    logp = torch.distributions.Normal(mean.float(), cfg.action_std).log_prob(actions[idx]).sum(-1)
-                    ratio = torch.exp(logp - old_logp[idx])
-                    a = adv[idx]
-                    pl = -torch.min(ratio * a, torch.clamp(ratio, 1 - cfg.clip, 1 + cfg.clip) * a).mean()
-                    v = self.critic(obs[idx]).float()
-                    v_clipped = old_values_n[idx] + torch.clamp(v - old_values_n[idx], -cfg.value_clip, cfg.value_clip)
-                    vl = torch.max((v - returns_n[idx]) ** 2, (v_clipped - returns_n[idx]) ** 2).mean()
-                    # Keep the action means inside the valid range.
-                    bound = torch.clamp(mean.float().abs() - 1.0, min=0.0).pow(2).sum(-1).mean()
-                    loss = pl + 0.5 * vl + 10.0 * bound
+                mean = self.actor(obs[idx])
+                with torch.no_grad():
+                    # KL(old || new) of Gaussians sharing one fixed std; adapt the step.
+                    kl = ((mean - old_means[idx]) ** 2).sum(-1).mean() / (2 * cfg.action_std ** 2)
+                    lo, hi = cfg.lr_bounds
+                    if kl > 2.0 * cfg.desired_kl:
+                        self.lr = max(lo, self.lr / 1.5)
+                    elif kl < 0.5 * cfg.desired_kl:
+                        self.lr = min(hi, self.lr * 1.5)
+                    for group in self.opt.param_groups:
+                        group["lr"] = self.lr
+                log["kl"] += float(kl)
+                logp = torch.distributions.Normal(mean, cfg.action_std).log_prob(actions[idx]).sum(-1)
+                ratio = torch.exp(logp - old_logp[idx])
+                a = adv[idx]
+                pl = -torch.min(ratio * a, torch.clamp(ratio, 1 - cfg.clip, 1 + cfg.clip) * a).mean()
+                v = self.critic(obs[idx])
+                v_clipped = old_values_n[idx] + torch.clamp(v - old_values_n[idx], -cfg.value_clip, cfg.value_clip)
+                vl = torch.max((v - returns_n[idx]) ** 2, (v_clipped - returns_n[idx]) ** 2).mean()
+                # Keep the action means inside the valid range.
+                bound = torch.clamp(mean.abs() - 1.0, min=0.0).pow(2).sum(-1).mean()
+                loss = pl + 0.5 * vl + 10.0 * bound
                 self.opt.zero_grad(set_to_none=True)
                 loss.backward()
                 pl, vl = pl.detach(), vl.detach()
@@ -363,6 +381,7 @@ class AmpPpo:
                 "episode_length": float(np.mean(self.finished_lens[-200:])) if recent else float("nan"),
                 "env_steps_per_s": self.cfg.horizon * self.cfg.num_envs / (t2 - t0),
                 "collect_s": t1 - t0, "update_s": t2 - t1, "wall_hours": self.train_seconds / 3600,
+                "lr": self.lr,
             })
             self.finished_returns = self.finished_returns[-200:]
             self.finished_lens = self.finished_lens[-200:]
@@ -385,6 +404,7 @@ class AmpPpo:
                   f"task {stats['task_reward']:.3f} style {stats['style_reward']:.3f} "
                   f"succ {stats['success']:.3f} ep_len {stats['episode_length']:.1f} "
                   f"D(demo) {stats['disc_demo']:.2f} D(pol) {stats['disc_policy']:.2f} "
+                  f"kl {stats['kl']:.3f} lr {stats['lr']:.1e} "
                   f"sps {stats['env_steps_per_s']:.0f} (collect {stats['collect_s']:.2f}s "
                   f"update {stats['update_s']:.2f}s)", flush=True)
 
@@ -395,7 +415,7 @@ class AmpPpo:
         tmp = path.with_suffix(".tmp")
         torch.save({
             "config": asdict(self.cfg), "iteration": self.iteration, "env_steps": self.env_steps,
-            "train_seconds": self.train_seconds,
+            "train_seconds": self.train_seconds, "lr": self.lr,
             "actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
             "disc": self.disc.state_dict(),
         }, tmp)
@@ -410,3 +430,4 @@ class AmpPpo:
         self.iteration = ckpt["iteration"]
         self.env_steps = ckpt["env_steps"]
         self.train_seconds = ckpt.get("train_seconds", 0.0)
+        self.lr = ckpt.get("lr", self.cfg.lr)

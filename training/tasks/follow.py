@@ -62,7 +62,8 @@ def generate_trajectories(rng: np.random.Generator, start_xy: np.ndarray, start_
 @dataclass
 class FollowTask:
     episode_s: float = 10.0
-    fail_distance: float = 1.0
+    # Generous: a policy that cannot walk yet must still learn to stand, not be cut off.
+    fail_distance: float = 3.0
     style: TrajectoryStyle = TrajectoryStyle()
     goal_dim: int = O.FOLLOW_GOAL_DIM
 
