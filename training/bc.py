@@ -14,9 +14,10 @@ from services import humanoid as H
 from services import observations as O
 
 
-def bc_dataset(motion_lib, demo_goals) -> tuple[np.ndarray, np.ndarray]:
+def bc_dataset(motions, demo_goals) -> tuple[np.ndarray, np.ndarray]:
+    """`demo_goals(motion)` gives the task's goal features for every frame."""
     obs, act = [], []
-    for m in motion_lib.motions:
+    for m in motions:
         qv = m.qvel()
         bs = O.body_states(m.qpos, qv)
         o = np.concatenate([O.character_state(bs), demo_goals(m)], axis=1)[:-1]

@@ -15,12 +15,15 @@ RUNS = Path(__file__).parent / "runs"
 
 
 def make_task(task: str):
+    """(task object, goal name in the manifest, motion tags for the env's library)."""
     if task == "follow":
         from training.tasks.follow import FollowTask
 
-        from training.tasks.follow import demo_goals
+        return FollowTask(), "follow_goal", ["locomotion", "idle"]
+    if task == "sit":
+        from training.tasks.sit import SitTask
 
-        return FollowTask(), "follow_goal", ["locomotion", "idle"], demo_goals
+        return SitTask(), "object_goal", ["locomotion", "idle"]
     raise SystemExit(f"task {task!r} is not trainable yet")
 
 
@@ -28,15 +31,16 @@ def build_trainer(task: str, run_dir: Path, seed: int = 0, cfg: AmpPpoConfig | N
     from training.env import BatchedEnv
     from training.motion_lib import MotionLibrary
 
-    task_obj, _, tags, _ = make_task(task)
+    task_obj, _, tags = make_task(task)
     cfg = cfg or AmpPpoConfig(seed=seed)
     lib = MotionLibrary.from_dir(tags=tuple(tags))
     env = BatchedEnv(task_obj, lib, cfg.num_envs)
-    return AmpPpo(cfg, env, lib.amp_transitions(), run_dir)
+    demo = task_obj.demo_amp(lib) if hasattr(task_obj, "demo_amp") else lib.amp_transitions()
+    return AmpPpo(cfg, env, demo, run_dir)
 
 
 def export_policy(trainer: AmpPpo, task: str, models_dir: Path = MODELS_DIR) -> dict:
-    _, goal_name, _, _ = make_task(task)
+    _, goal_name, _ = make_task(task)
     path = models_dir / f"{task}.onnx"
     diff = export_actor(trainer.actor, trainer.env.obs_dim, path)
     return register(task, path, goal_name, trainer.env.task.goal_dim, {
@@ -49,8 +53,8 @@ def warm_start(trainer: AmpPpo, task: str, steps: int = 1500) -> None:
     """Behaviour-clone the reference motions into the fresh actor (see training/bc.py)."""
     from training.bc import bc_dataset, pretrain_actor
 
-    *_, demo_goals = make_task(task)
-    obs, actions = bc_dataset(trainer.env.motion_lib, demo_goals)
+    task_obj = trainer.env.task
+    obs, actions = bc_dataset(task_obj.bc_motions(trainer.env.motion_lib), task_obj.demo_goals)
     loss = pretrain_actor(trainer.actor, obs, actions, steps=steps, seed=trainer.cfg.seed)
     print(f"behaviour-cloning warm start: {len(obs)} reference frames, final loss {loss:.2e}")
 

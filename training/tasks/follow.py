@@ -102,6 +102,12 @@ class FollowTask:
     def fallen(self, bs):
         return fallen_standing(bs)
 
+    def bc_motions(self, motion_lib):
+        return motion_lib.motions
+
+    def demo_goals(self, motion) -> np.ndarray:
+        return demo_goals(motion)
+
 
 def demo_goals(motion) -> np.ndarray:
     """Goal features a reference clip implies: its own root path over the next 0.9 s

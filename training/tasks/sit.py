@@ -18,6 +18,7 @@ import numpy as np
 from services import furniture as F
 from services import humanoid as H
 from services import observations as O
+from services.motion import Motion
 from training.tasks.common import HEAD, PELVIS, place_states
 
 SUCCESS_RADIUS = 0.2
@@ -61,6 +62,42 @@ class SeatObject:
         return SeatObject(furniture, np.zeros(3), 0.0, furniture.bounding_box_corners(),
                           np.asarray(furniture.seat.sit_target(), dtype=float))
 
+    @staticmethod
+    def from_clip_meta(meta: dict) -> "SeatObject":
+        """The object a reference clip was made for, posed as in the clip."""
+        o = meta["object"]
+        furniture = F.build_furniture(o["kind"], F.dims_from_spec(o["kind"], o["dims"]))
+        pos, yaw_deg = np.asarray(o["position"], dtype=float), float(o["yaw_deg"])
+        corners = F.pose_points(furniture.bounding_box_corners(), pos, yaw_deg)
+        seat = furniture.seat.posed(pos, yaw_deg)
+        return SeatObject(furniture, pos, np.radians(yaw_deg), corners, np.asarray(seat.sit_target()))
+
+    def features(self, bs: O.BodyStates) -> np.ndarray:
+        """object_goal of this one object for every state in `bs`."""
+        n = bs.pos.shape[0]
+        return O.object_goal(bs, np.tile(self.position, (n, 1)), np.full(n, self.yaw),
+                             np.tile(self.bbox_corners, (n, 1, 1)), np.tile(self.target, (n, 1)))
+
+
+def sit_clips(tag: str = "sit") -> list[Motion]:
+    """Reference clips made for a seat (they carry the seat in their meta)."""
+    from training.motion_lib import CLIP_DIR
+
+    clips = [Motion.load(p) for p in sorted(CLIP_DIR.glob("*.npz"))]
+    return [m for m in clips if tag in m.tags and (m.meta or {}).get("object")]
+
+
+def align_to_seat(motion: Motion, seat: F.Seat) -> tuple[np.ndarray, np.ndarray]:
+    """The clip's frames moved so its seat lands on `seat` (centre and facing)."""
+    clip_seat = motion.meta["seat"]
+    c_clip = np.asarray(clip_seat["center"][:2])
+    turn = np.radians(seat.facing_yaw_deg - clip_seat["facing_yaw_deg"])
+    c, s_ = np.cos(turn), np.sin(turn)
+    rel = motion.qpos[:, :2] - c_clip
+    xy = np.stack([c * rel[:, 0] - s_ * rel[:, 1], s_ * rel[:, 0] + c * rel[:, 1]], 1)
+    xy += np.asarray(seat.center[:2])
+    return place_states(motion.qpos, motion.qvel(), xy, np.full(motion.num_frames, turn))
+
 
 @dataclass
 class SitTask:
@@ -69,6 +106,8 @@ class SitTask:
     objects_per_kind: int = 30
     split: str = "train"
     start_distance: tuple[float, float] = (1.0, 5.0)
+    clip_init_prob: float = 0.7  # share of resets from sit clips aligned to the env's seat
+    max_init_penetration: float = 0.01  # reference frames deeper into the object are skipped
     goal_dim: int = O.OBJECT_GOAL_DIM
     objects: list[SeatObject] = field(default_factory=list)
 
@@ -77,6 +116,18 @@ class SitTask:
             samples = [s for kind in F.KINDS
                        for s in F.furniture_split(self.split, self.objects_per_kind, kind=kind)]
             self.objects = [SeatObject.at_origin(s.build()) for s in samples]
+        self.clips = sit_clips("sit")
+        self._init_states: list[tuple[np.ndarray, np.ndarray]] = []
+
+    def _clip_frames_for(self, obj: SeatObject) -> tuple[np.ndarray, np.ndarray]:
+        """Frames of the sit clips made for the nearest seat height, aligned to `obj`."""
+        if not self.clips:
+            return np.zeros((0, H.QPOS_SIZE)), np.zeros((0, H.QVEL_SIZE))
+        heights = np.array([m.meta["seat"]["height"] for m in self.clips])
+        best = np.abs(heights - obj.furniture.seat.height)
+        chosen = [m for m, d in zip(self.clips, best) if d <= best.min() + 1e-6]
+        parts = [align_to_seat(m, obj.furniture.seat) for m in chosen]
+        return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
 
     @property
     def episode_steps(self) -> int:
@@ -87,7 +138,27 @@ class SitTask:
 
         models = [mujoco.MjModel.from_xml_string(H.humanoid_mjcf(furniture_geoms_xml(o.furniture)))
                   for o in self.objects]
+        self._init_states = [self._valid_frames(m, o) for m, o in zip(models, self.objects)]
         return [models[i % len(models)] for i in range(num_envs)]
+
+    def _valid_frames(self, model, obj: SeatObject) -> tuple[np.ndarray, np.ndarray]:
+        """Aligned reference frames that don't sink into this object (the paper skips
+        penetrating frames during reference state init)."""
+        import mujoco
+
+        qpos, qvel = self._clip_frames_for(obj)
+        data = mujoco.MjData(model)
+        obj_geoms = {i for i in range(model.ngeom) if model.geom(i).name.startswith("obj:")}
+        keep = np.zeros(len(qpos), dtype=bool)
+        for k, q in enumerate(qpos):
+            data.qpos[:] = q
+            mujoco.mj_forward(model, data)
+            depth = 0.0
+            for c in data.contact[: data.ncon]:
+                if c.geom1 in obj_geoms or c.geom2 in obj_geoms:
+                    depth = min(depth, c.dist)
+            keep[k] = depth > -self.max_init_penetration
+        return qpos[keep], qvel[keep]
 
     def object_arrays(self, index: np.ndarray):
         objs = [self.objects[i] for i in index]
@@ -107,11 +178,37 @@ class SitTask:
 
         yaw_now = heading_yaw(body_states(qpos, qvel).rot[:, 0])
         qpos, qvel = place_states(qpos, qvel, xy, rng.uniform(-np.pi, np.pi, n) - yaw_now)
+        # Reference state init from the sit clips, aligned to each env's own seat.
+        from_clip = rng.random(n) < self.clip_init_prob
+        for i in np.flatnonzero(from_clip):
+            frames_q, frames_v = self._init_states[obj_index[i]] if self._init_states else ((), ())
+            if len(frames_q):
+                f = rng.integers(len(frames_q))
+                qpos[i], qvel[i] = frames_q[f], frames_v[f]
         return qpos, qvel, {"obj_index": obj_index, "near_steps": np.zeros(n, dtype=np.int64)}
 
     def goal(self, task, bs, steps):
         pos, yaw, corners, target = self.object_arrays(task["obj_index"])
         return O.object_goal(bs, pos, yaw, corners, target)
+
+    def demo_amp(self, motion_lib) -> np.ndarray:
+        """Reference transitions of the sit clips with their own object as condition."""
+        out = []
+        for m in self.clips:
+            qv = m.qvel()
+            bs = O.body_states(m.qpos, qv)
+            frame = O.amp_frame(bs, m.qpos, qv)
+            cond = SeatObject.from_clip_meta(m.meta).features(bs)[:, :O.OBJECT_FEATURE_DIM]
+            out.append(np.concatenate([frame[:-1], frame[1:], cond[1:]], axis=1))
+        return np.concatenate(out)
+
+    def bc_motions(self, motion_lib) -> list[Motion]:
+        return self.clips
+
+    def demo_goals(self, motion: Motion) -> np.ndarray:
+        """The goal a sit clip implies: its own seat and sit target."""
+        bs = O.body_states(motion.qpos, motion.qvel())
+        return SeatObject.from_clip_meta(motion.meta).features(bs)
 
     def amp_condition(self, task, bs):
         """The discriminator also sees the object (features without the target)."""
