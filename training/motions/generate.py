@@ -156,12 +156,12 @@ Placement = tuple[float, float, float]  # ankle x, y and yaw of a foot on the fl
 
 
 def foot_tracks(t: np.ndarray, start: dict[str, Placement], steps: list[Step]) -> dict[str, np.ndarray]:
-    """Per side (T, 6): ankle-xy x, y, yaw, pitch (+ heel up over the toe edge,
-    - toes up over the heel edge), lift, and the swing phase (0..1 in the air,
-    -1 on the floor), at times `t`."""
+    """Per side (T, 7): ankle-xy x, y, yaw, pitch (+ heel up over the toe edge,
+    - toes up over the heel edge), lift, the swing phase (0..1 in the air, -1 on
+    the floor) and, in the air, how far the step carries the foot, at times `t`."""
     out = {}
     for side in ik.SIDES:
-        tr = np.zeros((len(t), 6))
+        tr = np.zeros((len(t), 7))
         tr[:, 5] = -1.0
         cur = np.array(start[side], float)
         tr[:, 0:3] = cur
@@ -180,11 +180,13 @@ def foot_tracks(t: np.ndarray, start: dict[str, Placement], steps: list[Step]) -
             tr[m, 3] = s.heel_off + (-s.heel_strike - s.heel_off) * ease(u)
             tr[m, 4] = s.clearance * np.sin(np.pi * u) ** 0.8
             tr[m, 5] = u
+            tr[m, 6] = float(np.linalg.norm(new[:2] - cur[:2]))
             after = t > s.t_on
             tr[after, 0:2] = new[:2]
             tr[after, 2] = cur[2] + dyaw
             tr[after, 3:5] = 0.0
             tr[after, 5] = -1.0
+            tr[after, 6] = 0.0
             if s.heel_strike:
                 m = after & (t < s.t_on + s.strike_time)
                 tr[m, 3] = -s.heel_strike * (1 - ease((t[m] - s.t_on) / s.strike_time))
@@ -292,7 +294,8 @@ def swing_pull_in(pelvis: np.ndarray, pelvis_rot: np.ndarray, feet: dict[str, np
     """Ankle shifts (T, 3) per side that keep a swinging leg's hip-ankle distance
     under REACH - bend * f(u), f peaking early in the swing (u = 1/4) and fading
     before touch-down: the foot is drawn up towards the hip, the knee folding in the
-    air as in a real swing, instead of trailing behind on a straight leg."""
+    air as in a real swing, instead of trailing behind on a straight leg. Short steps
+    (turning on the spot, side steps) fold the knee about half as much."""
     out = {}
     for side in ik.SIDES:
         off = H.BODY_OFFSETS[H.BODY_NAMES.index(f"{side}_thigh")]
@@ -302,7 +305,8 @@ def swing_pull_in(pelvis: np.ndarray, pelvis_rot: np.ndarray, feet: dict[str, np
             hip = pelvis[i] + pelvis_rot[i] @ off
             d = float(np.linalg.norm(hip - a))
             u = feet[side][i, 5]
-            r = REACH - bend * (256.0 / 27.0) * u * (1.0 - u) ** 3
+            k = bend * min(1.0, max(0.5, feet[side][i, 6] / 0.5))
+            r = REACH - k * (256.0 / 27.0) * u * (1.0 - u) ** 3
             if d > r:
                 shift[i] = (hip - a) * (1.0 - r / d)
         shift = _smooth(shift, 1.0)
@@ -821,15 +825,29 @@ SEATED_PITCH = -0.05  # the pelvis tips back a little when seated
 SEATED_ABDOMEN = 0.10  # and the spine leans forward a little
 
 
-def _hand_on_thigh(q: np.ndarray, side: str, along: float = 0.62, out: float = 0.012) -> np.ndarray:
-    """A hand centre resting on top of its thigh, `along` of the way to the knee."""
-    pos, rot = solver().body_pose(q, f"{side}_thigh")
+ARM_LEN = float(-H.BODY_OFFSETS[H.BODY_NAMES.index("right_lower_arm")][2]
+                - H.BODY_OFFSETS[H.BODY_NAMES.index("right_hand")][2])
+
+
+def _hand_on_thigh(q: np.ndarray, side: str, along: float = 0.62, out: float = 0.012,
+                   reach: float = 0.88) -> np.ndarray:
+    """A hand centre resting on top of its thigh, `along` of the way to the knee, or
+    nearer the hip where that is beyond `reach` of the arm's length (a straight
+    elbow would make the arm's IK jerky)."""
+    s = solver()
+    pos, rot = s.body_pose(q, f"{side}_thigh")
+    shoulder = s.body_pose(q, f"{side}_upper_arm")[0]
     g = H.BODIES[H.BODY_NAMES.index(f"{side}_thigh")].geoms[0]
     hand_r = H.BODIES[H.BODY_NAMES.index(f"{side}_hand")].geoms[0].size[0]
-    axis_pt = pos + rot @ np.array([0.0, 0.0, -along * ik.THIGH_LEN])
     up = rot[:, 0]  # the thigh's front, which points up once the hip is flexed
     lateral = rot[:, 1] * (-1.0 if side == "right" else 1.0)
-    return axis_pt + up * (g.size[0] + hand_r + 0.004) + lateral * out
+    a = along
+    while True:
+        p = (pos + rot @ np.array([0.0, 0.0, -a * ik.THIGH_LEN])
+             + up * (g.size[0] + hand_r + 0.004) + lateral * out)
+        if np.linalg.norm(p - shoulder) <= reach * ARM_LEN or a <= 0.2:
+            return p
+        a -= 0.01
 
 
 def _lean_shape(s, peak: float = 0.62):
@@ -987,7 +1005,7 @@ def _seated_plan(lay: SeatLayout, t_end: float, fps: float = FPS) -> Plan:
     n = len(t)
     feet = {}
     for side, (x, y, yaw) in lay.feet().items():
-        tr = np.zeros((n, 6))
+        tr = np.zeros((n, 7))
         tr[:, 0], tr[:, 1], tr[:, 2], tr[:, 5] = x, y, yaw, -1.0
         feet[side] = tr
     posture = np.tile(rest_posture(), (n, 1))
