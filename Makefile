@@ -14,8 +14,14 @@ $(STAMP): pyproject.toml
 
 install: $(STAMP)
 
+# Exit 1 from synthesize means the clip was written but the motion failed (a fall,
+# a timeout): the demo still shows it. Bad input (2) or a policy problem (3) fail.
+DEMO ?= corridor_walk
 demo: $(STAMP)
-	$(BIN)/interscene synthesize examples/two_chairs/scene.json examples/two_chairs/instruction.json -o out/demo --seed 0
+	@$(BIN)/interscene synthesize examples/$(DEMO)/scene.json examples/$(DEMO)/instruction.json -o out/demo --seed 0; \
+	rc=$$?; \
+	if [ $$rc -eq 1 ]; then echo "demo: clip written to out/demo, but the motion failed: see out/demo/metrics.json"; \
+	elif [ $$rc -ne 0 ]; then exit $$rc; else echo "demo: clip written to out/demo"; fi
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q -m "not slow" tests
