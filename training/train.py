@@ -24,6 +24,10 @@ def make_task(task: str):
         from training.tasks.sit import SitTask
 
         return SitTask(), "object_goal", ["locomotion", "idle"]
+    if task == "getup":
+        from training.tasks.sit import GetUpTask
+
+        return GetUpTask(), "object_goal", ["locomotion", "idle"]
     raise SystemExit(f"task {task!r} is not trainable yet")
 
 

@@ -87,16 +87,44 @@ def sit_clips(tag: str = "sit") -> list[Motion]:
     return [m for m in clips if tag in m.tags and (m.meta or {}).get("object")]
 
 
+def seated_frames(motion: Motion) -> np.ndarray:
+    """Mask of the frames in which the clip's pelvis rests on its seat."""
+    t = np.arange(motion.num_frames)
+    phases = motion.meta.get("phases", {})
+    if "seated" in motion.tags:
+        return np.ones(motion.num_frames, dtype=bool)
+    if "seated_from" in phases:
+        return t >= phases["seated_from"]
+    if "seat_off" in phases:
+        return t < phases["seat_off"]
+    return np.zeros(motion.num_frames, dtype=bool)
+
+
+def clips_below(clips: list[Motion], height: float) -> list[Motion]:
+    """The clips made for the highest seat not above `height` (seated frames are
+    then raised onto the seat; a lower clip never sinks into it)."""
+    heights = np.array([m.meta["seat"]["height"] for m in clips])
+    ok = heights <= height + 1e-6
+    best = heights[ok].max() if ok.any() else heights.min()
+    return [m for m, h in zip(clips, heights) if abs(h - best) < 1e-6]
+
+
 def align_to_seat(motion: Motion, seat: F.Seat) -> tuple[np.ndarray, np.ndarray]:
-    """The clip's frames moved so its seat lands on `seat` (centre and facing)."""
+    """The clip's frames moved so its seat's front edge lands on `seat`'s (the legs
+    relate to the front edge, whatever the seat depth) with the same facing; the
+    seated frames are raised by the difference in seat height."""
     clip_seat = motion.meta["seat"]
-    c_clip = np.asarray(clip_seat["center"][:2])
-    turn = np.radians(seat.facing_yaw_deg - clip_seat["facing_yaw_deg"])
+    clip_yaw = np.radians(clip_seat["facing_yaw_deg"])
+    front_clip = (np.asarray(clip_seat["center"][:2])
+                  + clip_seat["front_offset"] * np.array([np.cos(clip_yaw), np.sin(clip_yaw)]))
+    turn = np.radians(seat.facing_yaw_deg) - clip_yaw
     c, s_ = np.cos(turn), np.sin(turn)
-    rel = motion.qpos[:, :2] - c_clip
+    rel = motion.qpos[:, :2] - front_clip
     xy = np.stack([c * rel[:, 0] - s_ * rel[:, 1], s_ * rel[:, 0] + c * rel[:, 1]], 1)
-    xy += np.asarray(seat.center[:2])
-    return place_states(motion.qpos, motion.qvel(), xy, np.full(motion.num_frames, turn))
+    xy += np.asarray(seat.front_center)
+    qpos, qvel = place_states(motion.qpos, motion.qvel(), xy, np.full(motion.num_frames, turn))
+    qpos[seated_frames(motion), 2] += seat.height - clip_seat["height"]
+    return qpos, qvel
 
 
 @dataclass
@@ -120,13 +148,11 @@ class SitTask:
         self._init_states: list[tuple[np.ndarray, np.ndarray]] = []
 
     def _clip_frames_for(self, obj: SeatObject) -> tuple[np.ndarray, np.ndarray]:
-        """Frames of the sit clips made for the nearest seat height, aligned to `obj`."""
+        """Frames of the sit clips made for the nearest lower seat, aligned to `obj`."""
         if not self.clips:
             return np.zeros((0, H.QPOS_SIZE)), np.zeros((0, H.QVEL_SIZE))
-        heights = np.array([m.meta["seat"]["height"] for m in self.clips])
-        best = np.abs(heights - obj.furniture.seat.height)
-        chosen = [m for m, d in zip(self.clips, best) if d <= best.min() + 1e-6]
-        parts = [align_to_seat(m, obj.furniture.seat) for m in chosen]
+        parts = [align_to_seat(m, obj.furniture.seat)
+                 for m in clips_below(self.clips, obj.furniture.seat.height)]
         return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
 
     @property
@@ -232,3 +258,71 @@ class SitTask:
 
     def fallen(self, bs):
         return (bs.pos[:, HEAD, 2] < 0.6) | (bs.pos[:, PELVIS, 2] < 0.2)
+
+
+@dataclass
+class GetUpTask(SitTask):
+    """InterCon's get-up task: from a seated state, stand up in front of the seat.
+
+    Episodes start seated on the env's object. Until the sit policy's seated-pose
+    database exists (training/seated_poses.py), the seated states are reference
+    frames of the seated clips aligned to each seat, with penetrating frames
+    skipped. The root target is fixed when the episode starts, from the feet
+    (`services.observations.getup_target`); the reward is r_near only.
+    """
+
+    clip_init_prob: float = 1.0
+    seated_db: str | None = None  # npz of seated states per object, when available
+
+    def __post_init__(self):
+        super().__post_init__()
+        self.init_clips = [m for m in self.clips if "seated" in m.tags] + [
+            m for m in sit_clips("getup")]
+        self.clips = sit_clips("getup")  # the discriminator's and BC's reference
+
+    def _clip_frames_for(self, obj: SeatObject) -> tuple[np.ndarray, np.ndarray]:
+        """Seated frames only: seated idle clips, and get-up clips before the seat-off."""
+        qs, vs = [], []
+        for m in clips_below(self.init_clips, obj.furniture.seat.height):
+            q, v = align_to_seat(m, obj.furniture.seat)
+            seated = seated_frames(m)
+            qs.append(q[seated])
+            vs.append(v[seated])
+        return np.concatenate(qs), np.concatenate(vs)
+
+    def reset(self, rng, env_ids, motion_lib):
+        n = len(env_ids)
+        obj_index = np.asarray(env_ids) % len(self.objects)
+        qpos = np.empty((n, H.QPOS_SIZE))
+        qvel = np.empty((n, H.QVEL_SIZE))
+        for i, o in enumerate(obj_index):
+            frames_q, frames_v = self._init_states[o]
+            f = rng.integers(len(frames_q))
+            qpos[i], qvel[i] = frames_q[f], frames_v[f]
+        facing = np.array([self.objects[o].furniture.seat.facing for o in obj_index])
+        target = O.getup_target(O.body_states(qpos, qvel), facing)
+        return qpos, qvel, {"obj_index": obj_index, "near_steps": np.zeros(n, dtype=np.int64),
+                            "target": target}
+
+    def goal(self, task, bs, steps):
+        pos, yaw, corners, _ = self.object_arrays(task["obj_index"])
+        return O.object_goal(bs, pos, yaw, corners, task["target"])
+
+    def evaluate(self, task, bs, steps):
+        err = np.linalg.norm(task["target"] - bs.pos[:, PELVIS], axis=1)
+        reward = np.exp(-10.0 * err ** 2)
+        success = err < SUCCESS_RADIUS
+        task["near_steps"] += success
+        trunc = (task["near_steps"] >= self.iet_steps) if self.iet_steps else np.zeros_like(success)
+        return reward, success, np.zeros_like(success), trunc
+
+    def demo_goals(self, motion: Motion) -> np.ndarray:
+        """A get-up clip's goal: its seat, and the target its starting feet give."""
+        bs = O.body_states(motion.qpos, motion.qvel())
+        obj = SeatObject.from_clip_meta(motion.meta)
+        n = motion.num_frames
+        facing = np.tile([np.cos(obj.yaw), np.sin(obj.yaw)], (n, 1))
+        start = O.BodyStates(bs.pos[:1], bs.rot[:1], bs.linvel[:1], bs.angvel[:1])
+        target = np.tile(O.getup_target(start, facing[:1]), (n, 1))
+        return O.object_goal(bs, np.tile(obj.position, (n, 1)), np.full(n, obj.yaw),
+                             np.tile(obj.bbox_corners, (n, 1, 1)), target)
