@@ -79,6 +79,77 @@ def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0) -> dict:
             "fall_rate": round(float(fell.mean()), 4)}
 
 
+def _max_object_penetration(env, state) -> np.ndarray:
+    """Deepest contact of the character into an object geom, per env (metres >= 0)."""
+    import mujoco
+
+    depth = np.zeros(env.num_envs)
+    data = env._datas[0]
+    for i, model in enumerate(env.models):
+        data.qpos[:] = state.qpos[i]
+        data.qvel[:] = state.qvel[i]
+        mujoco.mj_forward(model, data)
+        for c in data.contact[: data.ncon]:
+            if model.geom_bodyid[c.geom1] == 0 and model.geom_bodyid[c.geom2] == 0:
+                continue
+            names = (model.geom(c.geom1).name, model.geom(c.geom2).name)
+            if any(n.startswith("obj:") for n in names):
+                depth[i] = max(depth[i], -c.dist)
+    return depth
+
+
+def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: float = 10.0,
+                     penetration_every: int = 5) -> dict:
+    """Sit: a random test object 1-5 m away at a random orientation, character standing.
+    Get-up: a seated start on a test object. Success: root within 20 cm of the target."""
+    from training.env import BatchedEnv
+    from training.motion_lib import MotionLibrary
+    from training.tasks.sit import SUCCESS_RADIUS, GetUpTask, SitTask
+
+    if task_name == "sit":
+        task = SitTask(split="test", objects_per_kind=10, iet_steps=None, clip_init_prob=0.0,
+                       episode_s=seconds + 1.0)
+    else:
+        task = GetUpTask(split="test", objects_per_kind=10, iet_steps=None, episode_s=seconds + 1.0)
+    lib = MotionLibrary.from_dir(tags=("idle",))
+    rng = np.random.default_rng(EVAL_SEED_OFFSET + seed)
+    task.assignment_seed = EVAL_SEED_OFFSET + seed  # each trial: a random test object
+    env = BatchedEnv(task, lib, trials)
+    state = env.initial_state(rng)
+    obs = env.observe(state)
+    steps = int(round(seconds / H.CONTROL_DT))
+    active = np.ones(trials, dtype=bool)
+    fell = np.zeros(trials, dtype=bool)
+    first_success = np.full(trials, np.nan)
+    final_err = np.full(trials, np.nan)
+    max_pen = np.zeros(trials)
+    for k in range(steps):
+        state, out = env.step(rng, state, policy(obs))
+        obs = out.obs
+        ended = out.terminated | out.truncated
+        live = active & ~ended
+        _, _, _, target = task.object_arrays(state.task["obj_index"])
+        if "target" in state.task:
+            target = state.task["target"]
+        err = np.linalg.norm(target - state.qpos[:, 0:3], axis=1)
+        hit = live & (err < SUCCESS_RADIUS) & np.isnan(first_success)
+        first_success[hit] = (k + 1) * H.CONTROL_DT
+        final_err[live] = err[live]
+        if k % penetration_every == 0:
+            pen = _max_object_penetration(env, state)
+            max_pen[live] = np.maximum(max_pen[live], pen[live])
+        fell |= active & out.terminated
+        active &= ~ended
+    env.close()
+    success = ~np.isnan(first_success) & ~fell
+    ok = success
+    return {"task": task_name, "trials": trials, "success_rate": round(float(success.mean()), 4),
+            "exec_time_s": round(float(np.nanmean(first_success[ok])), 3) if ok.any() else None,
+            "error_mm": round(float(np.mean(final_err[ok]) * 1000), 1) if ok.any() else None,
+            "fall_rate": round(float(fell.mean()), 4),
+            "max_penetration_m": round(float(max_pen.max()), 4)}
+
+
 def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = False,
              model: str | None = None) -> int:
     path = _model_path(task, model)
@@ -87,7 +158,7 @@ def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = Fals
     if task == "follow":
         result = eval_follow(policy, trials, seed)
     else:
-        raise SystemExit(f"eval {task}: no {task} policy has been trained yet")
+        result = eval_interaction(policy, task, trials, seed)
     result["wall_s"] = round(time.time() - t0, 1)
     if not as_json:
         for k, v in result.items():

@@ -138,6 +138,7 @@ class SitTask:
     max_init_penetration: float = 0.01  # reference frames deeper into the object are skipped
     goal_dim: int = O.OBJECT_GOAL_DIM
     objects: list[SeatObject] = field(default_factory=list)
+    assignment_seed: int | None = None  # None: env i holds object i mod count
 
     def __post_init__(self):
         if not self.objects:
@@ -165,7 +166,10 @@ class SitTask:
         models = [mujoco.MjModel.from_xml_string(H.humanoid_mjcf(furniture_geoms_xml(o.furniture)))
                   for o in self.objects]
         self._init_states = [self._valid_frames(m, o) for m, o in zip(models, self.objects)]
-        return [models[i % len(models)] for i in range(num_envs)]
+        self.env_object = np.arange(num_envs) % len(models)
+        if self.assignment_seed is not None:
+            self.env_object = np.random.default_rng(self.assignment_seed).integers(0, len(models), num_envs)
+        return [models[k] for k in self.env_object]
 
     def _valid_frames(self, model, obj: SeatObject) -> tuple[np.ndarray, np.ndarray]:
         """Aligned reference frames that don't sink into this object (the paper skips
@@ -193,7 +197,7 @@ class SitTask:
 
     def reset(self, rng, env_ids, motion_lib):
         n = len(env_ids)
-        obj_index = np.asarray(env_ids) % len(self.objects)
+        obj_index = self.env_object[np.asarray(env_ids)]
         qpos, qvel = motion_lib.sample_states(rng, n)
         dist = rng.uniform(*self.start_distance, n)
         bearing = rng.uniform(-np.pi, np.pi, n)
@@ -292,7 +296,7 @@ class GetUpTask(SitTask):
 
     def reset(self, rng, env_ids, motion_lib):
         n = len(env_ids)
-        obj_index = np.asarray(env_ids) % len(self.objects)
+        obj_index = self.env_object[np.asarray(env_ids)]
         qpos = np.empty((n, H.QPOS_SIZE))
         qvel = np.empty((n, H.QVEL_SIZE))
         for i, o in enumerate(obj_index):
