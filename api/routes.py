@@ -1,9 +1,13 @@
 """HTTP routes. Thin: parse the HTTP bits, call api.service, shape the response."""
 from __future__ import annotations
 
+import asyncio
+import contextlib
+import json
 from functools import lru_cache
 
-from fastapi import APIRouter, Depends, Query, Request, Response
+from fastapi import APIRouter, Depends, HTTPException, Query, Request, Response
+from starlette.concurrency import run_in_threadpool
 from fastapi.responses import FileResponse, JSONResponse, PlainTextResponse, RedirectResponse
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 from typing import Literal
@@ -11,6 +15,7 @@ from typing import Literal
 from api import service
 from api.auth import require_api_key
 from services.queue import AsyncJobQueue
+from services.storage import result_name
 from services.schemas import (
     JobList,
     JobRecord,
@@ -97,14 +102,75 @@ async def cancel_job(job_id: str, request: Request, response: Response):
     return rec
 
 
+_EXPORTS = ("bvh", "glb", "mp4")
+_MP4_RENDERS = asyncio.Semaphore(1)  # MP4 renders take a while: one at a time per API process
+
+
+def _convert(storage, job_id: str, prefix: str, src_fmt: str, fmt: str, name: str, scene_name: str | None) -> None:
+    """Convert the stored clip to `fmt` (with the scene stored at `scene_name`, if
+    any) and store it as `name`."""
+    from services.exports import ExportError, export_bytes, load_clip, load_scene
+
+    try:
+        scene = load_scene(storage.get(job_id, scene_name)) if scene_name else None
+        clip = load_clip(storage.get(job_id, result_name(prefix, src_fmt)))
+        data = export_bytes(clip, scene, fmt)
+    except FileNotFoundError:
+        raise service.NotFound("the clip file is missing from storage (expired or deleted)") from None
+    except (ExportError, ValueError, KeyError, OSError) as exc:
+        raise HTTPException(500, f"could not convert the stored clip to {fmt}: {exc}") from None
+    storage.put(job_id, name, data)
+
+
+async def _exported_clip(queue, storage, job_id: str, fmt: str) -> tuple[service.Clip, bool]:
+    """bvh / glb / mp4 made from the job's stored clip on the first request, then kept
+    in storage beside it. The scene's objects go into GLB/MP4 when the job's folder
+    has `<result prefix>/scene.json` (the queued request, with its scene, is deleted
+    from Redis when the job finishes); without it the file is stored as
+    `clip.noscene.<fmt>` and holds the character and a floor only. Returns the clip
+    and whether the scene is in it."""
+    raw = await queue.get_raw(job_id) if service.JOB_ID_RE.match(job_id) else {}
+    stored = json.loads((raw or {}).get("formats") or "[]")
+    src_fmt = "npz" if "npz" in stored or "json" not in stored else "json"
+    src = await service.get_clip(queue, storage, job_id, src_fmt)  # status checks: 404 / 409
+    prefix = raw["result_prefix"]
+    scene_name = f"{prefix}/scene.json"
+    if not await run_in_threadpool(storage.exists, job_id, scene_name):
+        scene_name = None
+    name = result_name(prefix, fmt if scene_name else f"noscene.{fmt}")
+    if not await run_in_threadpool(storage.exists, job_id, name):
+        async with (_MP4_RENDERS if fmt == "mp4" else contextlib.nullcontext()):
+            if not await run_in_threadpool(storage.exists, job_id, name):  # converted meanwhile?
+                await run_in_threadpool(_convert, storage, job_id, prefix, src_fmt, fmt, name, scene_name)
+    from services.exports import MEDIA_TYPES
+
+    path = storage.path(job_id, name)
+    url = None if path else storage.url(job_id, name)
+    data = None if (path or url) else await run_in_threadpool(storage.get, job_id, name)
+    return service.Clip(path=path, url=url, data=data, media_type=MEDIA_TYPES[fmt], filename=f"{job_id}.{fmt}",
+                        partial=src.partial), scene_name is not None
+
+
 @api.get("/jobs/{job_id}/clip", tags=["jobs"],
-         responses={**ERRORS, 200: {"content": {"application/octet-stream": {}, "application/json": {}}},
+         responses={**ERRORS, 200: {"content": {"application/octet-stream": {}, "application/json": {},
+                                                "model/gltf-binary": {}, "video/mp4": {}}},
                     404: {"description": "not available (yet)"}, 409: {"description": "canceled or failed"}})
-async def get_clip(job_id: str, request: Request, format: Literal["npz", "json"] = Query("npz")):
+async def get_clip(job_id: str, request: Request,
+                   format: Literal["npz", "json", "bvh", "glb", "mp4"] = Query("npz")):
     """The motion clip. A failed job that kept a partial clip serves it with header
-    `X-Clip-Partial: true`."""
-    clip = await service.get_clip(request.app.state.aqueue, request.app.state.storage, job_id, format)
-    headers = {"X-Clip-Partial": "true"} if clip.partial else {}
+    `X-Clip-Partial: true`. bvh, glb and mp4 (640x360, 30 fps) are converted from the
+    stored clip on the first request (an MP4 takes a few seconds per clip second)
+    and kept in storage; `X-Export-Scene: included | absent` says whether the scene's
+    objects are in it."""
+    queue, storage = request.app.state.aqueue, request.app.state.storage
+    headers = {}
+    if format in _EXPORTS:
+        clip, with_scene = await _exported_clip(queue, storage, job_id, format)
+        headers["X-Export-Scene"] = "included" if with_scene else "absent"
+    else:
+        clip = await service.get_clip(queue, storage, job_id, format)
+    if clip.partial:
+        headers["X-Clip-Partial"] = "true"
     if clip.path is not None:
         return FileResponse(clip.path, media_type=clip.media_type, filename=clip.filename, headers=headers)
     if clip.url is not None:

@@ -45,6 +45,13 @@ def _synthesize(args: argparse.Namespace) -> int:
     )
 
 
+def _export(args: argparse.Namespace) -> int:
+    from services.exports import export_cli
+
+    return export_cli(clip_path=args.clip, fmt=args.format, scene_path=args.scene, out=args.out,
+                      resolution=args.resolution, fps=args.fps, quiet=args.quiet)
+
+
 def _train(args: argparse.Namespace) -> int:
     from training.train import train_cli
 
@@ -84,9 +91,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--out", required=True)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--max-seconds", type=float, default=None)
-    p.add_argument("--formats", default="npz,json")
+    p.add_argument("--formats", default="npz,json", help="comma-separated: npz, json, bvh, glb, mp4")
     p.add_argument("-q", "--quiet", action="store_true")
     p.set_defaults(func=_synthesize)
+
+    p = sub.add_parser("export", help="convert a clip (npz or json) to bvh, glb, mp4, json or npz")
+    p.add_argument("clip", help="clip.npz or clip.json")
+    p.add_argument("--format", required=True, choices=["bvh", "glb", "mp4", "json", "npz"])
+    p.add_argument("--scene", default=None, help="the scene JSON (objects in glb/mp4)")
+    p.add_argument("-o", "--out", default=None, help="output file or folder (default: next to the clip)")
+    p.add_argument("--resolution", default="640x360", help="mp4: WIDTHxHEIGHT, both even")
+    p.add_argument("--fps", type=float, default=30.0, help="mp4: frames per second")
+    p.add_argument("-q", "--quiet", action="store_true")
+    p.set_defaults(func=_export)
 
     p = sub.add_parser("train", help="train a policy (follow, sit, getup)")
     p.add_argument("task", choices=["follow", "sit", "getup"])

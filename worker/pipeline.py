@@ -605,6 +605,9 @@ def synthesize_cli(scene_path: str, instruction_path: str, out_dir: str, seed: i
     err = sys.stderr
     fmts = [f.strip() for f in formats.split(",")] if isinstance(formats, str) else list(formats)
     fmts = [f for f in fmts if f]
+    # bvh / glb / mp4 are made here from the clip (services.exports), not by the job.
+    exports = [f for f in fmts if f in ("bvh", "glb", "mp4")]
+    job_fmts = [f for f in fmts if f not in exports] + (["npz"] if exports and "npz" not in fmts else [])
     try:
         scene_raw = _load_json(scene_path, "scene")
         instr_raw = _load_json(instruction_path, "instruction")
@@ -621,7 +624,7 @@ def synthesize_cli(scene_path: str, instruction_path: str, out_dir: str, seed: i
             else:
                 instruction = obj
         try:
-            options = JobOptions(seed=seed, max_seconds=max_seconds, formats=fmts)
+            options = JobOptions(seed=seed, max_seconds=max_seconds, formats=job_fmts)
         except ValidationError as exc:
             problems += field_errors_from_pydantic(exc, ["options"])
         if problems:
@@ -643,9 +646,18 @@ def synthesize_cli(scene_path: str, instruction_path: str, out_dir: str, seed: i
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     for fmt, data in result.files.items():
-        (out / f"clip.{fmt}").write_bytes(data)
+        if fmt in fmts:
+            (out / f"clip.{fmt}").write_bytes(data)
     m = result.metrics
     (out / "metrics.json").write_text(json.dumps(_json_safe(m), indent=2) + "\n")
+    if exports:
+        from services.exports import ExportError, write_formats
+
+        try:
+            write_formats(Clip.from_npz_bytes(result.files["npz"]), scene, out, exports)
+        except ExportError as exc:
+            print(f"error: export: {exc}", file=err)
+            return 3
     if result.error:
         print(f"reason: {result.error}", file=err)
     print(f"{m.get('status')}: {m.get('duration_s')} s simulated in {m.get('wall_s')} s "
