@@ -501,6 +501,55 @@ def test_glb_passes_the_khronos_validator(tmp_path, tumbling):
     assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, issues["messages"][:10]
 
 
+_THREE_SCRIPT = """
+import { readFileSync } from 'fs';
+import { pathToFileURL } from 'url';
+const [threeDir, glbPath, ...times] = process.argv.slice(2);
+const THREE = await import(pathToFileURL(threeDir + '/build/three.module.js'));
+const { GLTFLoader } = await import(pathToFileURL(threeDir + '/examples/jsm/loaders/GLTFLoader.js'));
+const buf = readFileSync(glbPath);
+new GLTFLoader().parse(buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength), '', (gltf) => {
+  const mixer = new THREE.AnimationMixer(gltf.scene);
+  const clip = gltf.animations[0];
+  mixer.clipAction(clip).play();
+  const out = { duration: clip.duration, tracks: clip.tracks.map((t) => t.name), positions: [] };
+  let last = 0;
+  for (const t of times.map(Number)) {
+    mixer.update(t - last);
+    last = t;
+    gltf.scene.updateMatrixWorld(true);
+    const p = {};
+    gltf.scene.traverse((o) => { if (o.name) { const v = new THREE.Vector3(); o.getWorldPosition(v); p[o.name] = [v.x, v.y, v.z]; } });
+    out.positions.push(p);
+  }
+  console.log(JSON.stringify(out));
+}, (e) => { console.error(String(e)); process.exit(2); });
+"""
+
+
+def test_glb_plays_in_threejs(tmp_path, tumbling):
+    """three.js GLTFLoader + AnimationMixer (run in node) puts the bodies where the clip has them."""
+    node = shutil.which("node")
+    three = Path(os.environ.get("THREE_MODULE", REPO / ".venv" / "node_modules" / "three"))
+    if node is None or not (three / "examples" / "jsm" / "loaders" / "GLTFLoader.js").is_file():
+        pytest.skip("three.js is not installed (npm install --prefix .venv three; needs node)")
+    clip, truth = tumbling
+    glb = tmp_path / "clip.glb"
+    glb.write_bytes(export_bytes(clip, Scene.model_validate(SCENE), "glb"))
+    script = tmp_path / "play.mjs"
+    script.write_text(_THREE_SCRIPT)
+    frames = [0, 37, 75, clip.num_frames - 1]
+    r = subprocess.run([node, str(script), str(three), str(glb), *[repr(f / 30.0) for f in frames]],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr[-2000:]
+    out = json.loads(r.stdout)
+    assert out["duration"] == pytest.approx((clip.num_frames - 1) / 30.0, abs=1e-5)
+    assert len(out["tracks"]) == 16 and "pelvis.position" in out["tracks"]
+    for f, pos in zip(frames, out["positions"]):
+        for bi, name in enumerate(H.BODY_NAMES):
+            assert np.allclose(y_up_to_ours(np.array(pos[name])), truth[f, bi], atol=1e-4), (f, name)
+
+
 # ---------------------------------------------------------------------------
 # MP4
 # ---------------------------------------------------------------------------

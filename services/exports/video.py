@@ -33,7 +33,7 @@ ELEVATION_DEG = -22.0
 AZIMUTH_OFFSET_DEG = 55.0  # the camera looks this far off the character -> target line
 TALL_OBJECT_M = 1.4  # objects whose top is higher are drawn translucent
 TRANSLUCENT_ALPHA = 0.28
-MAX_TARGET_SPAN_M = 7.0  # a target further away pulls the look-at at most this far
+MAX_TARGET_SPAN_M = 5.0  # a target further away pulls the look-at at most this far
 SMOOTH_S = 0.7  # Gaussian sigma of the look-at and distance tracks, seconds
 AZIMUTH_SMOOTH_S = 1.2
 
