@@ -135,11 +135,18 @@ QVEL_SIZE = 6 + NUM_DOF
 STAND_ROOT_HEIGHT = 0.89  # pelvis height with straight legs: shin + foot chain + sole
 
 
+# Rest angles of the 1-DoF joints: action 0 is a relaxed standing pose, so a fresh
+# policy stands instead of folding at mid-range knees (80 degrees).
+REST_ANGLE = {"right_knee": 0.1, "left_knee": 0.1, "right_elbow": -0.3, "left_elbow": -0.3}
+HINGE_ACTION_SCALE = 2.5  # rad per action unit: knees reach 150 deg, elbows -160 deg
+
+
 def _action_offset_scale() -> tuple[np.ndarray, np.ndarray]:
     """Map a policy action in [-1, 1] onto a PD target a little beyond each range.
 
-    3-DoF joints get one symmetric range about zero (so action 0 is the rest pose);
-    1-DoF joints (knees, elbows) are centred on their range and widened by 40 %.
+    3-DoF joints get one symmetric range about zero, widened by 20 % (capped at pi);
+    1-DoF joints (knees, elbows) are centred on their rest angle. Either way action 0
+    is the rest pose.
     """
     offset = np.zeros(NUM_DOF)
     scale = np.zeros(NUM_DOF)
@@ -154,8 +161,8 @@ def _action_offset_scale() -> tuple[np.ndarray, np.ndarray]:
             offset[start:start + n] = 0.0
             scale[start:start + n] = half
         else:
-            offset[start] = 0.5 * (lo[0] + hi[0])
-            scale[start] = 0.7 * (hi[0] - lo[0])
+            offset[start] = REST_ANGLE[b.joints[0].name]
+            scale[start] = HINGE_ACTION_SCALE
         start += n
     return offset, scale
 

@@ -25,18 +25,20 @@ from torch import nn
 class AmpPpoConfig:
     num_envs: int = 512
     horizon: int = 32  # control steps per env per iteration
-    gamma: float = 0.98
+    gamma: float = 0.99
     gae_lambda: float = 0.95
     epochs: int = 4
     minibatches: int = 4
     clip: float = 0.2
     value_clip: float = 0.2
     lr: float = 1e-4  # initial; adapted to keep the policy's KL step near desired_kl
-    desired_kl: float = 0.01
+    desired_kl: float = 0.02
     lr_bounds: tuple[float, float] = (1e-6, 1e-3)
     disc_lr: float = 1e-4
     max_grad_norm: float = 1.0
-    action_std: float = 0.055  # fixed exploration noise in action units (about 9 deg on a hip)
+    # Fixed exploration noise in action units (about 8 deg on a hip). Noise alone
+    # topples a standing pose within ~1 s here (0.055: 35 steps; 0.02: 82 steps).
+    action_std: float = 0.05
     actor_hidden: tuple[int, ...] = (512, 256)
     critic_hidden: tuple[int, ...] = (512, 256)
     disc_hidden: tuple[int, ...] = (512, 256)
@@ -76,7 +78,9 @@ class RunningNorm(nn.Module):
         self.count = tot
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        std = torch.sqrt(self.var.float() + 1e-5)
+        # A floor on the scale: inputs nearly constant in early data (standing still)
+        # must not become hair-triggers once the policy moves.
+        std = torch.clamp(torch.sqrt(self.var.float()), min=0.02)
         return torch.clamp((x - self.mean.float()) / std, -self.clip, self.clip)
 
 
