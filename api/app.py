@@ -118,6 +118,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.registry = registry
     app.include_router(api)
     app.include_router(ops)
+    from api.preview import router as preview_router  # the web preview and its endpoints
+    app.include_router(preview_router)
     _install_handlers(app)
     # Outermost first: metrics see every request, including 413s.
     app.add_middleware(BodySizeLimit, limit=settings.max_body_bytes)
