@@ -516,7 +516,7 @@ export class Viewer {
     });
     this.canvas.addEventListener('pointermove', (e) => {
       if (e.buttons) return;
-      const hit = this._hit(e, true);
+      const hit = this._hit(e);
       const id = hit && hit.type === 'object' && this._pickable(hit.doc) ? hit.id : null;
       if (id !== this.hovered) {
         if (this.hovered) this.highlight(this.hovered, false);
@@ -538,7 +538,7 @@ export class Viewer {
     return !this.pickFilter || this.pickFilter(doc);
   }
 
-  _hit(e, hovering = false) {
+  _hit(e) {
     const r = this.canvas.getBoundingClientRect();
     const ndc = new THREE.Vector2(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
     this.raycaster.setFromCamera(ndc, this.camera);
@@ -550,8 +550,8 @@ export class Viewer {
       const id = h.object.userData.objectId;
       const group = this.objectGroups.get(id);
       const doc = group && group.userData.doc;
-      // see-through walls do not catch clicks meant for the floor behind them
-      if (doc && doc.kind === 'box' && doc.aabb.max[2] - doc.aabb.min[2] > TALL && !hovering && this.pickMode === 'floor') continue;
+      // see-through walls do not catch clicks meant for what is behind them
+      if (doc && doc.kind === 'box' && doc.aabb.max[2] - doc.aabb.min[2] > TALL) continue;
       return { type: 'object', id, doc, point };
     }
     return null;
