@@ -164,7 +164,7 @@ def test_clip_download_after_success(client):
     assert job_id in r.headers["content-disposition"]
     r = client.get(f"/v1/jobs/{job_id}/clip?format=json")
     assert r.status_code == 404 and "available: npz" in r.json()["detail"]
-    assert client.get(f"/v1/jobs/{job_id}/clip?format=bvh").status_code == 422
+    assert client.get(f"/v1/jobs/{job_id}/clip?format=fbx").status_code == 422
     r = client.delete(f"/v1/jobs/{job_id}")
     assert r.status_code == 409 and "already succeeded" in r.json()["detail"]
 
