@@ -10,7 +10,7 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
 
 # EGL/GL for MuJoCo's headless renderer, OpenMP for onnxruntime/coacd.
 RUN apt-get update \
-    && apt-get install -y --no-install-recommends libegl1 libgl1 libgomp1 \
+    && apt-get install -y --no-install-recommends libegl1 libegl-mesa0 libgl1 libgomp1 \
     && rm -rf /var/lib/apt/lists/*
 
 WORKDIR /app
@@ -29,6 +29,7 @@ RUN pip install .
 # Data the code finds relative to the source tree (policies, examples).
 COPY models ./models
 COPY examples ./examples
+COPY web/dist ./web/dist
 
 # Run from the source tree so paths relative to the code resolve under /app.
 ENV PYTHONPATH=/app \
