@@ -31,16 +31,20 @@ class MotionLibrary:
             motions = [m for m in motions if set(tags) & set(m.tags)]
         return MotionLibrary(motions)
 
+    def sample_frames(self, rng: np.random.Generator, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """(clip index, frame index) of n random frames, clips weighted by duration."""
+        clip = rng.choice(len(self.motions), size=n, p=self.weights)
+        frames = np.array([rng.integers(0, self.motions[c].num_frames - 1) for c in clip], dtype=np.int64)
+        return clip, frames
+
+    def states(self, clip: np.ndarray, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        qpos = np.stack([self.motions[c].qpos[f] for c, f in zip(clip, frames)])
+        qvel = np.stack([self._qvel[c][f] for c, f in zip(clip, frames)])
+        return qpos, qvel
+
     def sample_states(self, rng: np.random.Generator, n: int) -> tuple[np.ndarray, np.ndarray]:
         """Random frames (qpos (n,35), qvel (n,34)) for reference state init."""
-        clip = rng.choice(len(self.motions), size=n, p=self.weights)
-        qpos = np.empty((n, self.motions[0].qpos.shape[1]))
-        qvel = np.empty((n, self._qvel[0].shape[1]))
-        for i, c in enumerate(clip):
-            f = rng.integers(0, self.motions[c].num_frames - 1)
-            qpos[i] = self.motions[c].qpos[f]
-            qvel[i] = self._qvel[c][f]
-        return qpos, qvel
+        return self.states(*self.sample_frames(rng, n))
 
     def amp_transitions(self) -> np.ndarray:
         """Every consecutive frame pair of every clip as discriminator input (M, 2*81)."""

@@ -48,6 +48,10 @@ class AmpPpoConfig:
     disc_logit_reg: float = 0.01
     disc_weight_decay: float = 1e-4
     disc_replay_size: int = 200_000
+    # Imitation curriculum (tasks with an `imitation_weight`): a pose-tracking term of
+    # the start clip, from this weight down to 0 over this many env-steps.
+    imitation_weight: float = 1.0
+    imitation_anneal_steps: int = 40_000_000
     obs_clip: float = 5.0
     # Autocast the discriminator to bf16 on CPUs with AMX. Never the actor: bf16's
     # 8-bit mantissa turns the PPO ratio of a 28-D Gaussian with std 0.055 into noise.
@@ -218,9 +222,15 @@ class AmpPpo:
     def _dist(self, obs: torch.Tensor) -> torch.distributions.Normal:
         return torch.distributions.Normal(self.actor(obs), self.cfg.action_std)
 
+    def imitation_weight(self) -> float:
+        cfg = self.cfg
+        return max(0.0, cfg.imitation_weight * (1.0 - self.env_steps / cfg.imitation_anneal_steps))
+
     @torch.no_grad()
     def collect(self) -> dict:
         cfg, s = self.cfg, self.storage
+        if hasattr(self.env.task, "imitation_weight"):
+            self.env.task.imitation_weight = self.imitation_weight()
         task_r, success = [], []
         for t in range(cfg.horizon):
             dist = self._dist(self.obs)

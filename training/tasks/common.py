@@ -26,11 +26,5 @@ def place_states(qpos: np.ndarray, qvel: np.ndarray, xy: np.ndarray, yaw: np.nda
     return qpos, qvel
 
 
-def random_heading_placement(rng, qpos, qvel):
-    """Root at the origin, heading uniformly random."""
-    n = qpos.shape[0]
-    return place_states(qpos, qvel, np.zeros((n, 2)), rng.uniform(-np.pi, np.pi, n))
-
-
 def fallen_standing(bs, head_min: float = 0.9, pelvis_min: float = 0.5) -> np.ndarray:
     return (bs.pos[:, HEAD, 2] < head_min) | (bs.pos[:, PELVIS, 2] < pelvis_min)

@@ -13,7 +13,7 @@ import numpy as np
 from services import humanoid as H
 from services import observations as O
 from services.observations import TRAJ_DT, future_points, trajectory_at
-from training.tasks.common import fallen_standing, random_heading_placement
+from training.tasks.common import fallen_standing, place_states
 
 
 @dataclass(frozen=True)
@@ -59,6 +59,28 @@ def generate_trajectories(rng: np.random.Generator, start_xy: np.ndarray, start_
     return pos
 
 
+def _clip_paths(motion_lib, clip: np.ndarray, frames: np.ndarray, start_xy: np.ndarray,
+                turn: np.ndarray, steps: int):
+    """The reference clips' own futures from each start frame, placed like the start
+    state: root paths at TRAJ_DT (n, K, 2) and joint angles per control step
+    (n, steps + 1, 28), NaN after each clip ends; plus each path's last index."""
+    n = len(clip)
+    stride = int(round(TRAJ_DT / H.CONTROL_DT))
+    k_max = steps // stride + 1
+    paths = np.full((n, k_max, 2), np.nan)
+    joints = np.full((n, steps + 1, H.NUM_DOF), np.nan)
+    last = np.zeros(n, dtype=np.int64)
+    c, s_ = np.cos(turn), np.sin(turn)
+    for i, (ci, f) in enumerate(zip(clip, frames)):
+        q = motion_lib.motions[ci].qpos[f:f + steps + 1]
+        joints[i, :len(q)] = q[:, 7:]
+        rel = q[::stride, :2] - q[0, :2]
+        pts = np.stack([c[i] * rel[:, 0] - s_[i] * rel[:, 1], s_[i] * rel[:, 0] + c[i] * rel[:, 1]], 1)
+        paths[i, :len(pts)] = pts + start_xy[i]
+        last[i] = len(pts) - 1
+    return paths, joints, last
+
+
 @dataclass
 class FollowTask:
     episode_s: float = 10.0
@@ -66,6 +88,10 @@ class FollowTask:
     fail_distance: float = 3.0
     style: TrajectoryStyle = TrajectoryStyle()
     goal_dim: int = O.FOLLOW_GOAL_DIM
+    # Imitation curriculum: each episode first follows its start clip's own root path
+    # while a DeepMimic-style pose term (weighted by `imitation_weight`, annealed to 0
+    # by the trainer) rewards the clip's joint angles; a procedural path continues it.
+    imitation_weight: float = 0.0
 
     @property
     def episode_steps(self) -> int:
@@ -76,16 +102,35 @@ class FollowTask:
 
     def reset(self, rng, env_ids, motion_lib):
         n = len(env_ids)
-        qpos, qvel = motion_lib.sample_states(rng, n)
-        qpos, qvel = random_heading_placement(rng, qpos, qvel)
+        clip, frames = motion_lib.sample_frames(rng, n)
+        qpos, qvel = motion_lib.states(clip, frames)
+        turn = rng.uniform(-np.pi, np.pi, n)
+        qpos, qvel = place_states(qpos, qvel, np.zeros((n, 2)), turn)
         bs = O.body_states(qpos, qvel)
         heading = O.heading_yaw(bs.rot[:, 0])
         vel = qvel[:, 0:2]
         speed = np.linalg.norm(vel, axis=1)
         direction = np.where(speed > 0.2, np.arctan2(vel[:, 1], vel[:, 0]), heading)
-        traj = generate_trajectories(rng, qpos[:, 0:2], direction, speed,
-                                     self.episode_s + 1.5, self.style)
-        return qpos, qvel, {"traj": traj}
+        horizon = self.episode_s + 1.5
+        if self.imitation_weight <= 0.0:
+            traj = generate_trajectories(rng, qpos[:, 0:2], direction, speed, horizon, self.style)
+            return qpos, qvel, {"traj": traj}
+        paths, ref_joints, last = _clip_paths(motion_lib, clip, frames, qpos[:, 0:2], turn,
+                                              self.episode_steps)
+        # Continue each clip's path procedurally from where and how it ends.
+        rows = np.arange(n)
+        end = paths[rows, last]
+        prev = paths[rows, np.maximum(last - 1, 0)]
+        step = end - prev
+        end_speed = np.where(last > 0, np.linalg.norm(step, axis=1) / TRAJ_DT, speed)
+        end_dir = np.where(np.linalg.norm(step, axis=1) > 0.02, np.arctan2(step[:, 1], step[:, 0]), direction)
+        tail = generate_trajectories(rng, end, end_dir, end_speed, horizon, self.style)
+        k_total = tail.shape[1]
+        traj = np.empty((n, k_total, 2))
+        for i in range(n):
+            head = paths[i, :last[i] + 1]
+            traj[i] = np.concatenate([head, tail[i, 1:]])[:k_total]
+        return qpos, qvel, {"traj": traj, "ref_joints": ref_joints}
 
     def goal(self, task, bs, steps):
         return O.follow_goal(bs, future_points(task["traj"], steps))
@@ -93,9 +138,14 @@ class FollowTask:
     def target_now(self, task, steps):
         return trajectory_at(task["traj"], (steps * H.CONTROL_DT)[:, None])[:, 0]
 
-    def evaluate(self, task, bs, steps):
+    def evaluate(self, task, bs, steps, qpos=None):
         err = np.linalg.norm(bs.pos[:, 0, :2] - self.target_now(task, steps), axis=1)
         reward = np.exp(-2.0 * err ** 2)
+        if self.imitation_weight > 0.0 and "ref_joints" in task and qpos is not None:
+            ref = task["ref_joints"][np.arange(len(steps)), np.minimum(steps, task["ref_joints"].shape[1] - 1)]
+            valid = ~np.isnan(ref[:, 0])
+            pose_err = np.sum((np.nan_to_num(ref) - qpos[:, 7:]) ** 2, axis=1)
+            reward = reward + self.imitation_weight * np.where(valid, np.exp(-2.0 * pose_err), 0.0)
         fail = err > self.fail_distance
         return reward, err < 0.5, fail, np.zeros_like(fail)
 

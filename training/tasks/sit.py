@@ -244,7 +244,7 @@ class SitTask:
         """The discriminator also sees the object (features without the target)."""
         return self.goal(task, bs, None)[:, :O.OBJECT_FEATURE_DIM]
 
-    def evaluate(self, task, bs, steps):
+    def evaluate(self, task, bs, steps, qpos=None):
         pos, _, _, target = self.object_arrays(task["obj_index"])
         root = bs.pos[:, PELVIS]
         to_obj = pos[:, :2] - root[:, :2]
@@ -312,7 +312,7 @@ class GetUpTask(SitTask):
         pos, yaw, corners, _ = self.object_arrays(task["obj_index"])
         return O.object_goal(bs, pos, yaw, corners, task["target"])
 
-    def evaluate(self, task, bs, steps):
+    def evaluate(self, task, bs, steps, qpos=None):
         err = np.linalg.norm(task["target"] - bs.pos[:, PELVIS], axis=1)
         reward = np.exp(-10.0 * err ** 2)
         success = err < SUCCESS_RADIUS
