@@ -140,6 +140,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         return schema
 
     app.openapi = openapi
+    from api.batches import install as install_pipeline_routes  # batches, usage, webhooks; 429 on quotas
+    install_pipeline_routes(app)
     return app
 
 

@@ -13,7 +13,8 @@ from typing import Any
 from services.errors import InputError
 from starlette.concurrency import run_in_threadpool
 
-from services.queue import AsyncJobQueue
+from services import quotas
+from services.queue import AsyncJobQueue, QuotaExceeded
 from services.schemas import (
     FieldError,
     JobRecord,
@@ -68,11 +69,42 @@ async def submit_job(queue: AsyncJobQueue, body: bytes, idempotency_key: str | N
         raise SceneValidationError([FieldError(
             loc=["header", "Idempotency-Key"], msg="must be 1-255 printable ASCII characters without spaces")])
     req = await _cpu(parse_job_body, body)
-    job_id, created = await queue.submit(req, idempotency_key, client)
+    if req.callback_url:
+        await check_callback(req.callback_url, queue.settings, ["callback_url"])
+    account = quotas.account_for(client, queue.settings)
+    reserve = quotas.estimate_sim_seconds(req.scene, req.instruction, req.options, queue.settings)
+    try:
+        job_id, created = await queue.submit(req, idempotency_key, client, account=account, reserve_s=reserve)
+    except QuotaExceeded as exc:
+        await explain_quota(queue, exc, client)
+        raise
     if created:
         return job_id, JobStatus.queued, True
     rec = await queue.get(job_id)
     return job_id, (rec.status if rec else JobStatus.queued), False
+
+
+async def check_callback(url: str, settings, loc: list) -> None:
+    """The server's callback policy (allow-list, private addresses) as a 422 at `loc`."""
+    from services.webhooks import check_callback_url
+
+    if settings.callback_allow_private:
+        why = check_callback_url(url, settings)  # no DNS needed
+    else:
+        why = await run_in_threadpool(check_callback_url, url, settings)
+    if why:
+        raise SceneValidationError([FieldError(loc=loc, msg=why, type="callback_url")])
+
+
+async def explain_quota(queue: AsyncJobQueue, exc: QuotaExceeded, client: str) -> None:
+    """Attach retry_after (seconds) to a QuotaExceeded before it becomes a 429."""
+    active = 0
+    try:
+        u = await quotas.ausage(queue, client)
+        active = u.queued + u.running
+    except Exception:
+        pass
+    exc.retry_after = quotas.retry_after(exc, active, queue.settings)
 
 
 async def get_job(queue: AsyncJobQueue, job_id: str) -> JobRecord:

@@ -31,6 +31,20 @@ def _planner(args: argparse.Namespace) -> int:
     return 0
 
 
+def _submit(args: argparse.Namespace) -> int:
+    from interscene.client import submit_cli
+
+    return submit_cli(scene=args.scene, instruction=args.instruction, server=args.server, api_key=args.api_key,
+                      seed=args.seed, max_seconds=args.max_seconds, wait=args.wait, out_dir=args.out,
+                      formats=args.formats, timeout=args.timeout, quiet=args.quiet)
+
+
+def _webhooks(args: argparse.Namespace) -> int:
+    from services.webhooks import run_webhooks
+
+    return run_webhooks()
+
+
 def _synthesize(args: argparse.Namespace) -> int:
     from worker.pipeline import synthesize_cli
 
@@ -84,6 +98,24 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--host", default="127.0.0.1")
     p.add_argument("--port", type=int, default=8001)
     p.set_defaults(func=_planner)
+
+    p = sub.add_parser("submit", help="submit a job to a server (and wait, download its clip)")
+    p.add_argument("scene", help="scene JSON file")
+    p.add_argument("instruction", help="instruction JSON file")
+    p.add_argument("--server", default=None,
+                   help="API base URL (default $INTERSCENE_SERVER, else http://127.0.0.1:8000)")
+    p.add_argument("--api-key", default=None, help="API key (default $INTERSCENE_API_KEY)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--max-seconds", type=float, default=None)
+    p.add_argument("--wait", action="store_true", help="wait for the job and download its clip")
+    p.add_argument("-o", "--out", default=None, help="with --wait: folder for clip.<format> and record.json")
+    p.add_argument("--formats", default="npz,json", help="comma-separated formats to produce and download")
+    p.add_argument("--timeout", type=float, default=None, help="with --wait: give up after this many seconds")
+    p.add_argument("-q", "--quiet", action="store_true")
+    p.set_defaults(func=_submit)
+
+    p = sub.add_parser("webhooks", help="run a webhook sender (workers run one too)")
+    p.set_defaults(func=_webhooks)
 
     p = sub.add_parser("synthesize", help="embedded mode: run the whole pipeline in-process")
     p.add_argument("scene")

@@ -7,6 +7,7 @@ queue timings, storage root) lives here so the API, the worker and the tests agr
 """
 from __future__ import annotations
 
+import json
 import os
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
@@ -42,6 +43,72 @@ def _env_list(name: str) -> tuple[str, ...]:
     return tuple(part.strip() for part in value.split(",") if part.strip())
 
 
+def _env_bool(name: str, default: bool) -> bool:
+    value = os.environ.get(name)
+    if value is None or value.strip() == "":
+        return default
+    v = value.strip().lower()
+    if v in ("1", "true", "yes", "on"):
+        return True
+    if v in ("0", "false", "no", "off"):
+        return False
+    raise ValueError(f"environment variable {name} must be a boolean (1/0, true/false), got {value!r}")
+
+
+def _env_mapping(name: str) -> tuple[tuple[str, str], ...]:
+    """`KEY=VALUE,KEY2=VALUE2` (or a JSON object) as sorted (key, value) pairs."""
+    value = os.environ.get(name, "").strip()
+    if not value:
+        return ()
+    if value.startswith("{"):
+        try:
+            d = json.loads(value)
+        except json.JSONDecodeError as exc:
+            raise ValueError(f"environment variable {name} is not valid JSON: {exc}") from exc
+        if not isinstance(d, dict):
+            raise ValueError(f"environment variable {name} must be a JSON object")
+        return tuple(sorted((str(k), str(v)) for k, v in d.items()))
+    out = []
+    for part in value.split(","):
+        part = part.strip()
+        if not part:
+            continue
+        k, sep, v = part.partition("=")
+        if not sep or not k.strip():
+            raise ValueError(f"environment variable {name}: expected KEY=VALUE pairs, got {part!r}")
+        out.append((k.strip(), v.strip()))
+    return tuple(sorted(out))
+
+
+QUOTA_FIELDS = ("max_queued", "max_running", "sim_seconds_per_day")
+
+
+def _env_quotas(name: str) -> tuple[tuple[str, tuple[tuple[str, float], ...]], ...]:
+    """Per-key quota overrides: a JSON object {"<api key or client id>": {"max_queued": 10,
+    "max_running": 2, "sim_seconds_per_day": 3600}, ...}; 0 means unlimited."""
+    value = os.environ.get(name, "").strip()
+    if not value:
+        return ()
+    try:
+        d = json.loads(value)
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"environment variable {name} is not valid JSON: {exc}") from exc
+    if not isinstance(d, dict) or not all(isinstance(v, dict) for v in d.values()):
+        raise ValueError(f"environment variable {name} must map keys to objects of limits")
+    out = []
+    for key, limits in d.items():
+        bad = set(limits) - set(QUOTA_FIELDS)
+        if bad:
+            raise ValueError(f"environment variable {name}: unknown quota field(s) {sorted(bad)} "
+                             f"(known: {', '.join(QUOTA_FIELDS)})")
+        try:
+            pairs = tuple(sorted((k, float(v)) for k, v in limits.items()))
+        except (TypeError, ValueError) as exc:
+            raise ValueError(f"environment variable {name}: limits must be numbers") from exc
+        out.append((str(key), pairs))
+    return tuple(sorted(out))
+
+
 @dataclass(frozen=True)
 class Settings:
     # --- connections and paths -------------------------------------------------
@@ -73,6 +140,41 @@ class Settings:
     idempotency_ttl_s: int = 24 * 3600
     list_max_jobs: int = 10_000  # jobs kept in the listing index
     pipeline: str = "worker.pipeline:run_job"  # module:function the worker calls
+    cache_dir: str = "./data/cache"  # mesh hull cache (services.meshes); share it between workers of a host
+
+    # --- batches ---------------------------------------------------------------
+    max_batch_jobs: int = 1000  # jobs one POST /v1/batches may fan out to
+
+    # --- result storage: S3-compatible object storage --------------------------
+    # Used when s3_bucket is set (or storage_dir is "s3://bucket/prefix"); credentials
+    # come from boto3's usual chain (AWS_ACCESS_KEY_ID, AWS_SECRET_ACCESS_KEY, ...).
+    s3_bucket: str = ""
+    s3_prefix: str = ""
+    s3_endpoint_url: str = ""  # e.g. a MinIO / Ceph endpoint; empty = AWS
+    s3_region: str = ""
+    s3_presign: bool = False  # clip downloads redirect (307) to a presigned URL
+    s3_presign_ttl_s: int = 3600
+
+    # --- webhooks ----------------------------------------------------------------
+    webhook_secrets: tuple[tuple[str, str], ...] = field(default=(), repr=False)  # api key -> secret
+    webhook_secret: str = field(default="", repr=False)  # master secret: per-key secrets derived from it
+    webhook_max_attempts: int = 8
+    webhook_backoff_s: float = 2.0  # first retry after this, doubling each time
+    webhook_backoff_max_s: float = 600.0
+    webhook_timeout_s: float = 10.0  # per POST
+    webhook_poll_s: float = 0.5  # how often a sender looks for due deliveries
+    webhook_lease_s: float = 60.0  # a claimed delivery whose sender vanished is retried after this
+    webhooks_in_worker: bool = True  # every worker runs a sender thread
+    callback_allow_private: bool = True  # loopback/private/link-local callback hosts allowed (local use)
+    callback_allowed_hosts: tuple[str, ...] = ()  # non-empty: only these hosts (or *.suffix) allowed
+    max_callback_url_len: int = 2048
+
+    # --- quotas per API key (0 = unlimited) ------------------------------------
+    quota_max_queued: int = 100_000  # jobs waiting in the queue
+    quota_max_running: int = 0  # jobs running at once
+    quota_sim_seconds_per_day: float = 1_000_000.0  # simulated seconds per UTC day
+    quota_overrides: tuple = ()  # ((key or client id, ((field, value), ...)), ...)
+    quota_retry_after_s: int = 10  # Retry-After for a full queue
 
     def with_overrides(self, **kwargs) -> "Settings":
         return replace(self, **kwargs)
@@ -106,6 +208,32 @@ class Settings:
             idempotency_ttl_s=_env_int("INTERSCENE_IDEMPOTENCY_TTL_S", d.idempotency_ttl_s),
             list_max_jobs=_env_int("INTERSCENE_LIST_MAX_JOBS", d.list_max_jobs),
             pipeline=_env_str("INTERSCENE_PIPELINE", d.pipeline),
+            cache_dir=_env_str("INTERSCENE_CACHE_DIR", d.cache_dir),
+            max_batch_jobs=_env_int("INTERSCENE_MAX_BATCH_JOBS", d.max_batch_jobs),
+            s3_bucket=_env_str("INTERSCENE_S3_BUCKET", d.s3_bucket),
+            s3_prefix=_env_str("INTERSCENE_S3_PREFIX", d.s3_prefix),
+            s3_endpoint_url=_env_str("INTERSCENE_S3_ENDPOINT_URL", d.s3_endpoint_url),
+            s3_region=_env_str("INTERSCENE_S3_REGION", d.s3_region),
+            s3_presign=_env_bool("INTERSCENE_S3_PRESIGN", d.s3_presign),
+            s3_presign_ttl_s=_env_int("INTERSCENE_S3_PRESIGN_TTL_S", d.s3_presign_ttl_s),
+            webhook_secrets=_env_mapping("INTERSCENE_WEBHOOK_SECRETS"),
+            webhook_secret=_env_str("INTERSCENE_WEBHOOK_SECRET", d.webhook_secret),
+            webhook_max_attempts=_env_int("INTERSCENE_WEBHOOK_MAX_ATTEMPTS", d.webhook_max_attempts),
+            webhook_backoff_s=_env_float("INTERSCENE_WEBHOOK_BACKOFF_S", d.webhook_backoff_s),
+            webhook_backoff_max_s=_env_float("INTERSCENE_WEBHOOK_BACKOFF_MAX_S", d.webhook_backoff_max_s),
+            webhook_timeout_s=_env_float("INTERSCENE_WEBHOOK_TIMEOUT_S", d.webhook_timeout_s),
+            webhook_poll_s=_env_float("INTERSCENE_WEBHOOK_POLL_S", d.webhook_poll_s),
+            webhook_lease_s=_env_float("INTERSCENE_WEBHOOK_LEASE_S", d.webhook_lease_s),
+            webhooks_in_worker=_env_bool("INTERSCENE_WEBHOOKS_IN_WORKER", d.webhooks_in_worker),
+            callback_allow_private=_env_bool("INTERSCENE_CALLBACK_ALLOW_PRIVATE", d.callback_allow_private),
+            callback_allowed_hosts=_env_list("INTERSCENE_CALLBACK_ALLOWED_HOSTS"),
+            max_callback_url_len=_env_int("INTERSCENE_MAX_CALLBACK_URL_LEN", d.max_callback_url_len),
+            quota_max_queued=_env_int("INTERSCENE_QUOTA_MAX_QUEUED", d.quota_max_queued),
+            quota_max_running=_env_int("INTERSCENE_QUOTA_MAX_RUNNING", d.quota_max_running),
+            quota_sim_seconds_per_day=_env_float("INTERSCENE_QUOTA_SIM_SECONDS_PER_DAY",
+                                                 d.quota_sim_seconds_per_day),
+            quota_overrides=_env_quotas("INTERSCENE_QUOTAS"),
+            quota_retry_after_s=_env_int("INTERSCENE_QUOTA_RETRY_AFTER_S", d.quota_retry_after_s),
         )
 
 

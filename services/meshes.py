@@ -599,13 +599,49 @@ def convex_hulls(mesh: trimesh.Trimesh, *, params: dict | None = None,
             got = _load_hulls(path)
             if got:
                 return got
-    hulls = _decompose(mesh, p)
-    if path is not None and hulls:
-        try:
-            _save_hulls(path, hulls)
-        except OSError:
-            pass  # a read-only cache only costs time
+    if path is None:
+        return _decompose(mesh, p)
+    # Workers of one host share the cache: the first to miss decomposes under an
+    # exclusive lock on the entry, the others wait for it and read its result.
+    with _EntryLock(path):
+        if path.is_file():
+            got = _load_hulls(path)
+            if got:
+                return got
+        hulls = _decompose(mesh, p)
+        if hulls:
+            try:
+                _save_hulls(path, hulls)
+            except OSError:
+                pass  # a read-only cache only costs time
     return hulls
+
+
+class _EntryLock:
+    """An advisory cross-process lock (flock) on `<entry>.lock`; a no-op where the
+    cache folder cannot be written or flock is missing."""
+
+    def __init__(self, path: Path):
+        self.path = path.with_name(path.name + ".lock")
+        self.fd: int | None = None
+
+    def __enter__(self) -> "_EntryLock":
+        try:
+            import fcntl
+
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self.fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+            fcntl.flock(self.fd, fcntl.LOCK_EX)
+        except (OSError, ImportError):
+            if self.fd is not None:
+                os.close(self.fd)
+            self.fd = None
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self.fd is not None:
+            os.close(self.fd)  # closing releases the lock
+            self.fd = None
 
 
 # ---------------------------------------------------------------------------

@@ -24,6 +24,7 @@ import math
 import threading
 from collections import OrderedDict
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -183,11 +184,17 @@ def _geom_xml(name: str, attrs: dict, kind: str) -> str:
 # ---------------------------------------------------------------------------
 
 
+@lru_cache(maxsize=1)
+def _humanoid_digest() -> bytes:
+    """The character's MJCF, hashed once per process (it only changes with the code)."""
+    return hashlib.sha256(H.humanoid_mjcf().encode()).digest()
+
+
 def scene_content_hash(scene) -> str:
     """Hash of what the MuJoCo model depends on: the objects (kinds, poses, dims,
     mesh data or the identity of a mesh file). The character's start is left out."""
     h = hashlib.sha256(b"interscene-scene-model-v1\n")
-    h.update(H.humanoid_mjcf().encode())
+    h.update(_humanoid_digest())
     for obj in scene.objects:
         d = obj.model_dump(mode="json")
         h.update(json.dumps(d, sort_keys=True, separators=(",", ":")).encode())

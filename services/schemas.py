@@ -368,27 +368,69 @@ def _depth(v: Any) -> int:
     return deepest
 
 
+def _check_metadata(v: dict | None) -> dict | None:
+    if v is None:
+        return v
+    if _depth(v) > MAX_METADATA_DEPTH:
+        raise ValueError(f"is nested more than {MAX_METADATA_DEPTH} levels deep")
+    try:
+        n = len(json.dumps(v, allow_nan=False))
+    except ValueError:
+        raise ValueError("must be JSON with finite numbers") from None
+    limit = get_settings().max_metadata_bytes
+    if n > limit:
+        raise ValueError(f"is {n} bytes as JSON; the limit is {limit}")
+    return v
+
+
+def _check_callback_url(v: str | None) -> str | None:
+    """Syntax only (http/https with a host); which hosts are allowed is the server's
+    policy (services.webhooks.check_callback_url)."""
+    if v is None:
+        return v
+    from urllib.parse import urlsplit
+
+    limit = get_settings().max_callback_url_len
+    if len(v) > limit:
+        raise ValueError(f"is {len(v)} characters; the limit is {limit}")
+    if any(c.isspace() or ord(c) < 0x20 for c in v):
+        raise ValueError("must not contain whitespace or control characters")
+    try:
+        u = urlsplit(v)
+        port = u.port
+    except ValueError as exc:
+        raise ValueError(f"is not a valid URL ({exc})") from None
+    if u.scheme not in ("http", "https"):
+        raise ValueError("must be an http:// or https:// URL")
+    if not u.hostname:
+        raise ValueError("must name a host")
+    if u.username is not None or u.password is not None:
+        raise ValueError("must not contain credentials; webhooks are signed instead")
+    if port == 0:
+        raise ValueError("must not use port 0")
+    return v
+
+
+CallbackUrl = Annotated[str, Field(strict=True, min_length=1, max_length=65536)]
+
+
 class JobRequest(_Strict):
     scene: Scene
     instruction: Instruction
     options: JobOptions = Field(default_factory=JobOptions)
     metadata: dict[str, Any] | None = Field(None, description="free-form; returned untouched")
+    callback_url: CallbackUrl | None = Field(
+        None, description="POSTed the final job record when the job finishes (signed, see docs/pipeline.md)")
 
     @field_validator("metadata")
     @classmethod
     def _metadata_size(cls, v: dict | None) -> dict | None:
-        if v is None:
-            return v
-        if _depth(v) > MAX_METADATA_DEPTH:
-            raise ValueError(f"is nested more than {MAX_METADATA_DEPTH} levels deep")
-        try:
-            n = len(json.dumps(v, allow_nan=False))
-        except ValueError:
-            raise ValueError("must be JSON with finite numbers") from None
-        limit = get_settings().max_metadata_bytes
-        if n > limit:
-            raise ValueError(f"is {n} bytes as JSON; the limit is {limit}")
-        return v
+        return _check_metadata(v)
+
+    @field_validator("callback_url")
+    @classmethod
+    def _callback(cls, v: str | None) -> str | None:
+        return _check_callback_url(v)
 
 
 class JobStatus(str, Enum):
@@ -418,6 +460,8 @@ class JobRecord(BaseModel):
     formats: list[str] = Field(default_factory=list, description="result formats available for download")
     metadata: dict[str, Any] | None = None
     cancel_requested: bool = False
+    batch_id: str | None = Field(None, description="the batch this job belongs to")
+    batch_index: int | None = Field(None, description="position in the batch: instruction index * seeds + seed index")
 
 
 class JobSubmitted(BaseModel):
@@ -702,6 +746,135 @@ def parse_scene(data: Any, instruction: Any = None) -> tuple[Scene, Instruction 
     return scene, instr
 
 
+
+# ---------------------------------------------------------------------------
+# Batches and usage
+# ---------------------------------------------------------------------------
+
+Seed = Annotated[int, Field(strict=True, ge=0, le=2**32 - 1)]
+
+
+class SeedRange(_Strict):
+    start: Seed = 0
+    count: Annotated[int, Field(strict=True, ge=1)]
+
+    @model_validator(mode="after")
+    def _in_range(self) -> "SeedRange":
+        if self.start + self.count - 1 > 2**32 - 1:
+            raise ValueError("start + count - 1 must be at most 2**32 - 1")
+        return self
+
+    def values(self) -> list[int]:
+        return list(range(self.start, self.start + self.count))
+
+
+class BatchRequest(_Strict):
+    """One scene, fanned out to one job per (instruction, seed): job `batch_index` is
+    instruction index * number of seeds + seed index."""
+
+    scene: Scene
+    instruction: Instruction | None = Field(None, description="one instruction (or use `instructions`)")
+    instructions: list[Instruction] | None = Field(None, min_length=1, description="several instructions")
+    seeds: SeedRange | list[Seed] | None = Field(
+        None, description="{start, count} or a list; default: options.seed alone")
+    options: JobOptions = Field(default_factory=JobOptions, description="for every job; the seed is replaced")
+    metadata: dict[str, Any] | None = Field(None, description="free-form; returned untouched on the batch and "
+                                                              "on each of its jobs")
+    callback_url: CallbackUrl | None = Field(
+        None, description="POSTed each job's final record, then the batch's once all jobs finished")
+
+    @field_validator("metadata")
+    @classmethod
+    def _metadata_size(cls, v: dict | None) -> dict | None:
+        return _check_metadata(v)
+
+    @field_validator("callback_url")
+    @classmethod
+    def _callback(cls, v: str | None) -> str | None:
+        return _check_callback_url(v)
+
+    @field_validator("seeds")
+    @classmethod
+    def _seeds(cls, v):
+        if isinstance(v, list):
+            if not v:
+                raise ValueError("must not be empty")
+            if len(set(v)) != len(v):
+                raise ValueError("seeds must not repeat")
+        return v
+
+    @model_validator(mode="after")
+    def _one_kind_and_size(self) -> "BatchRequest":
+        if (self.instruction is None) == (self.instructions is None):
+            raise ValueError('give exactly one of "instruction" or "instructions"')
+        n = len(self.instruction_list()) * len(self.seed_list())
+        limit = get_settings().max_batch_jobs
+        if n > limit:
+            raise ValueError(f"fans out to {n} jobs; the limit is {limit} per batch")
+        return self
+
+    def instruction_list(self) -> list[Instruction]:
+        return [self.instruction] if self.instruction is not None else list(self.instructions or [])
+
+    def seed_list(self) -> list[int]:
+        if self.seeds is None:
+            return [self.options.seed]
+        if isinstance(self.seeds, SeedRange):
+            return self.seeds.values()
+        return list(self.seeds)
+
+
+class BatchStatus(str, Enum):
+    running = "running"  # some job is still queued or running
+    finished = "finished"  # every job finished (whatever its status)
+
+
+class BatchRecord(BaseModel):
+    model_config = ConfigDict(extra="ignore")
+
+    id: str
+    status: BatchStatus
+    created_at: datetime
+    finished_at: datetime | None = None
+    total: int
+    counts: dict[str, int] = Field(description="jobs per status: queued, running, succeeded, failed, canceled")
+    job_ids: list[str] = Field(description="in batch_index order")
+    instructions: int = Field(description="number of instructions")
+    seeds: list[int]
+    metadata: dict[str, Any] | None = None
+    cancel_requested: bool = False
+
+
+class UsageRecord(BaseModel):
+    """GET /v1/usage: this API key's current usage and its limits (0 = unlimited)."""
+
+    client: str = Field(description="the caller's id (a hash of its API key; '-' without auth)")
+    queued: int
+    running: int
+    sim_seconds_today: float = Field(description="reserved + used simulated seconds this UTC day")
+    day: str = Field(description="the UTC day, YYYY-MM-DD")
+    resets_in_s: int = Field(description="seconds until the daily counter starts over")
+    limits: dict[str, float] = Field(description="max_queued, max_running, sim_seconds_per_day")
+
+
+def parse_batch_request(data: Any) -> BatchRequest:
+    """Validate a raw BatchRequest fully: schema + cross-field checks for the scene
+    and every instruction (locations like ["instructions", 1, "actions", 0, "object"])."""
+    try:
+        req = BatchRequest.model_validate(data)
+    except ValidationError as exc:
+        raise SceneValidationError(field_errors_from_pydantic(exc)) from None
+    except RecursionError:
+        raise SceneValidationError([FieldError(loc=[], msg="input nested too deeply", type="too_deep")]) from None
+    errors = validate_job(req.scene, None)
+    for i, ins in enumerate(req.instruction_list()):
+        prefix = ["instruction"] if req.instruction is not None else ["instructions", i]
+        errors += [e for e in validate_job(req.scene, ins, prefix_instruction=prefix)
+                   if e.loc[:len(prefix)] == prefix]
+    if errors:
+        raise SceneValidationError(errors)
+    return req
+
 # ---------------------------------------------------------------------------
 # JSON Schema
 # ---------------------------------------------------------------------------
@@ -724,6 +897,7 @@ __all__ = [
     "SceneObject", "Character", "Bounds", "Scene", "SEATABLE_KINDS",
     "Sit", "GetUp", "WalkTo", "Follow", "Idle", "Action", "Instruction",
     "JobOptions", "JobRequest", "JobStatus", "JobRecord", "JobSubmitted", "JobList", "JobResult", "RunJob",
+    "SeedRange", "BatchRequest", "BatchStatus", "BatchRecord", "UsageRecord", "parse_batch_request",
     "FieldError", "SceneValidationError", "InputError",
     "Footprint", "object_footprint", "footprint_fn", "validate_job", "check_job",
     "parse_job_request", "parse_scene", "field_errors_from_pydantic", "field_error_from_input_error",

@@ -1,9 +1,17 @@
-"""Result storage: one interface, a local-filesystem implementation.
+"""Result storage: one interface, a local filesystem and an S3-compatible backend.
 
 Objects are addressed by (job_id, name); `name` may contain "/" (e.g.
 "1-3fa2c0de/clip.npz"). Nothing can be read or written outside the root.
-An S3 implementation (later) implements the same methods; `url()` will return a
-presigned URL there, `path()` None.
+
+`get_storage(settings)` picks the backend: S3 when `INTERSCENE_S3_BUCKET` is set (or
+`INTERSCENE_STORAGE_DIR` is "s3://bucket/prefix"), else the local directory
+`INTERSCENE_STORAGE_DIR`. S3 objects are `<prefix><job id>/<name>`; the endpoint is
+`INTERSCENE_S3_ENDPOINT_URL` (MinIO, Ceph, ...; empty for AWS), the region
+`INTERSCENE_S3_REGION`, credentials boto3's usual chain (AWS_ACCESS_KEY_ID /
+AWS_SECRET_ACCESS_KEY / AWS_SESSION_TOKEN, a profile, an instance role).
+`path()` is a local file (local backend only); `url()` a presigned GET URL (S3 with
+`INTERSCENE_S3_PRESIGN=1`, valid `INTERSCENE_S3_PRESIGN_TTL_S`), which the clip
+endpoint answers with a 307 redirect; otherwise the API streams the object itself.
 """
 from __future__ import annotations
 
@@ -170,9 +178,107 @@ class LocalStorage(Storage):
                 yield d.name, newest
 
 
+class S3Storage(Storage):
+    """Objects in an S3-compatible bucket under `prefix` (boto3; one client per
+    instance, thread-safe)."""
+
+    def __init__(self, bucket: str, prefix: str = "", *, endpoint_url: str | None = None,
+                 region: str | None = None, presign: bool = False, presign_ttl_s: int = 3600, client=None):
+        if not bucket:
+            raise StorageError("an S3 bucket name is required")
+        self.bucket = bucket
+        self.prefix = prefix.strip("/") + "/" if prefix.strip("/") else ""
+        self.presign = presign
+        self.presign_ttl_s = int(presign_ttl_s)
+        if client is None:
+            import boto3
+            from botocore.config import Config
+
+            client = boto3.session.Session().client(
+                "s3", endpoint_url=endpoint_url or None, region_name=region or None,
+                config=Config(retries={"max_attempts": 4, "mode": "standard"}, connect_timeout=5, read_timeout=30,
+                              s3={"addressing_style": "path"} if endpoint_url else None))
+        self.s3 = client
+
+    def _key(self, job_id: str, name: str | None = None) -> str:
+        base = f"{self.prefix}{_check_job_id(job_id)}/"
+        return base if name is None else base + _check_name(name)
+
+    @staticmethod
+    def _missing(exc) -> bool:
+        code = str(getattr(exc, "response", {}).get("Error", {}).get("Code", ""))
+        return code in ("404", "NoSuchKey", "NotFound")
+
+    def put(self, job_id: str, name: str, data: bytes) -> None:
+        if not isinstance(data, (bytes, bytearray, memoryview)):
+            raise StorageError(f"data for {name!r} must be bytes, got {type(data).__name__}")
+        self.s3.put_object(Bucket=self.bucket, Key=self._key(job_id, name), Body=bytes(data))
+
+    def get(self, job_id: str, name: str) -> bytes:
+        from botocore.exceptions import ClientError
+
+        try:
+            obj = self.s3.get_object(Bucket=self.bucket, Key=self._key(job_id, name))
+        except ClientError as exc:
+            if self._missing(exc):
+                raise ObjectNotFound(f"{job_id}/{name}") from None
+            raise
+        with obj["Body"] as body:
+            return body.read()
+
+    def exists(self, job_id: str, name: str) -> bool:
+        from botocore.exceptions import ClientError
+
+        try:
+            self.s3.head_object(Bucket=self.bucket, Key=self._key(job_id, name))
+            return True
+        except ClientError as exc:
+            if self._missing(exc):
+                return False
+            raise
+
+    def _objects(self, prefix: str) -> Iterator[dict]:
+        for page in self.s3.get_paginator("list_objects_v2").paginate(Bucket=self.bucket, Prefix=prefix):
+            yield from page.get("Contents", []) or []
+
+    def list(self, job_id: str) -> list[str]:
+        base = self._key(job_id)
+        return sorted(o["Key"][len(base):] for o in self._objects(base))
+
+    def delete(self, job_id: str, name: str | None = None) -> None:
+        if name is not None:
+            self.s3.delete_object(Bucket=self.bucket, Key=self._key(job_id, name))
+            return
+        keys = [{"Key": o["Key"]} for o in self._objects(self._key(job_id))]
+        for i in range(0, len(keys), 1000):
+            self.s3.delete_objects(Bucket=self.bucket, Delete={"Objects": keys[i:i + 1000], "Quiet": True})
+
+    def iter_jobs(self) -> Iterator[tuple[str, float]]:
+        newest: dict[str, float] = {}
+        for o in self._objects(self.prefix):
+            job_id, sep, _ = o["Key"][len(self.prefix):].partition("/")
+            if sep and _JOB_ID.match(job_id):
+                t = o["LastModified"].timestamp()
+                newest[job_id] = max(newest.get(job_id, 0.0), t)
+        yield from newest.items()
+
+    def url(self, job_id: str, name: str) -> str | None:
+        if not self.presign:
+            return None
+        return self.s3.generate_presigned_url("get_object", Params={"Bucket": self.bucket,
+                                                                   "Key": self._key(job_id, name)},
+                                              ExpiresIn=self.presign_ttl_s)
+
+
 def get_storage(settings: Settings | None = None) -> Storage:
     settings = settings or get_settings()
     target = settings.storage_dir
+    bucket, prefix = settings.s3_bucket, settings.s3_prefix
     if target.startswith("s3://"):
-        raise NotImplementedError("S3 storage is not implemented yet; use a local directory")
+        b, _, p = target[len("s3://"):].partition("/")
+        bucket, prefix = bucket or b, prefix or p
+    if bucket:
+        return S3Storage(bucket, prefix, endpoint_url=settings.s3_endpoint_url or None,
+                         region=settings.s3_region or None, presign=settings.s3_presign,
+                         presign_ttl_s=settings.s3_presign_ttl_s)
     return LocalStorage(target)

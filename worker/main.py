@@ -24,6 +24,15 @@ Outcomes:
 SIGTERM/SIGINT: stop taking jobs, ask the running pipeline to stop and put its job
 back in the queue (not counted as an attempt); a second signal exits at once (the
 job is then taken over by another worker once its entry goes idle).
+
+Batch jobs store a reference to their batch's scene (services.batches); the worker
+keeps the parsed scene per batch, so a batch's scene is parsed once per worker and
+its MuJoCo model built once (services.scene_model's cache by content hash). The
+mesh hull cache directory (INTERSCENE_CACHE_DIR) is made absolute at start-up so
+every worker of a host started with the same setting shares it.
+
+Unless INTERSCENE_WEBHOOKS_IN_WORKER=0, each worker also runs a webhook sender
+thread (services.webhooks); it only does network I/O, never the simulation's work.
 """
 from __future__ import annotations
 
@@ -44,13 +53,16 @@ import redis
 from services.config import Settings, get_settings
 from services.errors import InputError, JobCanceled, JobTimeout
 from services.queue import Delivery, JobQueue
-from services.schemas import JobRequest, JobResult, field_errors_from_pydantic
+from services.batches import load_job_request
+from services.schemas import JobResult, field_errors_from_pydantic
 from services.storage import Storage, get_storage, result_name
 
 log = logging.getLogger("interscene.worker")
 
 _FORMAT = re.compile(r"^[a-z0-9]{1,16}$")
 TICK_S = 0.5  # progress/cancel poll period of the heartbeat thread
+DEFER_WAIT_S = 0.25  # pause after a job was deferred (its caller is at its running-jobs limit)
+WEBHOOK_DRAIN_S = 3.0  # on exit, time to deliver webhooks that are due
 SWEEP_EVERY_S = 3600.0  # housekeeping of expired results, when idle
 
 
@@ -185,9 +197,29 @@ class Worker:
 
     def run(self, max_jobs: int | None = None) -> int:
         """Process jobs until stopped or `max_jobs` jobs were run. Returns the count."""
+        log.info("worker %s started (queue %s)", self.name, self.queue.stream)
+        sender = self._start_webhooks()
+        try:
+            return self._loop(max_jobs)
+        finally:
+            if sender is not None:  # deliver what is due already (bounded), then go
+                sender.stop(drain_s=WEBHOOK_DRAIN_S)
+                sender.thread.join(WEBHOOK_DRAIN_S + self.settings.webhook_timeout_s)
+
+    def _start_webhooks(self):
+        if not self.settings.webhooks_in_worker:
+            return None
+        try:
+            from services.webhooks import start_sender_thread
+
+            return start_sender_thread(self.settings, name=self.name)
+        except Exception as exc:  # webhooks must never keep the worker from working
+            log.warning("webhook sender not started: %s", exc)
+            return None
+
+    def _loop(self, max_jobs: int | None) -> int:
         done = 0
         backoff = 0.5
-        log.info("worker %s started (queue %s)", self.name, self.queue.stream)
         while not self.stopping and (max_jobs is None or done < max_jobs):
             try:
                 d = self.queue.fetch(self.name)
@@ -226,6 +258,10 @@ class Worker:
     def process(self, d: Delivery) -> str | None:
         """Handle one delivery. Returns the outcome when the job was run, else None."""
         action, attempt = self.queue.start(d, self.name)
+        if action == "deferred":
+            log.debug("job %s: deferred (its caller is at its running-jobs limit)", d.job_id)
+            self._stopping.wait(DEFER_WAIT_S)
+            return None
         if action != "run":
             log.info("job %s: %s (entry %s), skipped", d.job_id, action, d.entry_id)
             return None
@@ -240,11 +276,10 @@ class Worker:
         return final
 
     def _run(self, d: Delivery, attempt: int) -> str:
-        raw = self.queue.load_request(d.job_id)
-        if raw is None:
-            return self._fail(d, "the job's request data is missing (expired or deleted)")
         try:
-            req = JobRequest.model_validate_json(raw)
+            req = load_job_request(self.queue, d.job_id)
+        except redis.RedisError:
+            raise
         except Exception as exc:  # pydantic.ValidationError mostly
             errors = getattr(exc, "errors", None)
             if callable(errors):
@@ -252,6 +287,8 @@ class Worker:
             else:
                 msg = str(exc)
             return self._fail(d, f"invalid request: {msg}")
+        if req is None:
+            return self._fail(d, "the job's request data is missing (expired or deleted)")
 
         limit = float(self.settings.job_wall_clock_s)
         ctl = JobControl(self.queue, d, self.name, self.settings, limit, shutting_down=self.stopping)
@@ -361,12 +398,28 @@ def sweep_results(queue: JobQueue, storage: Storage, older_than_s: float) -> int
     return n
 
 
+def warm_up() -> None:
+    """Import what a first job would (MuJoCo, the mesh tools) at start-up, so that
+    cost is not in the first job's latency and scene timings."""
+    try:
+        import mujoco  # noqa: F401
+
+        import services.meshes  # noqa: F401
+    except Exception as exc:  # the job reports a real problem with its own error
+        log.warning("warm-up import failed: %s", exc)
+
+
 def run_worker(name: str | None = None, max_jobs: int | None = None,
                settings: Settings | None = None) -> int:
     """Entry point of `interscene worker`."""
     logging.basicConfig(level=os.environ.get("INTERSCENE_LOG_LEVEL", "INFO"),
                         format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+    settings = settings or get_settings()
+    cache = os.path.abspath(os.path.expanduser(settings.cache_dir))
+    os.environ["INTERSCENE_CACHE_DIR"] = cache  # services.meshes reads it; shared by this host's workers
+    log.info("mesh hull cache: %s", cache)
     worker = Worker(name=name, settings=settings)
+    warm_up()
 
     def on_signal(signum, frame):
         if worker.stopping:

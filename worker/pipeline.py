@@ -45,6 +45,7 @@ from services.clip import OTHER_FLOOR, OTHER_SELF, OTHER_WORLD, Clip, ClipRecord
 from services.config import get_settings
 from services.errors import InputError, JobCanceled
 from services.scene_model import SceneModel, build_scene_model, point_polygon_distance
+from services.scene_model import cache_info as scene_cache_info
 from services.schemas import Instruction, JobOptions, JobResult, Scene, validate_job
 from worker.policy import PolicyError, PolicySet
 from worker.scheduler import (JobState, Scheduler, ScenePathPlanner, describe_action, expand_actions,
@@ -276,6 +277,7 @@ class Prepared:
     planner: Any
     policies: PolicySet
     timings: dict
+    scene_built: bool = False  # the scene model was built for this job (not taken from the cache)
 
 
 def prepare(scene: Scene, instruction: Instruction, *, policies: PolicySet | None = None, planner: Any = None,
@@ -285,8 +287,13 @@ def prepare(scene: Scene, instruction: Instruction, *, policies: PolicySet | Non
     errors = validate_job(scene, instruction)
     if errors:
         raise _input_error_from(errors)
+    misses = scene_cache_info()["misses"]
     sm = build_scene_model(scene)
-    validate_geometry(scene, sm)
+    built = scene_cache_info()["misses"] != misses
+    start_key = ("start_clear", tuple(scene.character.position))
+    if not sm.extra.get(start_key):  # once per scene model and start (the jobs of a batch share both)
+        validate_geometry(scene, sm)
+        sm.extra[start_key] = True
     t1 = time.perf_counter()
     planner = planner if planner is not None else scene_planner(scene, sm)
     start = scene.character.position
@@ -302,7 +309,11 @@ def prepare(scene: Scene, instruction: Instruction, *, policies: PolicySet | Non
                              f"no {name} policy in {policies.manifest_label} (needed for "
                              f"{describe_action(act)!r}); this server cannot do that yet")
     t3 = time.perf_counter()
-    return Prepared(sm, steps, planner, policies, {"scene_s": t1 - t0, "planning_s": t2 - t1, "policies_s": t3 - t2})
+    # scene_s: checks + the scene model (a cache hit, or the build with mesh
+    # decomposition, which is scene_build_s); planning_s includes the planner's grid.
+    timings = {"scene_s": t1 - t0, "scene_build_s": sm.build_seconds if built else 0.0,
+               "planning_s": t2 - t1, "policies_s": t3 - t2}
+    return Prepared(sm, steps, planner, policies, timings, built)
 
 
 _PLANNERS: "OrderedDict[str, ScenePathPlanner]" = OrderedDict()
@@ -357,6 +368,7 @@ def run_job(scene: Scene, instruction: Instruction, options: JobOptions | None,
     metrics["wall_s"] = round(time.perf_counter() - t_wall0, 4)
     metrics["cpu_s"] = round(time.process_time() - cpu0, 4)
     metrics["timings"] = {k: round(v, 4) for k, v in {**prep.timings, **sim.timings}.items()}
+    metrics["scene_cache"] = "miss" if prep.scene_built else "hit"
     files: dict[str, bytes] = {}
     for fmt in options.formats:
         files[fmt] = clip.to_npz_bytes() if fmt == "npz" else clip.to_json_bytes()

@@ -1,0 +1,77 @@
+"""A stand-in follow policy for smoke tests, benchmarks and CI before a trained one
+exists: a real ONNX graph (run by onnxruntime like any policy) whose action always
+holds the standing pose, with a manifest entry that passes worker.policy's checks.
+
+    python -m worker.stub_policy DIR     # writes DIR/follow.onnx and DIR/manifest.json
+
+With it, `idle` jobs succeed (the character stands still); walks end with a step
+timeout (failed, with a partial clip). Needs the `onnx` package (the dev extras).
+Never point a production server at it.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from services import humanoid as H
+from services import observations as O
+
+NOTE = "stub: holds the standing pose (worker.stub_policy); for tests and benchmarks only"
+
+
+def hold_action() -> np.ndarray:
+    """The action in [-1, 1] whose PD targets are the standing pose's joint angles."""
+    q = H.standing_qpos(0.0, 0.0, 0.0)[7:H.QPOS_SIZE]
+    return np.clip((q - H.ACTION_OFFSET) / H.ACTION_SCALE, -1.0, 1.0).astype(np.float32)
+
+
+def write_hold_policy(models_dir: str | Path) -> Path:
+    """Write follow.onnx (actions = obs @ 0 + hold_action) and manifest.json into
+    `models_dir`; returns the folder."""
+    import onnx
+    from onnx import TensorProto, helper, numpy_helper
+
+    d = Path(models_dir)
+    d.mkdir(parents=True, exist_ok=True)
+    obs_dim = O.CHARACTER_STATE_DIM + O.FOLLOW_GOAL_DIM
+    weights = np.zeros((obs_dim, H.NUM_DOF), np.float32)
+    graph = helper.make_graph(
+        [helper.make_node("MatMul", ["obs", "W"], ["zero"]), helper.make_node("Add", ["zero", "b"], ["actions"])],
+        "hold_pose",
+        [helper.make_tensor_value_info("obs", TensorProto.FLOAT, ["n", obs_dim])],
+        [helper.make_tensor_value_info("actions", TensorProto.FLOAT, ["n", H.NUM_DOF])],
+        [numpy_helper.from_array(weights, "W"), numpy_helper.from_array(hold_action()[None], "b")])
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
+    model.ir_version = 8
+    onnx.checker.check_model(model)
+    path = d / "follow.onnx"
+    path.write_bytes(model.SerializeToString())
+    entry = {
+        "file": path.name,
+        "sha256": hashlib.sha256(path.read_bytes()).hexdigest(),
+        "obs_dim": obs_dim,
+        "observation_layout": [{"name": "character_state", "dim": O.CHARACTER_STATE_DIM},
+                               {"name": "follow_goal", "dim": O.FOLLOW_GOAL_DIM}],
+        "action_dim": H.NUM_DOF,
+        "action_offset": [round(float(x), 6) for x in H.ACTION_OFFSET],
+        "action_scale": [round(float(x), 6) for x in H.ACTION_SCALE],
+        "joint_names": list(H.JOINT_NAMES),
+        "control_dt": H.CONTROL_DT,
+        "physics_dt": H.PHYSICS_DT,
+        "iteration": 0,
+        "note": NOTE,
+    }
+    tmp = d / ".manifest.json.tmp"
+    tmp.write_text(json.dumps({"version": 1, "policies": {"follow": entry}}, indent=2) + "\n")
+    tmp.replace(d / "manifest.json")
+    return d
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: python -m worker.stub_policy DIR")
+    print(write_hold_policy(sys.argv[1]))
