@@ -14,8 +14,15 @@ the measured run), submits the batch, waits for it and reports from the job reco
                   target < 2 %
   scene builds    jobs that built the model (metrics.scene_cache == "miss"): at most
                   one per worker; their scene_build_s
+  hit ms          median scene_s of the other jobs (the content-hash cache hit)
+  hulls           entries in the shared hull cache afterwards (1: decomposed once)
 
-    .venv/bin/python bench/bench_batch.py [--jobs 200] [--workers 1,2] [--instruction idle|walk] [--json]
+    .venv/bin/python bench/bench_batch.py [--jobs 200] [--workers 1,2] [--instruction walk|idle] [--json]
+
+Instructions: "walk" (default; half the jobs walk_to 1 m, half idle 1 s) or "idle"
+(idle 1 s / 2 s only: the shortest jobs there are, ~30-50 ms of worker time each, a
+worst case for the scene share since the one build per worker and the ~0.3 ms
+cache hit per job are then compared with almost nothing).
 
 Policy: models/ when it has a follow policy (INTERSCENE_MODELS_DIR), else the
 stand-in of worker.stub_policy (holds the standing pose; idles succeed). With the
@@ -192,7 +199,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--jobs", type=int, default=200)
     ap.add_argument("--workers", default="1,2")
-    ap.add_argument("--instruction", choices=sorted(INSTRUCTIONS), default="idle")
+    ap.add_argument("--instruction", choices=sorted(INSTRUCTIONS), default="walk")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--strict", action="store_true")
     args = ap.parse_args()
@@ -216,12 +223,12 @@ def main() -> int:
     else:
         print(f"batch of {args.jobs} jobs over examples/living_room ({args.instruction}); policy: {label}")
         print(f"{'workers':>7} {'jobs/min':>9} {'span s':>7} {'median job s':>12} {'busy s':>7} "
-              f"{'scene s':>8} {'scene share':>11} {'builds':>6} {'build s':>18} {'hull files':>10}  counts")
+              f"{'scene s':>8} {'scene share':>11} {'builds':>6} {'build s':>14} {'hit ms':>6} {'hulls':>5}  counts")
         for r in results:
             print(f"{r['workers']:>7} {r['jobs_per_min']:>9.1f} {r['span_s']:>7.2f} {r['median_job_s']:>12.4f} "
                   f"{r['worker_busy_s']:>7.2f} {r['scene_s']:>8.4f} {100 * r['scene_share']:>10.2f}% "
-                  f"{r['scene_builds']:>6} {','.join(map(str, r['scene_build_s'])):>18} "
-                  f"{r['hull_cache_entries']:>10}  {r['counts']}")
+                  f"{r['scene_builds']:>6} {','.join(map(str, r['scene_build_s'])):>14} "
+                  f"{1000 * r['median_scene_s_cached']:>6.2f} {r['hull_cache_entries']:>5}  {r['counts']}")
             if r["first_error"]:
                 print(f"        first error: {r['first_error'][:200]}")
         print(f"target: scene share < {100 * TARGET_SCENE_SHARE:.0f} % of worker time")

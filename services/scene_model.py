@@ -19,7 +19,6 @@ it once. `SceneModel` is shared between jobs: treat it as read-only and make one
 from __future__ import annotations
 
 import hashlib
-import json
 import math
 import threading
 from collections import OrderedDict
@@ -193,17 +192,20 @@ def _humanoid_digest() -> bytes:
 def scene_content_hash(scene) -> str:
     """Hash of what the MuJoCo model depends on: the objects (kinds, poses, dims,
     mesh data or the identity of a mesh file). The character's start is left out."""
-    h = hashlib.sha256(b"interscene-scene-model-v1\n")
+    h = hashlib.sha256(b"interscene-scene-model-v2\n")
     h.update(_humanoid_digest())
     for obj in scene.objects:
-        d = obj.model_dump(mode="json")
-        h.update(json.dumps(d, sort_keys=True, separators=(",", ":")).encode())
-        mesh = d.get("mesh") or {}
-        if obj.kind == "mesh" and mesh.get("path") is not None:
+        # pydantic's own JSON: fields in model order, so the same object gives the same
+        # bytes (and it is several times faster than dumping and sorting a dict: this
+        # runs for every job, a cache hit included)
+        h.update(obj.model_dump_json().encode())
+        h.update(b"\n")
+        path = getattr(getattr(obj, "mesh", None), "path", None)
+        if obj.kind == "mesh" and path is not None:
             try:
                 from services.meshes import resolve_mesh_path
 
-                st = Path(resolve_mesh_path(mesh["path"])).stat()
+                st = Path(resolve_mesh_path(path)).stat()
                 h.update(f"|{st.st_size}|{st.st_mtime_ns}".encode())
             except Exception:  # the build reports a bad path with its loc
                 h.update(b"|missing")
