@@ -27,7 +27,7 @@ class AmpPpoConfig:
     horizon: int = 32  # control steps per env per iteration
     gamma: float = 0.99
     gae_lambda: float = 0.95
-    epochs: int = 4
+    epochs: int = 2  # the learner is ~60 % of the loop on 2 cores: fewer passes, more samples
     minibatches: int = 4
     clip: float = 0.2
     value_clip: float = 0.2
