@@ -39,10 +39,29 @@ def job_body(actions, **over):
     return b
 
 
-SHORT = [{"do": "walk_to", "position": [1.0, 0.0]}]
+SHORT = [{"do": "idle", "seconds": 1.0}]
 # Long enough to act on while it runs (9 simulated minutes; the simulation runs
 # many times faster than real time, so this is seconds of wall time).
 LONG = [{"do": "idle", "seconds": 60.0}] * 9
+
+
+@pytest.fixture(scope="module", autouse=True)
+def hold_policy_models(tmp_path_factory):
+    """These tests are about the queue's lifecycle, not the motion: workers run the
+    real pipeline with worker.stub_policy's stand-in (a real ONNX policy that holds
+    the standing pose), so idle jobs run to completion whatever the state of the
+    trained policies. The environment is inherited by the worker processes."""
+    pytest.importorskip("onnx")
+    from worker.stub_policy import write_hold_policy
+
+    models = write_hold_policy(tmp_path_factory.mktemp("hold-policy"))
+    old = os.environ.get("INTERSCENE_MODELS_DIR")
+    os.environ["INTERSCENE_MODELS_DIR"] = str(models)
+    yield models
+    if old is None:
+        os.environ.pop("INTERSCENE_MODELS_DIR", None)
+    else:
+        os.environ["INTERSCENE_MODELS_DIR"] = old
 
 
 class Probe:
@@ -51,7 +70,7 @@ class Probe:
 
 
 @pytest.fixture(scope="module")
-def sim():
+def sim(hold_policy_models):
     """Run the short job once in-process with the configured pipeline.
 
     - a missing trained policy (InputError naming a policy): skip the module, the
