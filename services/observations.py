@@ -144,6 +144,81 @@ def body_states(qpos: np.ndarray, qvel: np.ndarray) -> BodyStates:
     return BodyStates(pos, rot, lin, ang)
 
 
+# Single-character readers for the worker's control loop: the same BodyStates from a
+# live MjData. MuJoCo's own kinematics is several times cheaper than the numpy pass
+# for a batch of one; check_body_states (run by the tests and on every job's first
+# states) holds the two to the same numbers.
+
+class MujocoBodyStates:
+    """services.observations.BodyStates of the character (batch of one) from the
+    model's own kinematics, refreshed in place by `read()`.
+
+    `pos`, `rot` and `angvel` are views into MjData (xpos, xmat, cvel), so they
+    change with every read(): use the states before the next physics step.
+    MuJoCo's cvel is (angular, linear) at the subtree centre of mass of the root,
+    in world orientation: a body origin moves with lin + ang x (xpos - com)."""
+
+    def __init__(self, model, data):
+        import mujoco
+
+        self._mj = mujoco
+        self.model, self.data = model, data
+        nb = H.NUM_BODIES
+        roots = set(int(r) for r in model.body_rootid[1:1 + nb])
+        if roots != {1}:
+            raise RuntimeError("the character must be the first body tree of the model")
+        rows = slice(1, 1 + nb)
+        self._xpos = data.xpos[rows]
+        self._com = data.subtree_com[1]
+        cvel = data.cvel[rows]
+        self._w = [cvel[:, i] for i in range(3)]
+        self._v = [cvel[:, 3 + i] for i in range(3)]
+        self._r = np.zeros((nb, 3))
+        self._rc = [self._r[:, i] for i in range(3)]
+        lin = np.zeros((1, nb, 3))
+        self._lc = [lin[0, :, i] for i in range(3)]
+        self.bs = BodyStates(self._xpos[None], data.xmat[rows].reshape(1, nb, 3, 3), lin, cvel[None, :, 0:3])
+        self._tmp = np.zeros(nb)
+
+    def read(self) -> BodyStates:
+        m, d, mj = self.model, self.data, self._mj
+        mj.mj_kinematics(m, d)
+        mj.mj_comPos(m, d)
+        mj.mj_comVel(m, d)
+        np.subtract(self._xpos, self._com, out=self._r)
+        (rx, ry, rz), (wx, wy, wz), (vx, vy, vz), (lx, ly, lz) = self._rc, self._w, self._v, self._lc
+        t, mul, sub, add = self._tmp, np.multiply, np.subtract, np.add
+        # lin = v + w x r, one component at a time into preallocated rows
+        mul(wy, rz, out=lx); sub(lx, mul(wz, ry, out=t), out=lx); add(lx, vx, out=lx)  # noqa: E702
+        mul(wz, rx, out=ly); sub(ly, mul(wx, rz, out=t), out=ly); add(ly, vy, out=ly)  # noqa: E702
+        mul(wx, ry, out=lz); sub(lz, mul(wy, rx, out=t), out=lz); add(lz, vz, out=lz)  # noqa: E702
+        return self.bs
+
+
+class NumpyBodyStates:
+    """The reference: services.observations.body_states from qpos/qvel."""
+
+    def __init__(self, model, data):
+        import mujoco
+
+        self._mj = mujoco
+        self.model, self.data = model, data
+
+    def read(self) -> BodyStates:
+        self._mj.mj_kinematics(self.model, self.data)  # xpos/xquat for the clip
+        return body_states(self.data.qpos[None, :H.QPOS_SIZE], self.data.qvel[None, :H.QVEL_SIZE])
+
+
+def check_body_states(bs: BodyStates, qpos: np.ndarray, qvel: np.ndarray, tol: float = 1e-6) -> float:
+    """Largest difference between `bs` and services.observations.body_states;
+    RuntimeError above `tol`."""
+    ref = body_states(qpos[None, :H.QPOS_SIZE], qvel[None, :H.QVEL_SIZE])
+    err = max(float(np.abs(getattr(bs, k) - getattr(ref, k)).max()) for k in ("pos", "rot", "linvel", "angvel"))
+    if not err <= tol:
+        raise RuntimeError(f"body states from MuJoCo differ from services.observations.body_states by {err:.3g}")
+    return err
+
+
 def heading_yaw(rot: np.ndarray) -> np.ndarray:
     """Yaw (radians) of a body's forward (+x) axis projected on the floor."""
     return np.arctan2(rot[..., 1, 0], rot[..., 0, 0])

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from services import humanoid as H
+from services import observations as O
 from services.clip import OTHER_FLOOR, Clip, ClipRecorder
 from services.errors import InputError, JobCanceled
 from services.scene_model import build_scene_model
@@ -55,7 +56,7 @@ def test_mujoco_body_states_equal_the_observation_module():
     sm = build_scene_model(scene(CHAIR, CRATE))
     m = sm.model
     d = mujoco.MjData(m)
-    reader = PL.MujocoBodyStates(m, d)
+    reader = O.MujocoBodyStates(m, d)
     rng = np.random.default_rng(3)
     for i in range(6):
         d.qpos[:] = H.standing_qpos(*rng.uniform(-1, 1, 2), rng.uniform(-3, 3))
@@ -66,7 +67,7 @@ def test_mujoco_body_states_equal_the_observation_module():
         if i % 2:  # after physics steps too (xpos is stale after mj_step; read() refreshes it)
             d.ctrl[:] = 0.0
             mujoco.mj_step(m, d, 4)
-        err = PL.check_body_states(reader.read(), d.qpos, d.qvel, tol=1e-9)
+        err = O.check_body_states(reader.read(), d.qpos, d.qvel, tol=1e-9)
         assert err < 1e-9
         np.testing.assert_allclose(d.xpos[1:16], reader.bs.pos[0])
 

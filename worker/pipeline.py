@@ -13,7 +13,7 @@ from services.observations, its action becomes PD targets held for SUBSTEPS
 mj_steps, exactly as in training.
 
 The loop is the hot path. Body states come from MuJoCo's own kinematics
-(mj_kinematics + mj_comPos + mj_comVel after the step, `MujocoBodyStates`) rather
+(mj_kinematics + mj_comPos + mj_comVel after the step, `O.MujocoBodyStates`) rather
 than from the numpy forward-kinematics pass in services.observations.body_states,
 which costs several times the physics itself; the two are the same quantities (the
 test suite checks them against each other to 1e-9 and every job checks its first
@@ -55,7 +55,6 @@ PROGRESS_INTERVAL_S = 0.25  # at most four progress calls a second
 CHECK_EVERY = 8  # control steps between wall-clock looks
 START_CLEARANCE = 0.1  # the start must be this far outside every object footprint
 INIT_NOISE_RAD = 0.005  # seeded perturbation of the initial joint angles
-OBS_CHECK_TOL = 1e-6
 _WARNING_HANDLER_SET = False
 
 
@@ -85,76 +84,6 @@ def _bad_warning_ids() -> tuple[int, ...]:
 # ---------------------------------------------------------------------------
 # Body states and contacts from MuJoCo
 # ---------------------------------------------------------------------------
-
-
-class MujocoBodyStates:
-    """services.observations.BodyStates of the character (batch of one) from the
-    model's own kinematics, refreshed in place by `read()`.
-
-    `pos`, `rot` and `angvel` are views into MjData (xpos, xmat, cvel), so they
-    change with every read(): use the states before the next physics step.
-    MuJoCo's cvel is (angular, linear) at the subtree centre of mass of the root,
-    in world orientation: a body origin moves with lin + ang x (xpos - com)."""
-
-    def __init__(self, model, data):
-        import mujoco
-
-        self._mj = mujoco
-        self.model, self.data = model, data
-        nb = H.NUM_BODIES
-        roots = set(int(r) for r in model.body_rootid[1:1 + nb])
-        if roots != {1}:
-            raise RuntimeError("the character must be the first body tree of the model")
-        rows = slice(1, 1 + nb)
-        self._xpos = data.xpos[rows]
-        self._com = data.subtree_com[1]
-        cvel = data.cvel[rows]
-        self._w = [cvel[:, i] for i in range(3)]
-        self._v = [cvel[:, 3 + i] for i in range(3)]
-        self._r = np.zeros((nb, 3))
-        self._rc = [self._r[:, i] for i in range(3)]
-        lin = np.zeros((1, nb, 3))
-        self._lc = [lin[0, :, i] for i in range(3)]
-        self.bs = O.BodyStates(self._xpos[None], data.xmat[rows].reshape(1, nb, 3, 3), lin, cvel[None, :, 0:3])
-        self._tmp = np.zeros(nb)
-
-    def read(self) -> O.BodyStates:
-        m, d, mj = self.model, self.data, self._mj
-        mj.mj_kinematics(m, d)
-        mj.mj_comPos(m, d)
-        mj.mj_comVel(m, d)
-        np.subtract(self._xpos, self._com, out=self._r)
-        (rx, ry, rz), (wx, wy, wz), (vx, vy, vz), (lx, ly, lz) = self._rc, self._w, self._v, self._lc
-        t, mul, sub, add = self._tmp, np.multiply, np.subtract, np.add
-        # lin = v + w x r, one component at a time into preallocated rows
-        mul(wy, rz, out=lx); sub(lx, mul(wz, ry, out=t), out=lx); add(lx, vx, out=lx)  # noqa: E702
-        mul(wz, rx, out=ly); sub(ly, mul(wx, rz, out=t), out=ly); add(ly, vy, out=ly)  # noqa: E702
-        mul(wx, ry, out=lz); sub(lz, mul(wy, rx, out=t), out=lz); add(lz, vz, out=lz)  # noqa: E702
-        return self.bs
-
-
-class NumpyBodyStates:
-    """The reference: services.observations.body_states from qpos/qvel."""
-
-    def __init__(self, model, data):
-        import mujoco
-
-        self._mj = mujoco
-        self.model, self.data = model, data
-
-    def read(self) -> O.BodyStates:
-        self._mj.mj_kinematics(self.model, self.data)  # xpos/xquat for the clip
-        return O.body_states(self.data.qpos[None, :H.QPOS_SIZE], self.data.qvel[None, :H.QVEL_SIZE])
-
-
-def check_body_states(bs: O.BodyStates, qpos: np.ndarray, qvel: np.ndarray, tol: float = OBS_CHECK_TOL) -> float:
-    """Largest difference between `bs` and services.observations.body_states;
-    RuntimeError above `tol`."""
-    ref = O.body_states(qpos[None, :H.QPOS_SIZE], qvel[None, :H.QVEL_SIZE])
-    err = max(float(np.abs(getattr(bs, k) - getattr(ref, k)).max()) for k in ("pos", "rot", "linvel", "angvel"))
-    if not err <= tol:
-        raise RuntimeError(f"body states from MuJoCo differ from services.observations.body_states by {err:.3g}")
-    return err
 
 
 class ContactProbe:
@@ -395,7 +324,7 @@ class Simulation:
         if exact_observations is None:
             exact_observations = os.environ.get("INTERSCENE_EXACT_OBS", "") not in ("", "0")
         self.exact = bool(exact_observations)
-        self.reader = (NumpyBodyStates if self.exact else MujocoBodyStates)(self.model, self.data)
+        self.reader = (O.NumpyBodyStates if self.exact else O.MujocoBodyStates)(self.model, self.data)
         self.probe = ContactProbe(self.sm)
         self.sched = Scheduler(prep.steps, self.sm, prep.planner)
         self.timings: dict[str, float] = {}
@@ -444,7 +373,7 @@ class Simulation:
         self.initial_state()
         bs = reader.read()
         if not self.exact:
-            check_body_states(bs, d.qpos, d.qvel)
+            O.check_body_states(bs, d.qpos, d.qvel)
         probe.read(d, 0)
         sched.begin(0, bs)
         rec.record(0.0, sched.action_index, sched.step_index, qpos_v, xpos_v, xquat_v)
@@ -490,7 +419,7 @@ class Simulation:
                 break
             bs = reader.read()
             if k == 1 and not self.exact:  # once with velocities too
-                check_body_states(bs, d.qpos, d.qvel)
+                O.check_body_states(bs, d.qpos, d.qvel)
             fall_contact = probe.read(d, k)
             sched.update(k, bs, fall_contact)
             rec.record(k * dt, sched.action_index, sched.step_index, qpos_v, xpos_v, xquat_v)
@@ -683,5 +612,4 @@ def _json_safe(x: Any) -> Any:
     return _finite_or_none(x)
 
 
-__all__ = ["run_job", "synthesize_cli", "prepare", "Simulation", "MujocoBodyStates", "NumpyBodyStates",
-           "ContactProbe", "check_body_states", "validate_geometry"]
+__all__ = ["run_job", "synthesize_cli", "prepare", "Simulation", "ContactProbe", "validate_geometry"]
