@@ -10,6 +10,8 @@ $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
 	$(BIN)/pip install -q -e '.[dev]'
+	# Test-only JavaScript checkers of the GLB export (Khronos validator, three.js loader).
+	if command -v npm >/dev/null; then npm install --silent --no-save --prefix $(VENV) gltf-validator@2.0.0-dev.3.10 three@0.170.0; fi
 	touch $(STAMP)
 
 install: $(STAMP)
