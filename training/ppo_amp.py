@@ -36,9 +36,12 @@ class AmpPpoConfig:
     lr_bounds: tuple[float, float] = (1e-6, 1e-3)
     disc_lr: float = 1e-4
     max_grad_norm: float = 1.0
-    # Fixed exploration noise in action units (about 8 deg on a hip). Noise alone
-    # topples a standing pose within ~1 s here (0.055: 35 steps; 0.02: 82 steps).
+    # Initial exploration noise in action units (about 8 deg on a hip), learned per
+    # action dimension within std_bounds. Fixed noise alone topples a standing pose
+    # within ~1 s here (0.055: 35 steps; 0.02: 82 steps), so PPO may lower it where
+    # balance needs it.
     action_std: float = 0.05
+    std_bounds: tuple[float, float] = (0.005, 0.2)
     actor_hidden: tuple[int, ...] = (512, 256)
     critic_hidden: tuple[int, ...] = (512, 256)
     disc_hidden: tuple[int, ...] = (512, 256)
@@ -102,10 +105,11 @@ class Actor(nn.Module):
     """Deterministic mean of a Gaussian policy with normalisation built in (ONNX export
     takes raw observations)."""
 
-    def __init__(self, obs_dim: int, act_dim: int, hidden, clip: float):
+    def __init__(self, obs_dim: int, act_dim: int, hidden, clip: float, init_std: float = 0.05):
         super().__init__()
         self.norm = RunningNorm(obs_dim, clip)
         self.net = mlp(obs_dim, hidden, act_dim)
+        self.log_std = nn.Parameter(torch.full((act_dim,), float(np.log(init_std))))
         with torch.no_grad():
             self.net[-1].weight.mul_(0.01)
             self.net[-1].bias.zero_()
@@ -195,7 +199,7 @@ class AmpPpo:
         torch.set_num_threads(cfg.torch_threads)
         self.rng = np.random.default_rng(cfg.seed)
         obs_dim, act_dim, amp_dim = env.obs_dim, 28, env.amp_dim
-        self.actor = Actor(obs_dim, act_dim, cfg.actor_hidden, cfg.obs_clip)
+        self.actor = Actor(obs_dim, act_dim, cfg.actor_hidden, cfg.obs_clip, cfg.action_std)
         self.critic = Critic(obs_dim, cfg.critic_hidden, cfg.obs_clip)
         self.disc = Discriminator(amp_dim, cfg.disc_hidden, demo_amp.mean(0), demo_amp.std(0))
         self.demo = torch.as_tensor(demo_amp, dtype=torch.float32)
@@ -219,8 +223,12 @@ class AmpPpo:
         self.finished_lens: list[float] = []
 
     # -- acting -----------------------------------------------------------------------
+    def _std(self) -> torch.Tensor:
+        lo, hi = self.cfg.std_bounds
+        return torch.exp(torch.clamp(self.actor.log_std, float(np.log(lo)), float(np.log(hi))))
+
     def _dist(self, obs: torch.Tensor) -> torch.distributions.Normal:
-        return torch.distributions.Normal(self.actor(obs), self.cfg.action_std)
+        return torch.distributions.Normal(self.actor(obs), self._std())
 
     def imitation_weight(self) -> float:
         cfg = self.cfg
@@ -285,6 +293,7 @@ class AmpPpo:
         n = cfg.horizon * cfg.num_envs
         flat = lambda x: x.reshape(n, *x.shape[2:])
         obs, actions, old_logp, old_means = flat(s.obs), flat(s.actions), flat(s.logp), flat(s.means)
+        old_std = self._std().detach()
         old_values, adv, returns = flat(s.values), flat(adv), flat(returns)
         adv = (adv - adv.mean()) / (adv.std() + 1e-8)
         amp_policy = flat(s.amp_obs)
@@ -300,9 +309,11 @@ class AmpPpo:
             for k in range(cfg.minibatches):
                 idx = perm[k * mb:(k + 1) * mb]
                 mean = self.actor(obs[idx])
+                std = self._std()
                 with torch.no_grad():
-                    # KL(old || new) of Gaussians sharing one fixed std; adapt the step.
-                    kl = ((mean - old_means[idx]) ** 2).sum(-1).mean() / (2 * cfg.action_std ** 2)
+                    # KL(old || new) of diagonal Gaussians; adapt the step to it.
+                    kl = (torch.log(std / old_std) + (old_std ** 2 + (old_means[idx] - mean) ** 2)
+                          / (2 * std ** 2) - 0.5).sum(-1).mean()
                     lo, hi = cfg.lr_bounds
                     if kl > 2.0 * cfg.desired_kl:
                         self.lr = max(lo, self.lr / 1.5)
@@ -311,7 +322,7 @@ class AmpPpo:
                     for group in self.opt.param_groups:
                         group["lr"] = self.lr
                 log["kl"] += float(kl)
-                logp = torch.distributions.Normal(mean, cfg.action_std).log_prob(actions[idx]).sum(-1)
+                logp = torch.distributions.Normal(mean, std).log_prob(actions[idx]).sum(-1)
                 ratio = torch.exp(logp - old_logp[idx])
                 a = adv[idx]
                 pl = -torch.min(ratio * a, torch.clamp(ratio, 1 - cfg.clip, 1 + cfg.clip) * a).mean()
@@ -395,7 +406,7 @@ class AmpPpo:
                 "episode_length": float(np.mean(self.finished_lens[-200:])) if recent else float("nan"),
                 "env_steps_per_s": self.cfg.horizon * self.cfg.num_envs / (t2 - t0),
                 "collect_s": t1 - t0, "update_s": t2 - t1, "wall_hours": self.train_seconds / 3600,
-                "lr": self.lr,
+                "lr": self.lr, "action_std": float(self._std().detach().mean()),
             })
             self.finished_returns = self.finished_returns[-200:]
             self.finished_lens = self.finished_lens[-200:]
@@ -418,7 +429,7 @@ class AmpPpo:
                   f"task {stats['task_reward']:.3f} style {stats['style_reward']:.3f} "
                   f"succ {stats['success']:.3f} ep_len {stats['episode_length']:.1f} "
                   f"D(demo) {stats['disc_demo']:.2f} D(pol) {stats['disc_policy']:.2f} "
-                  f"kl {stats['kl']:.3f} lr {stats['lr']:.1e} "
+                  f"kl {stats['kl']:.3f} lr {stats['lr']:.1e} std {stats['action_std']:.3f} "
                   f"sps {stats['env_steps_per_s']:.0f} (collect {stats['collect_s']:.2f}s "
                   f"update {stats['update_s']:.2f}s)", flush=True)
 
@@ -438,7 +449,9 @@ class AmpPpo:
 
     def load(self, path: Path | None = None) -> None:
         ckpt = torch.load(path or self.run_dir / "checkpoint.pt", weights_only=False)
-        self.actor.load_state_dict(ckpt["actor"])
+        actor_state = dict(ckpt["actor"])
+        actor_state.setdefault("log_std", self.actor.log_std.detach().clone())  # older checkpoints
+        self.actor.load_state_dict(actor_state)
         self.critic.load_state_dict(ckpt["critic"])
         self.disc.load_state_dict(ckpt["disc"])
         self.iteration = ckpt["iteration"]
