@@ -387,10 +387,31 @@ class AmpPpo:
     # -- the loop -----------------------------------------------------------------------
     def train(self, iterations: int | None = None, hours: float | None = None,
               on_checkpoint=None) -> None:
+        """Train until `iterations` or `hours` run out, or SIGTERM/SIGINT arrives; the
+        loop then finishes its iteration and writes the checkpoint."""
+        import signal
+
+        stop = {"now": False}
+
+        def _request_stop(signum, frame):
+            stop["now"] = True
+
+        previous = {sig: signal.signal(sig, _request_stop) for sig in (signal.SIGTERM, signal.SIGINT)}
         deadline = time.time() + hours * 3600 if hours else math.inf
+        try:
+            self._loop(iterations, deadline, stop, on_checkpoint)
+        finally:
+            for sig, handler in previous.items():
+                signal.signal(sig, handler)
+        self.save()
+        if on_checkpoint:
+            on_checkpoint(self)
+
+    def _loop(self, iterations, deadline, stop, on_checkpoint) -> None:
         last_ckpt = time.time()
         done_iters = 0
-        while (iterations is None or done_iters < iterations) and time.time() < deadline:
+        while ((iterations is None or done_iters < iterations) and time.time() < deadline
+               and not stop["now"]):
             t0 = time.time()
             stats = self.collect()
             t1 = time.time()
@@ -416,9 +437,6 @@ class AmpPpo:
                 if on_checkpoint:
                     on_checkpoint(self)
                 last_ckpt = time.time()
-        self.save()
-        if on_checkpoint:
-            on_checkpoint(self)
 
     def _log(self, stats: dict) -> None:
         path = self.run_dir / "log.jsonl"
