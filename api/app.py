@@ -21,6 +21,7 @@ from fastapi.openapi.utils import get_openapi
 from fastapi.responses import JSONResponse
 
 from api import service
+from api.auth import KeyRing
 from api.metrics import make_registry
 from api.middleware import BodySizeLimit, RequestMetrics
 from api.routes import OPENAPI_MODELS, REF, api, ops
@@ -112,6 +113,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app = FastAPI(title="InterScene", version="0.1.0", lifespan=lifespan,
                   description="Motion synthesis for a physically simulated humanoid in 3D indoor scenes.")
     app.state.settings = settings
+    app.state.keyring = KeyRing(settings.api_keys, settings.api_keys_file)
     app.state.queue = queue
     app.state.aqueue = aqueue
     app.state.storage = storage

@@ -417,12 +417,13 @@ def _presented_keys(request: Request) -> list[str]:
 async def require_key_any(request: Request) -> str:
     """Like api.auth.require_api_key, but also takes the key from the `key` query
     parameter or the `interscene_key` cookie (EventSource cannot send headers)."""
-    from api.auth import client_id_for
+    from api.auth import client_id_for, keyring_for
 
-    keys = request.app.state.settings.api_keys
-    if not keys:
+    ring = keyring_for(request.app)
+    if not ring.enabled:
         request.state.client = ""
         return ""
+    keys = ring.keys()
     ok_key = None
     for k in _presented_keys(request):
         if check_key(k, keys) and ok_key is None:

@@ -117,6 +117,7 @@ class Settings:
     mesh_dir: str = "./data/meshes"  # root for scene meshes given as {"path": ...}
     key_prefix: str = "interscene"  # every Redis key starts with this
     api_keys: tuple[str, ...] = field(default=(), repr=False)  # never printed
+    api_keys_file: str = ""  # more keys, one per line; re-read on change (api.auth.KeyRing)
 
     # --- input limits (enforced by services.schemas) ---------------------------
     max_objects: int = 64
@@ -188,6 +189,7 @@ class Settings:
             mesh_dir=_env_str("INTERSCENE_MESH_DIR", d.mesh_dir),
             key_prefix=_env_str("INTERSCENE_KEY_PREFIX", d.key_prefix),
             api_keys=_env_list("INTERSCENE_API_KEYS"),
+            api_keys_file=_env_str("INTERSCENE_API_KEYS_FILE", d.api_keys_file),
             max_objects=_env_int("INTERSCENE_MAX_OBJECTS", d.max_objects),
             max_actions=_env_int("INTERSCENE_MAX_ACTIONS", d.max_actions),
             max_path_points=_env_int("INTERSCENE_MAX_PATH_POINTS", d.max_path_points),

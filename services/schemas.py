@@ -563,8 +563,11 @@ def _readable(err: dict) -> str:
 
 
 def field_errors_from_pydantic(exc: ValidationError, prefix: list | tuple = ()) -> list[FieldError]:
+    # A model-level check (e.g. "exactly one of a or b") has no location of its own:
+    # report it at ["body"] (as the JSON decoding errors are), never with an empty loc.
     return [
-        FieldError(loc=list(prefix) + _clean_loc(e["loc"]), msg=_readable(e), type=e.get("type", "value_error"))
+        FieldError(loc=(list(prefix) + _clean_loc(e["loc"])) or ["body"], msg=_readable(e),
+                   type=e.get("type", "value_error"))
         for e in exc.errors(include_url=False)
     ]
 

@@ -58,6 +58,7 @@ import time
 from urllib.parse import urlsplit
 
 import httpx
+import redis
 
 from services.config import Settings, get_settings
 
@@ -295,7 +296,7 @@ class WebhookSender:
     def run_once(self) -> bool:
         """Deliver at most one due webhook. Returns whether one was claimed."""
         s = self.settings
-        now = time.time()
+        now = claimed_at = time.time()
         got = self._claim(keys=[due_key(self.queue)], args=[repr(now), repr(float(s.webhook_lease_s)),
                                                              s.key_prefix])
         if not got:
@@ -315,10 +316,23 @@ class WebhookSender:
                 outcome, nxt = "retry", now + backoff_s(attempt, s)
             log.info("webhook %s attempt %d to %s failed (%s)%s", member, attempt, _redact(url),
                      error or f"HTTP {status}", f"; retry in {nxt - now:.1f} s" if outcome == "retry" else "")
-        self._done(keys=[due_key(self.queue), delivery_key(self.queue, member)],
-                   args=[member, attempt, outcome, repr(nxt), "" if status is None else str(status),
-                         (error or "")[:500], repr(now), s.finished_ttl_s])
-        return True
+        keys = [due_key(self.queue), delivery_key(self.queue, member)]
+        args = [member, attempt, outcome, repr(nxt), "" if status is None else str(status),
+                (error or "")[:500], repr(now), s.finished_ttl_s]
+        # Recording the outcome must survive a short Redis outage: a POST that was
+        # delivered but not recorded is posted again when the lease runs out (a
+        # duplicate for the receiver). Retry while the lease still holds it.
+        give_up = claimed_at + 0.9 * float(s.webhook_lease_s)
+        wait = 0.1
+        while True:
+            try:
+                self._done(keys=keys, args=args)
+                return True
+            except redis.RedisError:
+                if time.time() + wait >= give_up:
+                    raise
+                time.sleep(wait)
+                wait = min(wait * 2, 1.0)
 
     def _post(self, member: str, attempt: int, url: str, client: str) -> tuple[int | None, str | None]:
         s = self.settings
