@@ -1,0 +1,53 @@
+"""Training smoke tests: a few real iterations of AMP + PPO on each task, the ONNX
+export checked against PyTorch, and resume from the checkpoint."""
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+
+from training.env import BatchedEnv  # noqa: E402
+from training.motion_lib import MotionLibrary  # noqa: E402
+from training.ppo_amp import AmpPpo, AmpPpoConfig  # noqa: E402
+from training.tasks.follow import FollowTask  # noqa: E402
+from training.tasks.sit import GetUpTask, SitTask  # noqa: E402
+from training.train import export_policy  # noqa: E402
+
+SMALL = dict(num_envs=12, horizon=4, minibatches=2, epochs=1, actor_hidden=(64, 32),
+             critic_hidden=(64, 32), disc_hidden=(64, 32), disc_replay_size=1000)
+
+
+def _trainer(task, tags, run_dir):
+    lib = MotionLibrary.from_dir(tags=tags)
+    env = BatchedEnv(task, lib, SMALL["num_envs"], nthread=1)
+    demo = task.demo_amp(lib) if hasattr(task, "demo_amp") else lib.amp_transitions()
+    return AmpPpo(AmpPpoConfig(**SMALL), env, demo, run_dir)
+
+
+@pytest.mark.parametrize("name", ["follow", "sit", "getup"])
+def test_a_few_iterations_export_and_resume(tmp_path, name):
+    task = {"follow": lambda: FollowTask(imitation_weight=0.5),
+            "sit": lambda: SitTask(objects_per_kind=1),
+            "getup": lambda: GetUpTask(objects_per_kind=1)}[name]()
+    trainer = _trainer(task, ("locomotion", "idle"), tmp_path / "run")
+    trainer.train(iterations=2)
+    log = [json.loads(line) for line in (tmp_path / "run" / "log.jsonl").read_text().splitlines()]
+    assert [r["iteration"] for r in log] == [1, 2]
+    assert all(np.isfinite(r["policy_loss"]) and np.isfinite(r["disc_loss"]) for r in log)
+    assert (tmp_path / "run" / "checkpoint.pt").exists()
+
+    entry = export_policy(trainer, name, tmp_path / "models")
+    assert entry["onnx_max_abs_diff"] < 1e-4
+    assert entry["obs_dim"] == trainer.env.obs_dim
+    manifest = json.loads((tmp_path / "models" / "manifest.json").read_text())
+    assert manifest["policies"][name]["sha256"] == entry["sha256"]
+
+    again = _trainer(task, ("locomotion", "idle"), tmp_path / "run")
+    again.load()
+    assert again.iteration == 2 and again.env_steps == trainer.env_steps
+    for a, b in zip(again.actor.state_dict().values(), trainer.actor.state_dict().values()):
+        assert torch.equal(a, b)
+    trainer.env.close()
+    again.env.close()
