@@ -51,3 +51,18 @@ def test_a_few_iterations_export_and_resume(tmp_path, name):
         assert torch.equal(a, b)
     trainer.env.close()
     again.env.close()
+
+
+def test_seated_pose_database_round_trip_and_getup_starts(tmp_path):
+    from training.seated_poses import load_database, save_database
+
+    task = GetUpTask(objects_per_kind=1)
+    task.build_models(3)
+    db = {o: (q[:5], v[:5]) for o, (q, v) in enumerate(task._init_states)}
+    save_database(db, tmp_path / "seated.npz")
+    back = load_database(tmp_path / "seated.npz")
+    assert sorted(back) == sorted(db)
+    np.testing.assert_allclose(back[0][0], db[0][0], atol=1e-6)
+    from_db = GetUpTask(objects_per_kind=1, seated_db=str(tmp_path / "seated.npz"))
+    from_db.build_models(3)
+    assert all(len(q) == 5 for q, _ in from_db._init_states)

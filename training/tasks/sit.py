@@ -12,6 +12,7 @@ episode once the root has spent `iet_steps` steps within 20 cm of the target.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -293,6 +294,18 @@ class GetUpTask(SitTask):
             qs.append(q[seated])
             vs.append(v[seated])
         return np.concatenate(qs), np.concatenate(vs)
+
+    def build_models(self, num_envs: int):
+        models = super().build_models(num_envs)
+        if self.seated_db:
+            # States the sit policy produced (training/seated_poses.py) replace the
+            # aligned reference frames for every object the database covers.
+            from training.seated_poses import load_database
+
+            for obj, states in load_database(Path(self.seated_db)).items():
+                if obj < len(self._init_states) and len(states[0]):
+                    self._init_states[obj] = states
+        return models
 
     def reset(self, rng, env_ids, motion_lib):
         n = len(env_ids)

@@ -1,0 +1,120 @@
+"""Seated pose sampling: the trained sit policy makes the get-up policy's start states.
+
+    python -m training.seated_poses [--per-object 300] [--out training/runs/getup/seated_poses.npz]
+
+The sit policy (models/sit.onnx) runs on every training object from random 1-5 m
+starts. Once the root has held within 20 cm of the sit target for a while, each
+later state is a candidate; it is kept only if it passes the checks a seated person
+passes: the pelvis or thighs touch the seat (no floating), nothing sinks more than
+1 cm into the object, and the pelvis is over the seat. The database stores qpos and
+qvel per object, and GetUpTask(seated_db=...) starts its episodes from it.
+"""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from services import humanoid as H
+from training.tasks.sit import SUCCESS_RADIUS, SitTask
+
+SETTLE_STEPS = 30  # steps within the target radius before states count as seated
+MAX_PENETRATION = 0.01
+SEAT_CONTACT_BODIES = ("pelvis", "right_thigh", "left_thigh")
+
+
+def seated_checks(model, data, seat, obj_geoms: set[int]) -> bool:
+    """Pelvis or thighs on the object, nothing deeper than 1 cm into it, pelvis above
+    the seat surface's footprint."""
+    contact_bodies = {H.BODY_NAMES.index(b) + 1 for b in SEAT_CONTACT_BODIES}
+    touching = False
+    for c in data.contact[: data.ncon]:
+        g1, g2 = c.geom1, c.geom2
+        if g1 in obj_geoms or g2 in obj_geoms:
+            if -c.dist > MAX_PENETRATION:
+                return False
+            other = g2 if g1 in obj_geoms else g1
+            touching |= int(model.geom_bodyid[other]) in contact_bodies
+    pelvis = data.xpos[1]
+    facing = np.array(seat.facing)
+    rel = pelvis[:2] - np.asarray(seat.center[:2])
+    along, across = rel @ facing, rel @ np.array([-facing[1], facing[0]])
+    over_seat = abs(along) <= seat.depth / 2 + 0.05 and abs(across) <= seat.width / 2
+    return touching and over_seat and pelvis[2] > seat.height
+
+
+def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8, seconds: float = 10.0,
+                        seed: int = 0, max_rounds: int = 20) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+    from training.env import BatchedEnv
+    from training.motion_lib import MotionLibrary
+
+    task = SitTask(iet_steps=None, clip_init_prob=0.0, episode_s=seconds)
+    n_obj = len(task.objects)
+    env = BatchedEnv(task, MotionLibrary.from_dir(tags=("idle", "locomotion")), n_obj * envs_per_object)
+    rng = np.random.default_rng(seed)
+    data = mujoco.MjData(env.models[0])
+    obj_geoms = {i for i in range(env.model.ngeom) if env.model.geom(i).name.startswith("obj:")}
+    kept: dict[int, list[tuple[np.ndarray, np.ndarray]]] = {i: [] for i in range(n_obj)}
+    steps = int(round(seconds / H.CONTROL_DT))
+    for _ in range(max_rounds):
+        state = env.initial_state(rng)
+        obs = env.observe(state)
+        near = np.zeros(env.num_envs, dtype=np.int64)
+        for _k in range(steps):
+            state, out = env.step(rng, state, policy(obs))
+            obs = out.obs
+            _, _, _, target = task.object_arrays(state.task["obj_index"])
+            err = np.linalg.norm(target - state.qpos[:, :3], axis=1)
+            near = np.where(err < SUCCESS_RADIUS, near + 1, 0)
+            near[out.terminated | out.truncated] = 0
+            for i in np.flatnonzero(near > SETTLE_STEPS):
+                o = int(state.task["obj_index"][i])
+                if len(kept[o]) >= per_object:
+                    continue
+                model = env.models[i]
+                data.qpos[:] = state.qpos[i]
+                data.qvel[:] = state.qvel[i]
+                mujoco.mj_forward(model, data)
+                if seated_checks(model, data, task.objects[o].furniture.seat, obj_geoms):
+                    kept[o].append((state.qpos[i].copy(), state.qvel[i].copy()))
+        if all(len(v) >= per_object for v in kept.values()):
+            break
+    env.close()
+    return {o: (np.array([q for q, _ in v]), np.array([v_ for _, v_ in v])) for o, v in kept.items() if v}
+
+
+def save_database(db: dict[int, tuple[np.ndarray, np.ndarray]], path: Path) -> None:
+    arrays = {}
+    for o, (q, v) in db.items():
+        arrays[f"qpos_{o}"] = q.astype(np.float32)
+        arrays[f"qvel_{o}"] = v.astype(np.float32)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(path, **arrays)
+
+
+def load_database(path: Path) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+    with np.load(path) as z:
+        objs = sorted({int(k.split("_")[1]) for k in z.files})
+        return {o: (z[f"qpos_{o}"].astype(np.float64), z[f"qvel_{o}"].astype(np.float64)) for o in objs}
+
+
+def main() -> None:
+    from training.evaluate import OnnxPolicy
+    from training.export import MODELS_DIR
+
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--per-object", type=int, default=300)
+    parser.add_argument("--out", default="training/runs/getup/seated_poses.npz")
+    parser.add_argument("--model", default=str(MODELS_DIR / "sit.onnx"))
+    args = parser.parse_args()
+    db = sample_seated_poses(OnnxPolicy(Path(args.model)), per_object=args.per_object)
+    save_database(db, Path(args.out))
+    counts = [len(q) for q, _ in db.values()]
+    print(f"{len(db)} objects, {sum(counts)} seated states (min {min(counts) if counts else 0} per object)"
+          f" -> {args.out}")
+
+
+if __name__ == "__main__":
+    main()
