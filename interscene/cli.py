@@ -69,8 +69,14 @@ def _export(args: argparse.Namespace) -> int:
 def _train(args: argparse.Namespace) -> int:
     from training.train import train_cli
 
+    options = {}
+    if args.iet is not None:
+        options["iet_steps"] = None if args.iet == "off" else int(args.iet)
+    if args.seated_db:
+        options["seated_db"] = args.seated_db
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
-                     iterations=args.iterations, run_dir=args.run_dir, seed=args.seed)
+                     iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
+                     export=not args.no_export, task_options=options)
 
 
 def _eval(args: argparse.Namespace) -> int:
@@ -144,6 +150,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--iterations", type=int, default=None)
     p.add_argument("--run-dir", default=None)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--iet", default=None, help="sit/getup: interaction early termination steps, or 'off'")
+    p.add_argument("--seated-db", default=None, help="getup: seated states from training/seated_poses.py")
+    p.add_argument("--no-export", action="store_true", help="don't refresh models/ (ablation runs)")
     p.set_defaults(func=_train)
 
     p = sub.add_parser("eval", help="evaluate a policy over held-out trials")

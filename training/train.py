@@ -14,28 +14,30 @@ from training.ppo_amp import AmpPpo, AmpPpoConfig
 RUNS = Path(__file__).parent / "runs"
 
 
-def make_task(task: str):
-    """(task object, goal name in the manifest, motion tags for the env's library)."""
+def make_task(task: str, **options):
+    """(task object, goal name in the manifest, motion tags for the env's library).
+    `options` are fields of the task dataclass (e.g. iet_steps, seated_db)."""
     if task == "follow":
         from training.tasks.follow import FollowTask
 
-        return FollowTask(), "follow_goal", ["locomotion", "idle"]
+        return FollowTask(**options), "follow_goal", ["locomotion", "idle"]
     if task == "sit":
         from training.tasks.sit import SitTask
 
-        return SitTask(), "object_goal", ["locomotion", "idle"]
+        return SitTask(**options), "object_goal", ["locomotion", "idle"]
     if task == "getup":
         from training.tasks.sit import GetUpTask
 
-        return GetUpTask(), "object_goal", ["locomotion", "idle"]
+        return GetUpTask(**options), "object_goal", ["locomotion", "idle"]
     raise SystemExit(f"task {task!r} is not trainable yet")
 
 
-def build_trainer(task: str, run_dir: Path, seed: int = 0, cfg: AmpPpoConfig | None = None) -> AmpPpo:
+def build_trainer(task: str, run_dir: Path, seed: int = 0, cfg: AmpPpoConfig | None = None,
+                  task_options: dict | None = None) -> AmpPpo:
     from training.env import BatchedEnv
     from training.motion_lib import MotionLibrary
 
-    task_obj, _, tags = make_task(task)
+    task_obj, _, tags = make_task(task, **(task_options or {}))
     cfg = cfg or AmpPpoConfig(seed=seed)
     lib = MotionLibrary.from_dir(tags=tuple(tags))
     env = BatchedEnv(task_obj, lib, cfg.num_envs)
@@ -65,9 +67,9 @@ def warm_start(trainer: AmpPpo, task: str, steps: int = 1500) -> None:
 
 def train_cli(task: str, resume: bool = False, hours: float | None = None,
               iterations: int | None = None, run_dir: str | None = None, seed: int = 0,
-              export: bool = True) -> int:
+              export: bool = True, task_options: dict | None = None) -> int:
     run = Path(run_dir) if run_dir else RUNS / task
-    trainer = build_trainer(task, run, seed)
+    trainer = build_trainer(task, run, seed, task_options=task_options)
     if resume and (run / "checkpoint.pt").exists():
         trainer.load()
         print(f"resumed {task} at iteration {trainer.iteration}, {trainer.env_steps:,} env-steps")
