@@ -332,7 +332,8 @@ def stand_in_policies(tmp_path_factory, follow_policies):
     torch = pytest.importorskip("torch", reason="torch (the train extra) exports the stand-in policies")
     import shutil
 
-    from training.export import export_actor, register
+    from training.export import export_actor
+    from worker.policy import register_policy
 
     d = tmp_path_factory.mktemp("models")
     entry = dict(follow_policies.get("follow").entry)
@@ -342,7 +343,7 @@ def stand_in_policies(tmp_path_factory, follow_policies):
     for task in ("sit", "getup"):
         net = torch.nn.Sequential(torch.nn.Linear(261, 64), torch.nn.Tanh(), torch.nn.Linear(64, 28))
         export_actor(net, 261, d / f"{task}.onnx", check_samples=8)
-        register(task, d / f"{task}.onnx", "object_goal", 38, {"iteration": 0, "note": "untrained stand-in"})
+        register_policy(task, d / f"{task}.onnx", {"iteration": 0, "note": "untrained stand-in"})
     return PolicySet.load(d, use_cache=False)
 
 

@@ -8,27 +8,28 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from training.export import MODELS_DIR, export_actor, register
+from training.export import MODELS_DIR, export_actor
+from worker.policy import register_policy
 from training.ppo_amp import AmpPpo, AmpPpoConfig
 
 RUNS = Path(__file__).parent / "runs"
 
 
 def make_task(task: str, **options):
-    """(task object, goal name in the manifest, motion tags for the env's library).
+    """(task object, motion tags for the env's library).
     `options` are fields of the task dataclass (e.g. iet_steps, seated_db)."""
     if task == "follow":
         from training.tasks.follow import FollowTask
 
-        return FollowTask(**options), "follow_goal", ["locomotion", "idle"]
+        return FollowTask(**options), ["locomotion", "idle"]
     if task == "sit":
         from training.tasks.sit import SitTask
 
-        return SitTask(**options), "object_goal", ["locomotion", "idle"]
+        return SitTask(**options), ["locomotion", "idle"]
     if task == "getup":
         from training.tasks.sit import GetUpTask
 
-        return GetUpTask(**options), "object_goal", ["locomotion", "idle"]
+        return GetUpTask(**options), ["locomotion", "idle"]
     raise SystemExit(f"task {task!r} is not trainable yet")
 
 
@@ -37,7 +38,7 @@ def build_trainer(task: str, run_dir: Path, seed: int = 0, cfg: AmpPpoConfig | N
     from training.env import BatchedEnv
     from training.motion_lib import MotionLibrary
 
-    task_obj, _, tags = make_task(task, **(task_options or {}))
+    task_obj, tags = make_task(task, **(task_options or {}))
     cfg = cfg or AmpPpoConfig(seed=seed)
     lib = MotionLibrary.from_dir(tags=tuple(tags))
     env = BatchedEnv(task_obj, lib, cfg.num_envs)
@@ -46,10 +47,9 @@ def build_trainer(task: str, run_dir: Path, seed: int = 0, cfg: AmpPpoConfig | N
 
 
 def export_policy(trainer: AmpPpo, task: str, models_dir: Path = MODELS_DIR) -> dict:
-    _, goal_name, _ = make_task(task)
     path = models_dir / f"{task}.onnx"
     diff = export_actor(trainer.actor, trainer.env.obs_dim, path)
-    return register(task, path, goal_name, trainer.env.task.goal_dim, {
+    return register_policy(task, path, {
         "iteration": trainer.iteration, "env_steps": trainer.env_steps,
         "train_hours": round(trainer.train_seconds / 3600, 3), "onnx_max_abs_diff": diff,
     })

@@ -56,6 +56,38 @@ def expected_obs_dim(task: str) -> int:
     return O.CHARACTER_STATE_DIM + TASK_GOALS[task][1]
 
 
+def manifest_entry(task: str, path: Path, info: dict | None = None) -> dict:
+    """The manifest entry of the policy file at `path`, from the code's own tables
+    (what validate_entry will hold it to), plus `info` (training figures, notes)."""
+    return {
+        "file": path.name,
+        "sha256": _sha256(path),
+        "obs_dim": expected_obs_dim(task),
+        "observation_layout": expected_layout(task),
+        "action_dim": H.NUM_DOF,
+        "action_offset": [round(float(v), 6) for v in H.ACTION_OFFSET],
+        "action_scale": [round(float(v), 6) for v in H.ACTION_SCALE],
+        "joint_names": list(H.JOINT_NAMES),
+        "control_dt": H.CONTROL_DT,
+        "physics_dt": H.PHYSICS_DT,
+        "exported_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        **(info or {}),
+    }
+
+
+def register_policy(task: str, path: Path, info: dict | None = None) -> dict:
+    """Add or replace `task`'s entry in the manifest beside `path` (atomic rewrite)."""
+    manifest_path = path.parent / MANIFEST_NAME
+    manifest = (json.loads(manifest_path.read_text()) if manifest_path.exists()
+                else {"version": 1, "policies": {}})
+    entry = manifest_entry(task, path, info)
+    manifest["policies"][task] = entry
+    tmp = manifest_path.with_name("." + MANIFEST_NAME + ".tmp")
+    tmp.write_text(json.dumps(manifest, indent=2) + "\n")
+    tmp.replace(manifest_path)
+    return entry
+
+
 def _sha256(path: Path) -> str:
     h = hashlib.sha256()
     with open(path, "rb") as f:

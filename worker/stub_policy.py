@@ -10,8 +10,6 @@ Never point a production server at it.
 """
 from __future__ import annotations
 
-import hashlib
-import json
 import sys
 from pathlib import Path
 
@@ -19,6 +17,7 @@ import numpy as np
 
 from services import humanoid as H
 from services import observations as O
+from worker.policy import register_policy
 
 NOTE = "stub: holds the standing pose (worker.stub_policy); for tests and benchmarks only"
 
@@ -50,24 +49,8 @@ def write_hold_policy(models_dir: str | Path) -> Path:
     onnx.checker.check_model(model)
     path = d / "follow.onnx"
     path.write_bytes(model.SerializeToString())
-    entry = {
-        "file": path.name,
-        "sha256": hashlib.sha256(path.read_bytes()).hexdigest(),
-        "obs_dim": obs_dim,
-        "observation_layout": [{"name": "character_state", "dim": O.CHARACTER_STATE_DIM},
-                               {"name": "follow_goal", "dim": O.FOLLOW_GOAL_DIM}],
-        "action_dim": H.NUM_DOF,
-        "action_offset": [round(float(x), 6) for x in H.ACTION_OFFSET],
-        "action_scale": [round(float(x), 6) for x in H.ACTION_SCALE],
-        "joint_names": list(H.JOINT_NAMES),
-        "control_dt": H.CONTROL_DT,
-        "physics_dt": H.PHYSICS_DT,
-        "iteration": 0,
-        "note": NOTE,
-    }
-    tmp = d / ".manifest.json.tmp"
-    tmp.write_text(json.dumps({"version": 1, "policies": {"follow": entry}}, indent=2) + "\n")
-    tmp.replace(d / "manifest.json")
+    (d / "manifest.json").unlink(missing_ok=True)
+    register_policy("follow", path, {"iteration": 0, "note": NOTE})
     return d
 
 
