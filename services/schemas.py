@@ -414,7 +414,22 @@ def _check_callback_url(v: str | None) -> str | None:
 CallbackUrl = Annotated[str, Field(strict=True, min_length=1, max_length=65536)]
 
 
-class JobRequest(_Strict):
+class _CallerFields(_Strict):
+    """Validation of the caller's `metadata` and `callback_url`, shared by jobs and batches
+    (each declares the fields with its own description)."""
+
+    @field_validator("metadata", check_fields=False)
+    @classmethod
+    def _metadata_size(cls, v: dict | None) -> dict | None:
+        return _check_metadata(v)
+
+    @field_validator("callback_url", check_fields=False)
+    @classmethod
+    def _callback(cls, v: str | None) -> str | None:
+        return _check_callback_url(v)
+
+
+class JobRequest(_CallerFields):
     scene: Scene
     instruction: Instruction
     options: JobOptions = Field(default_factory=JobOptions)
@@ -422,15 +437,6 @@ class JobRequest(_Strict):
     callback_url: CallbackUrl | None = Field(
         None, description="POSTed the final job record when the job finishes (signed, see docs/pipeline.md)")
 
-    @field_validator("metadata")
-    @classmethod
-    def _metadata_size(cls, v: dict | None) -> dict | None:
-        return _check_metadata(v)
-
-    @field_validator("callback_url")
-    @classmethod
-    def _callback(cls, v: str | None) -> str | None:
-        return _check_callback_url(v)
 
 
 class JobStatus(str, Enum):
@@ -771,7 +777,7 @@ class SeedRange(_Strict):
         return list(range(self.start, self.start + self.count))
 
 
-class BatchRequest(_Strict):
+class BatchRequest(_CallerFields):
     """One scene, fanned out to one job per (instruction, seed): job `batch_index` is
     instruction index * number of seeds + seed index."""
 
@@ -786,15 +792,6 @@ class BatchRequest(_Strict):
     callback_url: CallbackUrl | None = Field(
         None, description="POSTed each job's final record, then the batch's once all jobs finished")
 
-    @field_validator("metadata")
-    @classmethod
-    def _metadata_size(cls, v: dict | None) -> dict | None:
-        return _check_metadata(v)
-
-    @field_validator("callback_url")
-    @classmethod
-    def _callback(cls, v: str | None) -> str | None:
-        return _check_callback_url(v)
 
     @field_validator("seeds")
     @classmethod
