@@ -41,19 +41,24 @@ def _model_path(task: str, model: str | None) -> Path:
     return MODELS_DIR / manifest["policies"][task]["file"]
 
 
-def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0) -> dict:
+def _start_trials(task, trials: int, seed: int, seconds: float):
+    """The held-out trials of `task` as one batched env from standing/seated starts:
+    (env, state, first observations, rng, control steps to run)."""
     from training.env import BatchedEnv
     from training.motion_lib import MotionLibrary
+
+    rng = np.random.default_rng(EVAL_SEED_OFFSET + seed)
+    env = BatchedEnv(task, MotionLibrary.from_dir(tags=("idle",)), trials)
+    state = env.initial_state(rng)
+    return env, state, env.observe(state), rng, int(round(seconds / H.CONTROL_DT))
+
+
+def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0) -> dict:
     from training.tasks.follow import FollowTask
 
     # Held-out: 20 s trajectories from seeds training never draws, starting from standing.
     task = replace(FollowTask(), episode_s=seconds + 1.0, fail_distance=np.inf)
-    lib = MotionLibrary.from_dir(tags=("idle",))
-    rng = np.random.default_rng(EVAL_SEED_OFFSET + seed)
-    env = BatchedEnv(task, lib, trials)
-    state = env.initial_state(rng)
-    obs = env.observe(state)
-    steps = int(round(seconds / H.CONTROL_DT))
+    env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
     active = np.ones(trials, dtype=bool)
     fell = np.zeros(trials, dtype=bool)
     max_err = np.zeros(trials)
@@ -102,8 +107,6 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
                      penetration_every: int = 5) -> dict:
     """Sit: a random test object 1-5 m away at a random orientation, character standing.
     Get-up: a seated start on a test object. Success: root within 20 cm of the target."""
-    from training.env import BatchedEnv
-    from training.motion_lib import MotionLibrary
     from training.tasks.sit import SUCCESS_RADIUS, GetUpTask, SitTask
 
     if task_name == "sit":
@@ -111,13 +114,8 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
                        episode_s=seconds + 1.0)
     else:
         task = GetUpTask(split="test", objects_per_kind=10, iet_steps=None, episode_s=seconds + 1.0)
-    lib = MotionLibrary.from_dir(tags=("idle",))
-    rng = np.random.default_rng(EVAL_SEED_OFFSET + seed)
     task.assignment_seed = EVAL_SEED_OFFSET + seed  # each trial: a random test object
-    env = BatchedEnv(task, lib, trials)
-    state = env.initial_state(rng)
-    obs = env.observe(state)
-    steps = int(round(seconds / H.CONTROL_DT))
+    env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
     active = np.ones(trials, dtype=bool)
     fell = np.zeros(trials, dtype=bool)
     first_success = np.full(trials, np.nan)
