@@ -76,7 +76,7 @@ def _train(args: argparse.Namespace) -> int:
         options["seated_db"] = args.seated_db
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
-                     export=not args.no_export, task_options=options)
+                     export=not args.no_export, task_options=options, init_from=args.init_from)
 
 
 def _eval(args: argparse.Namespace) -> int:
@@ -153,6 +153,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--iet", default=None, help="sit/getup: interaction early termination steps, or 'off'")
     p.add_argument("--seated-db", default=None, help="getup: seated states from training/seated_poses.py")
     p.add_argument("--no-export", action="store_true", help="don't refresh models/ (ablation runs)")
+    p.add_argument("--init-from", default=None,
+                   help="fresh run: start the actor from another task's checkpoint "
+                        "(e.g. training/runs/follow/checkpoint.pt for sit)")
     p.set_defaults(func=_train)
 
     p = sub.add_parser("eval", help="evaluate a policy over held-out trials")

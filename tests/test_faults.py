@@ -148,6 +148,7 @@ def run_fault(tmp: Path, models: Path, n_jobs: int, deadline_s: float, kill_ever
             unexpected_exits: list[str] = []
             redis_restart: dict = {}
             next_kill = time.monotonic() + kill_every_s
+            kill_milestones = [n_jobs // 6, n_jobs // 2, (5 * n_jobs) // 6]
             done_ids: set[str] = set()
             while True:
                 now = time.monotonic()
@@ -184,9 +185,18 @@ def run_fault(tmp: Path, models: Path, n_jobs: int, deadline_s: float, kill_ever
                         gen[base] += 1
                         nn = f"{base}.{gen[base]}"
                         names[nn] = st.worker(nn)
-                if now >= next_kill and len(done_ids) < n_jobs:
+                # Kills on a clock, and also at progress milestones, so a fast machine that
+                # drains the queue within a few kill periods still sees at least three kills.
+                milestone = bool(kill_milestones) and len(done_ids) >= kill_milestones[0]
+                if (now >= next_kill or milestone) and len(done_ids) < n_jobs:
                     next_kill = now + kill_every_s
-                    victim = rng.choice(sorted(names))
+                    if milestone:
+                        kill_milestones.pop(0)
+                    busy = sorted({h.get("worker") for h in recs.values()
+                                   if h.get("status") == "running" and h.get("worker") in names})
+                    # A milestone kill takes a worker that is mid-job (the case recovery is
+                    # about); a clock kill takes any worker, busy or starting up.
+                    victim = rng.choice(busy) if (milestone and busy) else rng.choice(sorted(names))
                     running = [j for j, h in recs.items() if h.get("status") == "running" and h.get("worker") == victim]
                     w = names.pop(victim)
                     w.send_signal(signal.SIGKILL)

@@ -465,6 +465,34 @@ class AmpPpo:
         tmp.replace(path)
         return path
 
+    def init_actor_from(self, path: Path, shared_dim: int) -> None:
+        """Start this actor from another task's trained actor (e.g. sit from follow).
+
+        The first `shared_dim` inputs (the character state) mean the same in both
+        tasks: their input weights and normaliser statistics are copied; this task's
+        own goal inputs start with zero weight, so the new policy begins as the old one
+        seeing its average goal (walking), and learns to use the new goal from there.
+        """
+        src = torch.load(path, weights_only=False)["actor"]
+        dst = self.actor.state_dict()
+        with torch.no_grad():
+            for name, value in src.items():
+                if name not in dst:
+                    continue
+                if name == "net.0.weight":
+                    dst[name].zero_()
+                    dst[name][:, :shared_dim] = value[:, :shared_dim]
+                elif name.startswith("norm.") and value.ndim == 1:
+                    dst[name][:shared_dim] = value[:shared_dim]
+                elif name == "norm.count":
+                    dst[name].copy_(value)
+                elif dst[name].shape == value.shape:
+                    dst[name].copy_(value)
+                else:
+                    raise ValueError(f"actor parameter {name}: {tuple(value.shape)} in {path}, "
+                                     f"{tuple(dst[name].shape)} here")
+        self.actor.load_state_dict(dst)
+
     def load(self, path: Path | None = None) -> None:
         ckpt = torch.load(path or self.run_dir / "checkpoint.pt", weights_only=False)
         actor_state = dict(ckpt["actor"])

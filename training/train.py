@@ -67,12 +67,20 @@ def warm_start(trainer: AmpPpo, task: str, steps: int = 1500) -> None:
 
 def train_cli(task: str, resume: bool = False, hours: float | None = None,
               iterations: int | None = None, run_dir: str | None = None, seed: int = 0,
-              export: bool = True, task_options: dict | None = None) -> int:
+              export: bool = True, task_options: dict | None = None,
+              init_from: str | None = None) -> int:
+    """`init_from`: a checkpoint of another task whose actor starts this one (see
+    AmpPpo.init_actor_from); without it a fresh run is behaviour-cloned instead."""
     run = Path(run_dir) if run_dir else RUNS / task
     trainer = build_trainer(task, run, seed, task_options=task_options)
     if resume and (run / "checkpoint.pt").exists():
         trainer.load()
         print(f"resumed {task} at iteration {trainer.iteration}, {trainer.env_steps:,} env-steps")
+    elif init_from:
+        from services.observations import CHARACTER_STATE_DIM
+
+        trainer.init_actor_from(Path(init_from), CHARACTER_STATE_DIM)
+        print(f"actor initialised from {init_from} (character-state inputs)")
     else:
         warm_start(trainer, task)
     trainer.train(iterations=iterations, hours=hours,
