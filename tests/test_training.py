@@ -66,3 +66,28 @@ def test_seated_pose_database_round_trip_and_getup_starts(tmp_path):
     from_db = GetUpTask(objects_per_kind=1, seated_db=str(tmp_path / "seated.npz"))
     from_db.build_models(3)
     assert all(len(q) == 5 for q, _ in from_db._init_states)
+
+
+def test_sit_actor_starts_from_a_follow_checkpoint(tmp_path):
+    """Transfer keeps the character-state pathway: the new actor equals the old one on
+    any character state, whatever its own (differently sized) goal inputs say."""
+    from services.observations import CHARACTER_STATE_DIM
+
+    follow = _trainer(FollowTask(), ("locomotion", "idle"), tmp_path / "follow")
+    with torch.no_grad():  # a non-trivial source: random weights and statistics
+        for p in follow.actor.parameters():
+            p.normal_(0, 0.1)
+        follow.actor.norm.mean.normal_()
+    follow.save()
+    sit = _trainer(SitTask(objects_per_kind=1), ("locomotion", "idle"), tmp_path / "sit")
+    sit.init_actor_from(tmp_path / "follow" / "checkpoint.pt", CHARACTER_STATE_DIM)
+    state = torch.randn(16, CHARACTER_STATE_DIM)
+    follow_goal = follow.actor.norm.mean[CHARACTER_STATE_DIM:].float().expand(16, -1)  # normalised to 0
+    sit_goal = torch.randn(16, sit.env.obs_dim - CHARACTER_STATE_DIM)
+    with torch.no_grad():
+        expect = follow.actor(torch.cat([state, follow_goal], 1))
+        got = sit.actor(torch.cat([state, sit_goal], 1))
+    torch.testing.assert_close(got, expect, atol=1e-5, rtol=1e-5)
+    assert torch.equal(sit.actor.log_std, follow.actor.log_std)
+    follow.env.close()
+    sit.env.close()
