@@ -91,3 +91,14 @@ def test_sit_actor_starts_from_a_follow_checkpoint(tmp_path):
     assert torch.equal(sit.actor.log_std, follow.actor.log_std)
     follow.env.close()
     sit.env.close()
+
+
+def test_render_policy_writes_a_contact_sheet(tmp_path):
+    from training.render_policy import render_policy
+    from worker.stub_policy import write_hold_policy
+
+    models = write_hold_policy(tmp_path / "models")
+    out = render_policy("follow", tmp_path / "frames.png", trials=1, seconds=0.3, columns=2,
+                        model=str(models / "follow.onnx"))
+    data = out.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 1000

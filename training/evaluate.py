@@ -53,11 +53,28 @@ def _start_trials(task, trials: int, seed: int, seconds: float):
     return env, state, env.observe(state), rng, int(round(seconds / H.CONTROL_DT))
 
 
-def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0) -> dict:
+def follow_task(seconds: float):
+    """Held-out follow trials: trajectories from seeds training never draws, from standing."""
     from training.tasks.follow import FollowTask
 
-    # Held-out: 20 s trajectories from seeds training never draws, starting from standing.
-    task = replace(FollowTask(), episode_s=seconds + 1.0, fail_distance=np.inf)
+    return replace(FollowTask(), episode_s=seconds + 1.0, fail_distance=np.inf)
+
+
+def interaction_task(task_name: str, seconds: float):
+    """Held-out sit / get-up trials: each a random test object (never trained on)."""
+    from training.tasks.sit import GetUpTask, SitTask
+
+    if task_name == "sit":
+        task = SitTask(split="test", objects_per_kind=10, iet_steps=None, clip_init_prob=0.0,
+                       episode_s=seconds + 1.0)
+    else:
+        task = GetUpTask(split="test", objects_per_kind=10, iet_steps=None, episode_s=seconds + 1.0)
+    task.assignment_seed = EVAL_SEED_OFFSET  # the trial -> object draw
+    return task
+
+
+def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0) -> dict:
+    task = follow_task(seconds)
     env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
     active = np.ones(trials, dtype=bool)
     fell = np.zeros(trials, dtype=bool)
@@ -107,13 +124,9 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
                      penetration_every: int = 5) -> dict:
     """Sit: a random test object 1-5 m away at a random orientation, character standing.
     Get-up: a seated start on a test object. Success: root within 20 cm of the target."""
-    from training.tasks.sit import SUCCESS_RADIUS, GetUpTask, SitTask
+    from training.tasks.sit import SUCCESS_RADIUS
 
-    if task_name == "sit":
-        task = SitTask(split="test", objects_per_kind=10, iet_steps=None, clip_init_prob=0.0,
-                       episode_s=seconds + 1.0)
-    else:
-        task = GetUpTask(split="test", objects_per_kind=10, iet_steps=None, episode_s=seconds + 1.0)
+    task = interaction_task(task_name, seconds)
     task.assignment_seed = EVAL_SEED_OFFSET + seed  # each trial: a random test object
     env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
     active = np.ones(trials, dtype=bool)

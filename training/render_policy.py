@@ -1,0 +1,73 @@
+"""Look at a policy: contact sheets of the exported ONNX policy on held-out trials.
+
+    python -m training.render_policy sit --trials 2 --out training/runs/sit/policy_frames.png
+
+Each row is one trial (the same held-out starts as `interscene eval`), frames evenly
+spaced over the episode, the camera following the root (or fixed on the seat for the
+interaction tasks, so sliding into place shows).
+"""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+from services import humanoid as H
+from services.render import contact_sheet, render_frames, save_png
+from training.evaluate import OnnxPolicy, _model_path, _start_trials, follow_task, interaction_task
+
+
+def rollout_qpos(task_name: str, policy, trials: int, seed: int, seconds: float):
+    """(env, qpos per step (steps, trials, nq), per-trial end step)."""
+    task = follow_task(seconds) if task_name == "follow" else interaction_task(task_name, seconds)
+    if task_name != "follow":
+        task.assignment_seed += seed
+    env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
+    frames = [state.qpos.copy()]
+    end = np.full(trials, steps)
+    for k in range(steps):
+        state, out = env.step(rng, state, policy(obs))
+        obs = out.obs
+        ended = (out.terminated | out.truncated) & (end == steps)
+        end[ended] = k + 1
+        frames.append(state.qpos.copy())
+    env.close()
+    return env, np.stack(frames), end
+
+
+def render_policy(task_name: str, out: Path, trials: int = 2, seed: int = 11, seconds: float | None = None,
+                  columns: int = 8, model: str | None = None) -> Path:
+    seconds = seconds or (12.0 if task_name == "follow" else 6.0)
+    policy = OnnxPolicy(_model_path(task_name, model))
+    env, qpos, end = rollout_qpos(task_name, policy, trials, seed, seconds)
+    images = []
+    for i in range(trials):
+        last = max(1, int(end[i]) - 1)  # the frame before any reset
+        picks = np.linspace(0, last, columns).round().astype(int)
+        mj_model = env.models[i] if env.models else env.model
+        lookat = None
+        if task_name != "follow":
+            seat = env.task.object_arrays(np.array([env.task.env_object[i]]))[3][0]
+            lookat = np.array([seat[0], seat[1], 0.7])
+        images += render_frames(mj_model, qpos[picks, i], width=320, height=320, distance=3.0,
+                                lookat=lookat)
+    save_png(contact_sheet(images, columns=columns), out)
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("task", choices=["follow", "sit", "getup"])
+    p.add_argument("--trials", type=int, default=2)
+    p.add_argument("--seed", type=int, default=11)
+    p.add_argument("--seconds", type=float, default=None)
+    p.add_argument("--model", default=None)
+    p.add_argument("--out", required=True)
+    a = p.parse_args(argv)
+    print(render_policy(a.task, Path(a.out), a.trials, a.seed, a.seconds, model=a.model))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
