@@ -103,7 +103,7 @@ def profile_step(sim_factory, steps: int = 600) -> dict:
     sched = sim.sched
     sched.begin(0, bs)
     pols = {n: sim.prep.policies.get(n) for n in {s.policy for s in sched.steps}}
-    bufs = {n: np.zeros((1, p.obs_dim), np.float32) for n, p in pols.items()}
+    runners = {n: p.one_row_runner() for n, p in pols.items()}  # as the pipeline runs them
     t = dict.fromkeys(["character_state", "goal", "policy", "ctrl", "physics", "body_states", "contacts",
                        "scheduler", "record"], 0.0)
     rec = PL.ClipRecorder(steps + 1, list(sim.sm.object_ids))
@@ -113,15 +113,15 @@ def profile_step(sim_factory, steps: int = 600) -> dict:
         if sched.state is not PL.JobState.RUNNING:
             break
         name = sched.current.step.policy
-        buf = bufs[name]
+        buf, run, action = runners[name]
         a0 = pc()
         buf[0, :O.CHARACTER_STATE_DIM] = O.character_state(bs)[0]
         a1 = pc()
         buf[0, O.CHARACTER_STATE_DIM:] = sched.goal(bs)[0]
         a2 = pc()
-        a = pols[name].act(buf)
+        run()
         a3 = pc()
-        d.ctrl[:] = H.action_to_target(a[0])
+        d.ctrl[:] = H.action_to_target(action[0])
         a4 = pc()
         mujoco.mj_step(m, d, H.SUBSTEPS)
         a5 = pc()

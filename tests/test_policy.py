@@ -73,6 +73,14 @@ def test_real_follow_policy_acts(models_copy):
     assert np.isfinite(a).all() and np.abs(a).max() <= 1.0
     b = pol.act(np.repeat(obs, 3, axis=0))  # batches work and are deterministic
     np.testing.assert_allclose(b, np.repeat(a, 3, axis=0), atol=1e-5)
+    # One row goes through the bound buffers: same answer as a plain run, and the
+    # returned array is not the buffer the next call overwrites.
+    rng = np.random.default_rng(0)
+    rows = rng.normal(size=(4, pol.obs_dim))
+    plain = pol.session.run(None, {pol.input_name: rows.astype(np.float32)})[0]
+    one = [pol.act(rows[i:i + 1]) for i in range(4)]
+    np.testing.assert_array_equal(np.concatenate(one), plain)
+    assert one[0] is not one[1] and not np.array_equal(one[0], one[1])
     sess_opts = pol.session.get_session_options()
     assert sess_opts.intra_op_num_threads == 1
     assert pol.session.get_providers() == ["CPUExecutionProvider"]

@@ -347,8 +347,7 @@ class Simulation:
         sched, reader, probe = self.sched, self.reader, self.probe
         before_step = hooks.get("before_step")
         policies = {name: self.prep.policies.get(name) for name in {s.policy for s in sched.steps}}
-        bufs = {name: np.zeros((1, p.obs_dim), dtype=np.float32) for name, p in policies.items()}
-        runs = {name: (p.session.run, p.output_names, {p.input_name: bufs[name]}) for name, p in policies.items()}
+        runners = {name: p.one_row_runner() for name, p in policies.items()}
         cs_dim = O.CHARACTER_STATE_DIM
         character_state = O.character_state
         max_k = int(math.floor(limit_s / H.CONTROL_DT + 1e-9))
@@ -383,7 +382,7 @@ class Simulation:
         frac_done = 0.0
         k = 0
         index = -2
-        name = buf = run_fn = outs = feed = None
+        name = buf = run_fn = action_out = None
         t_loop = time.perf_counter()
         c_loop = time.process_time()
         while sched.state is running:
@@ -395,12 +394,11 @@ class Simulation:
             if sched.index != index:
                 index = sched.index
                 name = sched.current.step.policy
-                buf = bufs[name]
-                run_fn, outs, feed = runs[name]
+                buf, run_fn, action_out = runners[name]
             buf[0, :cs_dim] = character_state(bs)[0]
             buf[0, cs_dim:] = sched.goal(bs)[0]
-            a = run_fn(outs, feed)[0]
-            clip_(a[0], -1.0, 1.0, out=act)
+            run_fn()
+            clip_(action_out[0], -1.0, 1.0, out=act)
             mul(act, scale, out=act)
             add(act, offset, out=ctrl_v)
             if before_step is not None:

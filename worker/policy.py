@@ -188,6 +188,24 @@ class Policy:
                               f"{self.action_dim}", task, "action_dim")
         self._feed: dict[str, np.ndarray] = {}
         self._run = session.run
+        self._one_obs, self._one_run, self._one_action = self.one_row_runner()
+        self._one_lock = threading.Lock()
+
+    def one_row_runner(self):
+        """(obs buffer (1, obs_dim), run(), action buffer (1, action_dim)), float32: write
+        the observation into the first buffer, call run(), read the second. The
+        buffers are bound to the session once (OrtValues sharing their memory), so a
+        call costs about a third of a plain session.run: the worker runs one row per
+        control step. One runner per thread."""
+        import onnxruntime as ort
+
+        obs = np.zeros((1, self.obs_dim), np.float32)
+        action = np.zeros((1, self.action_dim), np.float32)
+        binding = self.session.io_binding()
+        binding.bind_ortvalue_input(self.input_name, ort.OrtValue.ortvalue_from_numpy(obs))
+        binding.bind_ortvalue_output(self.output_names[0], ort.OrtValue.ortvalue_from_numpy(action))
+        run_with = self.session.run_with_iobinding
+        return obs, (lambda: run_with(binding)), action
 
     @property
     def iteration(self) -> Any:
@@ -195,6 +213,11 @@ class Policy:
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         """Actions (n, 28) in [-1, 1] for observations (n, obs_dim) float32."""
+        if obs.ndim == 2 and obs.shape == self._one_obs.shape:
+            with self._one_lock:
+                self._one_obs[:] = obs
+                self._one_run()
+                return self._one_action.copy()
         if obs.dtype != np.float32:
             obs = obs.astype(np.float32)
         self._feed[self.input_name] = obs
