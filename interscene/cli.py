@@ -76,7 +76,8 @@ def _train(args: argparse.Namespace) -> int:
         options["seated_db"] = args.seated_db
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
-                     export=not args.no_export, task_options=options, init_from=args.init_from)
+                     export=not args.no_export, task_options=options, init_from=args.init_from,
+                     distill=args.distill)
 
 
 def _eval(args: argparse.Namespace) -> int:
@@ -156,6 +157,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")
+    p.add_argument("--distill", action="store_true",
+                   help="sit, with --init-from a follow checkpoint: that policy also teaches the approach")
     p.set_defaults(func=_train)
 
     p = sub.add_parser("eval", help="evaluate a policy over held-out trials")

@@ -8,8 +8,11 @@ def render_frames(model, qpos_frames: np.ndarray, width: int = 480, height: int 
                   distance: float = 3.2, elevation: float = -15.0, azimuth: float = 120.0,
                   lookat: np.ndarray | None = None) -> list[np.ndarray]:
     """RGB images of the model posed at each qpos; the camera follows the root unless
-    `lookat` pins it."""
+    `lookat` pins it (a point, or one point per frame)."""
     import mujoco
+
+    if lookat is not None:
+        lookat = np.broadcast_to(np.asarray(lookat, dtype=float), (len(qpos_frames), 3))
 
     data = mujoco.MjData(model)
     frames = []
@@ -19,7 +22,7 @@ def render_frames(model, qpos_frames: np.ndarray, width: int = 480, height: int 
         for q in qpos_frames:
             data.qpos[: len(q)] = q
             mujoco.mj_forward(model, data)
-            cam.lookat[:] = lookat if lookat is not None else (q[0], q[1], 0.8)
+            cam.lookat[:] = lookat[len(frames)] if lookat is not None else (q[0], q[1], 0.8)
             renderer.update_scene(data, cam)
             frames.append(renderer.render().copy())
     return frames

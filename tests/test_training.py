@@ -102,3 +102,37 @@ def test_render_policy_writes_a_contact_sheet(tmp_path):
                         model=str(models / "follow.onnx"))
     data = out.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 1000
+
+
+def test_teacher_path_goes_around_the_seat_and_stops_in_front():
+    from training.distill import APPROACH_SPEED, STOP_IN_FRONT, approach_points
+
+    seat, facing, half = np.zeros((3, 2)), np.tile([1.0, 0.0], (3, 1)), np.full(3, 0.3)
+    roots = np.array([[3.0, 0.0],    # in front: straight to the stop point
+                      [-3.0, 1.0],   # behind, on the +y side: out to the +y corner first
+                      [0.5, 0.0]])   # already at the stop point
+    pts = approach_points(roots, seat, facing, half)
+    assert pts.shape == (3, 10, 2)
+    np.testing.assert_allclose(pts[0, :, 1], 0.0, atol=1e-9)
+    np.testing.assert_allclose(np.linalg.norm(pts[0, 0] - roots[0]), APPROACH_SPEED * 0.1, atol=1e-9)
+    corner = np.array([0.9, 0.3 + 0.5])  # out in front, beside the footprint on the +y side
+    heading = (pts[1, -1] - roots[1]) / np.linalg.norm(pts[1, -1] - roots[1])
+    np.testing.assert_allclose(heading, (corner - roots[1]) / np.linalg.norm(corner - roots[1]), atol=1e-9)
+    assert (pts[1, :, 1] > 0.3).all()  # never over the object
+    np.testing.assert_allclose(pts[2], np.tile([STOP_IN_FRONT, 0.0], (10, 1)), atol=0.06)
+
+
+def test_distill_warm_start_fits_the_teacher(tmp_path):
+    from training.distill import distill_warm_start
+    from services.observations import CHARACTER_STATE_DIM
+
+    follow = _trainer(FollowTask(), ("locomotion", "idle"), tmp_path / "follow")
+    follow.save()
+    sit = _trainer(SitTask(objects_per_kind=1), ("locomotion", "idle"), tmp_path / "sit")
+    sit.init_actor_from(tmp_path / "follow" / "checkpoint.pt", CHARACTER_STATE_DIM)
+    loss = distill_warm_start(sit, tmp_path / "follow" / "checkpoint.pt", steps=5, fit_steps=50)
+    assert np.isfinite(loss) and loss < 0.05
+    assert sit.env.task.clip_init_prob == SitTask().clip_init_prob  # restored
+    sit.train(iterations=1)  # and training goes on from the refreshed env state
+    follow.env.close()
+    sit.env.close()

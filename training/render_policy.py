@@ -46,11 +46,16 @@ def render_policy(task_name: str, out: Path, trials: int = 2, seed: int = 11, se
         last = max(1, int(end[i]) - 1)  # the frame before any reset
         picks = np.linspace(0, last, columns).round().astype(int)
         mj_model = env.models[i] if env.models else env.model
-        lookat = None
+        lookat, distance = None, 3.0
         if task_name != "follow":
+            # Frame the seat and the character together: the seat stays put on screen,
+            # so a character sliding into place shows.
             seat = env.task.object_arrays(np.array([env.task.env_object[i]]))[3][0]
-            lookat = np.array([seat[0], seat[1], 0.7])
-        images += render_frames(mj_model, qpos[picks, i], width=320, height=320, distance=3.0,
+            roots = qpos[: last + 1, i, :2]
+            reach = float(np.max(np.linalg.norm(roots - seat[:2], axis=1)))
+            lookat = np.array([*(seat[:2] + 0.5 * (roots.mean(0) - seat[:2])), 0.6])
+            distance = max(3.0, 1.3 * reach + 1.5)
+        images += render_frames(mj_model, qpos[picks, i], width=320, height=320, distance=distance,
                                 lookat=lookat)
     save_png(contact_sheet(images, columns=columns), out)
     return out
