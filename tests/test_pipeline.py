@@ -147,17 +147,27 @@ def test_bad_inputs_raise_input_error_with_loc(sc, acts, loc, words):
     assert e.value.loc == loc and words in e.value.msg, (e.value.loc, e.value.msg)
 
 
-def test_a_missing_policy_is_an_input_error_at_the_action():
-    ps = PolicySet.load("models")
-    if "sit" in ps:
-        pytest.skip("models/manifest.json has a sit policy now")
+def test_a_missing_policy_is_an_input_error_at_the_action(tmp_path):
+    # A models folder with the follow policy only (or none): sit is missing.
+    import shutil
+
+    d = tmp_path / "models"
+    d.mkdir()
+    manifest = MODELS / "manifest.json"
+    policies = json.loads(manifest.read_text())["policies"] if manifest.is_file() else {}
+    kept = {k: v for k, v in policies.items() if k == "follow"}
+    for entry in kept.values():
+        shutil.copy(MODELS / entry["file"], d / entry["file"])
+    (d / "manifest.json").write_text(json.dumps({"version": 1, "policies": kept}))
+    ps = PolicySet.load(d, use_cache=False)
+    assert "sit" not in ps
     with pytest.raises(InputError) as e:
         PL.run_job(scene(CHAIR), instruction({"do": "walk_to", "position": [1, 1]}, {"do": "sit", "object": "chair_1"}),
                    JobOptions(), None, None, policies=ps)
     # the first step whose policy is missing: the walk's when even follow is missing
     missing, j = ("sit", 1) if "follow" in ps else ("follow", 0)
     assert e.value.loc == ["instruction", "actions", j]
-    assert f"no {missing} policy in models/manifest.json" in e.value.msg
+    assert f"no {missing} policy in {ps.manifest_label}" in e.value.msg
 
 
 def test_cli_bad_input_prints_the_field_and_exits_2(tmp_path, capsys):
