@@ -68,11 +68,13 @@ def warm_start(trainer: AmpPpo, task: str, steps: int = 1500) -> None:
 def train_cli(task: str, resume: bool = False, hours: float | None = None,
               iterations: int | None = None, run_dir: str | None = None, seed: int = 0,
               export: bool = True, task_options: dict | None = None,
-              init_from: str | None = None, distill: bool = False) -> int:
+              init_from: str | None = None, distill: bool = False, bc: bool = False) -> int:
     """`init_from`: a checkpoint of another task whose actor starts this one (see
     AmpPpo.init_actor_from); with `distill` (sit), that follow actor then also
-    teaches the approach to the seat (training/distill.py). Without `init_from` a
-    fresh run is behaviour-cloned on the reference clips instead."""
+    teaches the approach to the seat (training/distill.py); with `bc` the copied
+    actor is then behaviour-cloned on the task's clips (get-up: the balance of the
+    walker, the motion of the clips). Without `init_from` a fresh run is
+    behaviour-cloned on the reference clips."""
     run = Path(run_dir) if run_dir else RUNS / task
     trainer = build_trainer(task, run, seed, task_options=task_options)
     if resume and (run / "checkpoint.pt").exists():
@@ -88,6 +90,8 @@ def train_cli(task: str, resume: bool = False, hours: float | None = None,
 
             loss = distill_warm_start(trainer, Path(init_from))
             print(f"approach distilled from {init_from}: final loss {loss:.2e}")
+        elif bc:
+            warm_start(trainer, task)
     else:
         warm_start(trainer, task)
     trainer.train(iterations=iterations, hours=hours,
