@@ -136,3 +136,27 @@ def test_distill_warm_start_fits_the_teacher(tmp_path):
     sit.train(iterations=1)  # and training goes on from the refreshed env state
     follow.env.close()
     sit.env.close()
+
+
+@pytest.mark.parametrize("cls", [SitTask, GetUpTask])
+def test_clip_starts_track_the_rest_of_their_clip(cls):
+    task = cls(objects_per_kind=1, clip_init_prob=1.0, imitation_weight=1.0)
+    task.build_models(3)
+    rng = np.random.default_rng(0)
+    qpos, qvel, part = task.reset(rng, np.arange(3), MotionLibrary.from_dir(tags=("idle",)))
+    starts = part["ref_start"]
+    steps = np.zeros(3, dtype=np.int64)
+    ref = task.reference_joints(starts, steps)
+    for i in np.flatnonzero(starts >= 0):  # at the start the reference is the start pose itself
+        np.testing.assert_allclose(ref[i], qpos[i, 7:], atol=1e-5)
+    later = task.reference_joints(starts, steps + 10_000)  # held at the clip's last frame
+    assert np.isfinite(later[starts >= 0]).all() and np.isnan(later[starts < 0]).all()
+    from services.observations import body_states
+
+    bs = body_states(qpos, qvel)
+    with_pose, *_ = task.evaluate(dict(part), bs, steps + 1, qpos)
+    task.imitation_weight = 0.0
+    without, *_ = task.evaluate(dict(part, near_steps=np.zeros(3, dtype=np.int64)), bs, steps + 1, qpos)
+    assert (with_pose >= without).all() and (with_pose[starts >= 0] > without[starts >= 0]).all()
+    if cls is SitTask:
+        assert (starts >= 0).all()

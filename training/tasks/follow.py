@@ -13,7 +13,7 @@ import numpy as np
 from services import humanoid as H
 from services import observations as O
 from services.observations import TRAJ_DT, future_points, trajectory_at
-from training.tasks.common import fallen_standing, place_states
+from training.tasks.common import fallen_standing, place_states, pose_term
 
 
 @dataclass(frozen=True)
@@ -143,9 +143,7 @@ class FollowTask:
         reward = np.exp(-2.0 * err ** 2)
         if self.imitation_weight > 0.0 and "ref_joints" in task and qpos is not None:
             ref = task["ref_joints"][np.arange(len(steps)), np.minimum(steps, task["ref_joints"].shape[1] - 1)]
-            valid = ~np.isnan(ref[:, 0])
-            pose_err = np.sum((np.nan_to_num(ref) - qpos[:, 7:]) ** 2, axis=1)
-            reward = reward + self.imitation_weight * np.where(valid, np.exp(-2.0 * pose_err), 0.0)
+            reward = reward + self.imitation_weight * pose_term(ref, qpos)
         fail = err > self.fail_distance
         return reward, err < 0.5, fail, np.zeros_like(fail)
 

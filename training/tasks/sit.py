@@ -20,7 +20,7 @@ from services import furniture as F
 from services import humanoid as H
 from services import observations as O
 from services.motion import Motion
-from training.tasks.common import HEAD, PELVIS, place_states
+from training.tasks.common import HEAD, PELVIS, place_states, pose_term
 
 SUCCESS_RADIUS = 0.2
 TARGET_SPEED = 1.5
@@ -140,6 +140,10 @@ class SitTask:
     goal_dim: int = O.OBJECT_GOAL_DIM
     objects: list[SeatObject] = field(default_factory=list)
     assignment_seed: int | None = None  # None: env i holds object i mod count
+    # Weight of a pose-tracking term of the rest of the start clip, for episodes
+    # started from a reference frame (set by the trainer's annealed curriculum, as
+    # for follow); 0 in evaluation.
+    imitation_weight: float = 0.0
 
     def __post_init__(self):
         if not self.objects:
@@ -148,14 +152,58 @@ class SitTask:
             self.objects = [SeatObject.at_origin(s.build()) for s in samples]
         self.clips = sit_clips("sit")
         self._init_states: list[tuple[np.ndarray, np.ndarray]] = []
+        self._set_reference_clips(self.clips)
 
-    def _clip_frames_for(self, obj: SeatObject) -> tuple[np.ndarray, np.ndarray]:
-        """Frames of the sit clips made for the nearest lower seat, aligned to `obj`."""
+    def _set_reference_clips(self, clips: list[Motion], tracked=lambda m: True) -> None:
+        """The clips whose frames start episodes; for each start frame the pose term
+        tracks the rest of its clip (joint angles need no alignment to the seat).
+        Clips `tracked` rejects (e.g. seated idle for get-up) start without one."""
+        for m in clips:  # a reference frame per control step
+            if abs(m.fps * H.CONTROL_DT - 1.0) > 1e-6:
+                raise ValueError(f"clip {m.name} is at {m.fps} fps; the pose term needs {1 / H.CONTROL_DT:g}")
+        self._ref_clips = clips
+        self._ref_offset = np.cumsum([0] + [m.num_frames for m in clips])
+        self._ref_joints = (np.concatenate([m.qpos[:, 7:] for m in clips]) if clips
+                            else np.zeros((0, H.NUM_DOF)))
+        self._ref_tracked = [bool(tracked(m)) for m in clips]
+        # per global frame: the last frame of its clip (the reference holds there)
+        self._ref_last = (np.concatenate([np.full(m.num_frames, self._ref_offset[i + 1] - 1)
+                                          for i, m in enumerate(clips)]) if clips else np.zeros(0, np.int64))
+        self._init_refs: list[np.ndarray] = []
+
+    def _ref_index(self, clip: Motion, frames: np.ndarray) -> np.ndarray:
+        c = self._ref_clips.index(clip)
+        if not self._ref_tracked[c]:
+            return np.full(len(frames), -1)
+        return self._ref_offset[c] + frames
+
+    def _clip_frames_for(self, obj: SeatObject) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Frames of the sit clips made for the nearest lower seat, aligned to `obj`,
+        with their reference index (see _set_reference_clips)."""
         if not self.clips:
-            return np.zeros((0, H.QPOS_SIZE)), np.zeros((0, H.QVEL_SIZE))
-        parts = [align_to_seat(m, obj.furniture.seat)
-                 for m in clips_below(self.clips, obj.furniture.seat.height)]
-        return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
+            return np.zeros((0, H.QPOS_SIZE)), np.zeros((0, H.QVEL_SIZE)), np.zeros(0, np.int64)
+        qs, vs, refs = [], [], []
+        for m in clips_below(self.clips, obj.furniture.seat.height):
+            q, v = align_to_seat(m, obj.furniture.seat)
+            qs.append(q)
+            vs.append(v)
+            refs.append(self._ref_index(m, np.arange(m.num_frames)))
+        return np.concatenate(qs), np.concatenate(vs), np.concatenate(refs)
+
+    def reference_joints(self, ref_start: np.ndarray, steps: np.ndarray) -> np.ndarray:
+        """(n, 28) joint angles of each env's start clip `steps` after its start frame
+        (held at the clip's last frame); NaN rows where an episode has no reference."""
+        out = np.full((len(ref_start), H.NUM_DOF), np.nan)
+        has = ref_start >= 0
+        if has.any():
+            g = np.minimum(ref_start[has] + steps[has], self._ref_last[ref_start[has]])
+            out[has] = self._ref_joints[g]
+        return out
+
+    def _imitation(self, task, steps, qpos) -> np.ndarray:
+        if self.imitation_weight <= 0.0 or qpos is None or "ref_start" not in task:
+            return 0.0
+        return self.imitation_weight * pose_term(self.reference_joints(task["ref_start"], steps), qpos)
 
     @property
     def episode_steps(self) -> int:
@@ -166,18 +214,20 @@ class SitTask:
 
         models = [mujoco.MjModel.from_xml_string(H.humanoid_mjcf(furniture_geoms_xml(o.furniture)))
                   for o in self.objects]
-        self._init_states = [self._valid_frames(m, o) for m, o in zip(models, self.objects)]
+        valid = [self._valid_frames(m, o) for m, o in zip(models, self.objects)]
+        self._init_states = [(q, v) for q, v, _ in valid]
+        self._init_refs = [r for _, _, r in valid]
         self.env_object = np.arange(num_envs) % len(models)
         if self.assignment_seed is not None:
             self.env_object = np.random.default_rng(self.assignment_seed).integers(0, len(models), num_envs)
         return [models[k] for k in self.env_object]
 
-    def _valid_frames(self, model, obj: SeatObject) -> tuple[np.ndarray, np.ndarray]:
+    def _valid_frames(self, model, obj: SeatObject) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Aligned reference frames that don't sink into this object (the paper skips
-        penetrating frames during reference state init)."""
+        penetrating frames during reference state init), with their reference index."""
         import mujoco
 
-        qpos, qvel = self._clip_frames_for(obj)
+        qpos, qvel, refs = self._clip_frames_for(obj)
         data = mujoco.MjData(model)
         obj_geoms = {i for i in range(model.ngeom) if model.geom(i).name.startswith("obj:")}
         keep = np.zeros(len(qpos), dtype=bool)
@@ -189,7 +239,7 @@ class SitTask:
                 if c.geom1 in obj_geoms or c.geom2 in obj_geoms:
                     depth = min(depth, c.dist)
             keep[k] = depth > -self.max_init_penetration
-        return qpos[keep], qvel[keep]
+        return qpos[keep], qvel[keep], refs[keep]
 
     def object_arrays(self, index: np.ndarray):
         objs = [self.objects[i] for i in index]
@@ -211,12 +261,15 @@ class SitTask:
         qpos, qvel = place_states(qpos, qvel, xy, rng.uniform(-np.pi, np.pi, n) - yaw_now)
         # Reference state init from the sit clips, aligned to each env's own seat.
         from_clip = rng.random(n) < self.clip_init_prob
+        ref_start = np.full(n, -1, dtype=np.int64)
         for i in np.flatnonzero(from_clip):
             frames_q, frames_v = self._init_states[obj_index[i]] if self._init_states else ((), ())
             if len(frames_q):
                 f = rng.integers(len(frames_q))
                 qpos[i], qvel[i] = frames_q[f], frames_v[f]
-        return qpos, qvel, {"obj_index": obj_index, "near_steps": np.zeros(n, dtype=np.int64)}
+                ref_start[i] = self._init_refs[obj_index[i]][f]
+        return qpos, qvel, {"obj_index": obj_index, "near_steps": np.zeros(n, dtype=np.int64),
+                            "ref_start": ref_start}
 
     def goal(self, task, bs, steps):
         pos, yaw, corners, target = self.object_arrays(task["obj_index"])
@@ -256,6 +309,7 @@ class SitTask:
         err = np.linalg.norm(target - root, axis=1)
         r_near = np.exp(-10.0 * err ** 2)
         reward = np.where(d_obj ** 2 > 0.5, 0.7 * r_near + 0.3 * r_far, 0.7 * r_near + 0.3)
+        reward = reward + self._imitation(task, steps, qpos)
         success = err < SUCCESS_RADIUS
         task["near_steps"] += success
         trunc = (task["near_steps"] >= self.iet_steps) if self.iet_steps else np.zeros_like(success)
@@ -284,16 +338,20 @@ class GetUpTask(SitTask):
         self.init_clips = [m for m in self.clips if "seated" in m.tags] + [
             m for m in sit_clips("getup")]
         self.clips = sit_clips("getup")  # the discriminator's and BC's reference
+        # The pose term follows a get-up clip from its start frame; seated idle
+        # starts have none (tracking them would teach staying seated).
+        self._set_reference_clips(self.init_clips, tracked=lambda m: "getup" in m.tags)
 
-    def _clip_frames_for(self, obj: SeatObject) -> tuple[np.ndarray, np.ndarray]:
+    def _clip_frames_for(self, obj: SeatObject) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Seated frames only: seated idle clips, and get-up clips before the seat-off."""
-        qs, vs = [], []
+        qs, vs, refs = [], [], []
         for m in clips_below(self.init_clips, obj.furniture.seat.height):
             q, v = align_to_seat(m, obj.furniture.seat)
             seated = seated_frames(m)
             qs.append(q[seated])
             vs.append(v[seated])
-        return np.concatenate(qs), np.concatenate(vs)
+            refs.append(self._ref_index(m, np.flatnonzero(seated)))
+        return np.concatenate(qs), np.concatenate(vs), np.concatenate(refs)
 
     def build_models(self, num_envs: int):
         models = super().build_models(num_envs)
@@ -305,6 +363,7 @@ class GetUpTask(SitTask):
             for obj, states in load_database(Path(self.seated_db)).items():
                 if obj < len(self._init_states) and len(states[0]):
                     self._init_states[obj] = states
+                    self._init_refs[obj] = np.full(len(states[0]), -1)  # no clip to track
         return models
 
     def reset(self, rng, env_ids, motion_lib):
@@ -312,14 +371,16 @@ class GetUpTask(SitTask):
         obj_index = self.env_object[np.asarray(env_ids)]
         qpos = np.empty((n, H.QPOS_SIZE))
         qvel = np.empty((n, H.QVEL_SIZE))
+        ref_start = np.full(n, -1, dtype=np.int64)
         for i, o in enumerate(obj_index):
             frames_q, frames_v = self._init_states[o]
             f = rng.integers(len(frames_q))
             qpos[i], qvel[i] = frames_q[f], frames_v[f]
+            ref_start[i] = self._init_refs[o][f]
         facing = np.array([self.objects[o].furniture.seat.facing for o in obj_index])
         target = O.getup_target(O.body_states(qpos, qvel), facing)
         return qpos, qvel, {"obj_index": obj_index, "near_steps": np.zeros(n, dtype=np.int64),
-                            "target": target}
+                            "target": target, "ref_start": ref_start}
 
     def goal(self, task, bs, steps):
         pos, yaw, corners, _ = self.object_arrays(task["obj_index"])
@@ -327,7 +388,7 @@ class GetUpTask(SitTask):
 
     def evaluate(self, task, bs, steps, qpos=None):
         err = np.linalg.norm(task["target"] - bs.pos[:, PELVIS], axis=1)
-        reward = np.exp(-10.0 * err ** 2)
+        reward = np.exp(-10.0 * err ** 2) + self._imitation(task, steps, qpos)
         success = err < SUCCESS_RADIUS
         task["near_steps"] += success
         trunc = (task["near_steps"] >= self.iet_steps) if self.iet_steps else np.zeros_like(success)
