@@ -18,13 +18,13 @@ import os
 import re
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
-import time
 import urllib.request
 from pathlib import Path
+
+from netwait import free_port, wait_http, wait_port  # bench/netwait.py
 
 REPO = Path(__file__).resolve().parents[1]
 TARGET_RPS = 500.0
@@ -37,35 +37,6 @@ JOB = {
     "instruction": {"actions": [{"do": "walk_to", "position": [1.0, 0.0]}, {"do": "sit", "object": "chair1"}]},
     "options": {"seed": 0},
 }
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def wait_http(url: str, timeout: float = 30.0) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        try:
-            with urllib.request.urlopen(url, timeout=1) as r:
-                if r.status == 200:
-                    return
-        except OSError:
-            time.sleep(0.1)
-    raise RuntimeError(f"{url} not up after {timeout} s")
-
-
-def wait_port(port: int, timeout: float = 10.0) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        try:
-            with socket.create_connection(("127.0.0.1", port), timeout=0.2):
-                return
-        except OSError:
-            time.sleep(0.05)
-    raise RuntimeError(f"port {port} not open after {timeout} s")
 
 
 def to_ms(value: str) -> float:

@@ -37,7 +37,6 @@ import json
 import os
 import shutil
 import signal
-import socket
 import statistics
 import subprocess
 import sys
@@ -46,6 +45,8 @@ import time
 import urllib.request
 import uuid
 from pathlib import Path
+
+from netwait import free_port, wait_port  # bench/netwait.py
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
@@ -56,25 +57,6 @@ INSTRUCTIONS = {
     "walk": [{"actions": [{"do": "walk_to", "position": [1.6, 1.8]}]},
              {"actions": [{"do": "idle", "seconds": 1.0}]}],
 }
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def wait_port(port: int, proc: subprocess.Popen, timeout: float = 60.0) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if proc.poll() is not None:
-            raise RuntimeError(f"process exited early ({proc.returncode})")
-        try:
-            with socket.create_connection(("127.0.0.1", port), timeout=0.2):
-                return
-        except OSError:
-            time.sleep(0.05)
-    raise RuntimeError(f"port {port} not open after {timeout} s")
 
 
 def http(method: str, url: str, body: dict | None = None) -> dict:
@@ -141,7 +123,7 @@ def run(n_workers: int, n_jobs: int, instructions: list, redis_url: str, models:
         api = subprocess.Popen(cli + ["serve", "--port", str(port)], cwd=REPO, env=env,
                                stdout=open(run_dir / "serve.log", "wb"), stderr=subprocess.STDOUT)
         procs.append(api)
-        wait_port(port, api)
+        wait_port(port, 60.0, proc=api)
         base = f"http://127.0.0.1:{port}"
         deadline = time.monotonic() + 120
         while not all("started (queue" in (run_dir / f"worker-{i}.log").read_text(errors="replace")
@@ -210,7 +192,7 @@ def main() -> int:
                            "--dir", str(tmp)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     results = []
     try:
-        wait_port(port, rd, 10)
+        wait_port(port, 10, proc=rd)
         models, label = models_dir(tmp)
         for n in [int(x) for x in args.workers.split(",") if x.strip()]:
             results.append(run(n, args.jobs, INSTRUCTIONS[args.instruction], f"redis://127.0.0.1:{port}/0",

@@ -19,7 +19,6 @@ import os
 import re
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -28,6 +27,8 @@ from pathlib import Path
 
 import httpx
 
+from netwait import free_port, wait_port  # bench/netwait.py
+
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
@@ -35,23 +36,6 @@ SCENE = {"version": 1, "objects": [{"id": "chair1", "kind": "chair", "pose": {"p
                                                                             "yaw_deg": 180}}],
          "character": {"position": [0.0, 0.0], "yaw_deg": 0}}
 JOB = {"scene": SCENE, "instruction": {"actions": [{"do": "idle", "seconds": 1.0}]}, "options": {"seed": 0}}
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def wait_port(port: int, timeout: float = 30.0) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        try:
-            with socket.create_connection(("127.0.0.1", port), timeout=0.2):
-                return
-        except OSError:
-            time.sleep(0.05)
-    raise RuntimeError(f"port {port} did not open")
 
 
 WRK_SUBMIT = """wrk.method = "POST"
