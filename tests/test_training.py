@@ -160,3 +160,17 @@ def test_clip_starts_track_the_rest_of_their_clip(cls):
     assert (with_pose >= without).all() and (with_pose[starts >= 0] > without[starts >= 0]).all()
     if cls is SitTask:
         assert (starts >= 0).all()
+
+
+def test_gait_figures_of_the_reference_walk():
+    from training.gait import gait_stats
+
+    walk = next(m for m in MotionLibrary.from_dir(tags=("locomotion",)).motions if m.name == "walk_start_stop")
+    g = gait_stats(walk.qpos[:, None], np.array([walk.num_frames]))
+    assert 1.0 < g["cadence_steps_per_s"] < 2.5 and 0.3 < g["step_length_m"] < 0.9, g
+    assert g["swing_clearance_m"] > 0.05 and g["stance_slide_mps"] < 0.1 and g["flight_share"] < 0.1, g
+    from services import humanoid as H
+
+    still = np.repeat(H.standing_qpos()[None, None], 90, axis=0)
+    s = gait_stats(still, np.array([90]))
+    assert s["speed_mps"] is None and s["flight_share"] is None  # never moving: nothing counted
