@@ -174,3 +174,22 @@ def test_gait_figures_of_the_reference_walk():
     still = np.repeat(H.standing_qpos()[None, None], 90, axis=0)
     s = gait_stats(still, np.array([90]))
     assert s["speed_mps"] is None and s["flight_share"] is None  # never moving: nothing counted
+
+
+@pytest.mark.parametrize("name", ["sit", "getup"])
+def test_interaction_eval_reports_the_issue_fields(name):
+    from training.evaluate import eval_interaction, eval_follow
+    from worker.stub_policy import hold_action
+
+    def hold(obs):  # holds the standing pose: never sits, never stands up from a seat
+        return np.tile(hold_action(), (len(obs), 1)).astype(np.float64)
+
+    r = eval_interaction(hold, name, trials=4, seed=0, seconds=1.0)
+    assert set(r) == {"task", "trials", "success_rate", "exec_time_s", "error_mm", "fall_rate",
+                      "max_penetration_m"}
+    assert r["task"] == name and r["trials"] == 4 and 0.0 <= r["success_rate"] <= 1.0
+    assert r["max_penetration_m"] >= 0.0
+    if name == "sit":  # 1-5 m away, standing still: no success
+        assert r["success_rate"] == 0.0 and r["exec_time_s"] is None
+        f = eval_follow(hold, trials=4, seed=0, seconds=1.0)
+        assert set(f) == {"task", "trials", "success_rate", "mean_error_m", "fall_rate"}

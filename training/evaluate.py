@@ -123,8 +123,12 @@ def _max_object_penetration(env, state) -> np.ndarray:
 def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: float = 10.0,
                      penetration_every: int = 5) -> dict:
     """Sit: a random test object 1-5 m away at a random orientation, character standing.
-    Get-up: a seated start on a test object. Success: root within 20 cm of the target."""
+    Get-up: a seated start on a test object. Success: root within 20 cm of the target,
+    without a fall. A sit trial runs its full time (in the service the sit policy also
+    holds the seated pose); a get-up trial ends, as the service hands over to the
+    walker, once the root has stayed within the radius for the scheduler's hold time."""
     from training.tasks.sit import SUCCESS_RADIUS
+    from worker.scheduler import HOLD_S
 
     task = interaction_task(task_name, seconds)
     task.assignment_seed = EVAL_SEED_OFFSET + seed  # each trial: a random test object
@@ -132,6 +136,8 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
     active = np.ones(trials, dtype=bool)
     fell = np.zeros(trials, dtype=bool)
     first_success = np.full(trials, np.nan)
+    held = np.zeros(trials, dtype=np.int64)
+    hand_over = int(round(HOLD_S / H.CONTROL_DT)) if task_name == "getup" else None
     final_err = np.full(trials, np.nan)
     max_pen = np.zeros(trials)
     for k in range(steps):
@@ -151,6 +157,11 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
             max_pen[live] = np.maximum(max_pen[live], pen[live])
         fell |= active & out.terminated
         active &= ~ended
+        held = np.where(live & (err < SUCCESS_RADIUS), held + 1, 0)
+        if hand_over is not None:
+            active &= ~(held >= hand_over)
+        if not active.any():
+            break
     env.close()
     success = ~np.isnan(first_success) & ~fell
     ok = success
