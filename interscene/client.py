@@ -167,6 +167,46 @@ def verify_signature(secret: str | bytes, body: bytes, header: str | None) -> bo
     return hmac.compare_digest(want, header.strip())
 
 
+class WebhookInbox:
+    """Receiver-side handling of webhook POSTs: checks the signature (when given a
+    secret) and drops repeats of a delivery. Delivery is at-least-once: a worker that
+    dies between its POST and recording it posts again with the same
+    X-Interscene-Delivery id, which this remembers (the last `remember` ids).
+
+        inbox = WebhookInbox(secret=webhook_secret(api_key))
+        record = inbox.accept(request.headers, raw_body)  # None: a repeat, ignore it
+    """
+
+    def __init__(self, secret: str | bytes | None = None, remember: int = 100_000):
+        import collections
+        import threading
+
+        self.secret = secret
+        self.remember = remember
+        self._seen: collections.OrderedDict[str, None] = collections.OrderedDict()
+        self._lock = threading.Lock()
+        self.repeats = 0
+
+    def accept(self, headers, body: bytes) -> dict | None:
+        """The record (parsed JSON) of a new delivery; None for a repeat. Raises
+        ValueError for a bad signature or a POST without a delivery id."""
+        get = {k.lower(): v for k, v in dict(headers).items()}.get
+        if self.secret is not None and not verify_signature(self.secret, body, get("x-interscene-signature")):
+            raise ValueError("bad or missing X-Interscene-Signature")
+        delivery = get("x-interscene-delivery")
+        if not delivery:
+            raise ValueError("missing X-Interscene-Delivery")
+        with self._lock:
+            if delivery in self._seen:
+                self._seen.move_to_end(delivery)
+                self.repeats += 1
+                return None
+            self._seen[delivery] = None
+            if len(self._seen) > self.remember:
+                self._seen.popitem(last=False)
+        return json.loads(body)
+
+
 # ---------------------------------------------------------------------------
 # Building request bodies
 # ---------------------------------------------------------------------------

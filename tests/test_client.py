@@ -145,3 +145,31 @@ def test_cli_submit_wait(stack, files, tmp_path):
     r = subprocess.run([sys.executable, "-m", "interscene.cli", "submit", str(files / "scene.json"), str(bad),
                         "--server", stack.base, "--api-key", KEY], capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "instruction.actions.0" in r.stderr
+
+
+def test_webhook_inbox_verifies_and_drops_repeats():
+    import json as _json
+
+    from interscene.client import WebhookInbox
+    from services.webhooks import sign
+
+    secret = "s3cret"
+    inbox = WebhookInbox(secret=secret, remember=2)
+
+    def post(delivery, attempt, body=None):
+        body = body or _json.dumps({"id": delivery.split(":")[1], "status": "succeeded"}).encode()
+        return {"X-Interscene-Delivery": delivery, "X-Interscene-Attempt": str(attempt),
+                "X-Interscene-Signature": sign(secret, body)}, body
+
+    assert inbox.accept(*post("job:a", 1))["id"] == "a"
+    assert inbox.accept(*post("job:a", 2)) is None  # the repost after a worker crash
+    assert inbox.accept(*post("job:b", 1))["id"] == "b"
+    assert inbox.repeats == 1
+    headers, body = post("job:c", 1)
+    with pytest.raises(ValueError, match="Signature"):
+        inbox.accept(headers, body + b" ")
+    with pytest.raises(ValueError, match="Delivery"):
+        inbox.accept({k: v for k, v in headers.items() if k != "X-Interscene-Delivery"}, body)
+    inbox.accept(headers, body)
+    inbox.accept(*post("job:d", 1))  # remembers the last 2: a is forgotten
+    assert inbox.accept(*post("job:a", 3)) is not None

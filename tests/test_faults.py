@@ -238,6 +238,16 @@ def run_fault(tmp: Path, models: Path, n_jobs: int, deadline_s: float, kill_ever
             for h in recv.hits:
                 by_path[h.path] = by_path.get(h.path, 0) + 1
             wh_dupes = {p: n for p, n in by_path.items() if n > 1}
+            # What a receiver using the client's WebhookInbox sees: each job once.
+            from interscene.client import WebhookInbox
+
+            inbox = WebhookInbox()
+            seen_jobs: list[str] = []
+            for h in sorted(recv.hits, key=lambda h: h.at):
+                rec = inbox.accept(h.headers, h.body)
+                if rec is not None:
+                    seen_jobs.append(rec["id"])
+            user_dupes = len(seen_jobs) - len(set(seen_jobs))
             wh_missing = n_jobs - len(by_path)
             missing_detail = {}
             for i, j in enumerate(ids):
@@ -257,7 +267,9 @@ def run_fault(tmp: Path, models: Path, n_jobs: int, deadline_s: float, kill_ever
                 "submitted": len(ids), "distinct_ids": len(set(ids)), "elapsed_s": round(elapsed, 1),
                 "lost": len(lost) + (n_jobs - len(ids)), "not_succeeded": {j: statuses[j] for j in lost},
                 "duplicate_results": len(dup_results), "duplicate_detail": dup_results[:5],
-                "webhook_duplicates": len(wh_dupes), "webhook_dup_detail": {
+                "webhook_duplicates": len(wh_dupes), "webhook_reposts": sum(n - 1 for n in wh_dupes.values()),
+                "webhook_duplicates_after_inbox": user_dupes, "webhook_jobs_after_inbox": len(set(seen_jobs)),
+                "webhook_dup_detail": {
                     p: [(h.headers.get("x-interscene-attempt"), json.loads(h.body).get("attempts"),
                          json.loads(h.body).get("status")) for h in recv.hits if h.path == p]
                     for p in list(wh_dupes)[:5]},
@@ -292,6 +304,9 @@ def _check(res: dict, n: int) -> None:
     assert res["webhook_missing"] == 0, msg
     assert res["webhook_duplicates"] <= res["kills"], msg
     assert all(len(set(ids)) == 1 for ids in res["webhook_dup_delivery_ids"].values()), msg
+    # ... and a receiver deduplicating on it (interscene.client.WebhookInbox) sees
+    # every job exactly once.
+    assert res["webhook_duplicates_after_inbox"] == 0 and res["webhook_jobs_after_inbox"] == n, msg
     assert res["unrecovered"] == 0, msg
     assert res["redis_restart"], msg  # the restart happened mid-run
     assert res["kills"] >= 3 and res["kills_mid_job"] >= 1, msg
