@@ -11,8 +11,9 @@ feet's soles (ankle height less the 5 cm ankle-to-sole offset):
   within a couple of centimetres of the floor);
 - flight share: frames with both feet off the ground (a walk has none; a hop or a
   run does);
-- stance slide: horizontal speed of a foot while it is on the ground (planted feet
-  do not slide).
+- stance slide: horizontal speed of the foot's ground-touching corners (of its
+  collision box) while they touch (planted feet do not slide; a foot rolling from
+  heel to toe moves its ankle but not the corner it stands on).
 
 Only frames while the root moves faster than 0.3 m/s count for cadence and steps.
 """
@@ -28,7 +29,27 @@ from services import observations as O
 
 SOLE_OFFSET = 0.05  # ankle (foot body origin) above the sole, standing flat
 CONTACT_HEIGHT = 0.025  # sole below this: on the ground
+CORNER_CONTACT = 0.01  # a box corner this close to the floor stands on it
 MOVING_SPEED = 0.3
+
+
+def _foot_corners() -> np.ndarray:
+    """The 8 corners of the foot's collision box in the foot body frame."""
+    box = H.BODIES[H.BODY_NAMES.index("right_foot")].geoms[0]
+    signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
+    return np.asarray(box.pos) + signs * np.asarray(box.size)
+
+
+def corner_slide(bs, dt: float) -> np.ndarray:
+    """Horizontal speeds (m/s) of every foot-box corner at the frames where it
+    touches the floor at both ends of the frame step."""
+    corners = _foot_corners()
+    feet = list(H.FOOT_BODY_IDS)
+    world = bs.pos[:, feet, None, :] + np.einsum("tfij,cj->tfci", bs.rot[:, feet], corners)  # (T,2,8,3)
+    on = world[..., 2] < CORNER_CONTACT
+    both = on[1:] & on[:-1]
+    speed = np.linalg.norm(world[1:, ..., :2] - world[:-1, ..., :2], axis=-1) / dt
+    return speed[both]
 
 
 def gait_stats(qpos: np.ndarray, end: np.ndarray) -> dict:
@@ -48,8 +69,7 @@ def gait_stats(qpos: np.ndarray, end: np.ndarray) -> dict:
         moving = root_speed > MOVING_SPEED
         speeds.append(root_speed[moving])
         flight.append((~down[:, 0] & ~down[:, 1])[moving])
-        foot_v = np.linalg.norm(np.gradient(feet[:, :, :2], dt, axis=0), axis=2)
-        slide.append(foot_v[down & moving[:, None]])
+        slide.append(corner_slide(bs, dt))
         touch = []  # (frame, foot) of each touchdown while moving
         for f in range(2):
             on = np.flatnonzero(down[1:, f] & ~down[:-1, f]) + 1
@@ -70,9 +90,14 @@ def gait_stats(qpos: np.ndarray, end: np.ndarray) -> dict:
         x = np.concatenate([np.atleast_1d(np.asarray(a, float)) for a in x]) if len(x) else np.zeros(0)
         return round(float(x.mean()), 4) if x.size else None
 
+    def median(x):
+        x = np.concatenate(x) if len(x) else np.zeros(0)
+        return round(float(np.median(x)), 4) if x.size else None
+
     return {"trials": int(qpos.shape[1]), "speed_mps": mean(speeds), "cadence_steps_per_s": mean(cadences),
             "step_length_m": mean(steps), "swing_clearance_m": mean(clearances),
-            "flight_share": mean(flight), "stance_slide_mps": mean(slide)}
+            "flight_share": mean(flight), "stance_slide_mps": mean(slide),
+            "stance_slide_median_mps": median(slide)}
 
 
 def main(argv: list[str] | None = None) -> int:
