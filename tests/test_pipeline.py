@@ -329,8 +329,12 @@ def test_examples_end_to_end(follow_policies, name):
             pytest.skip(exc.msg)
         raise
     m = res.metrics
-    if m["status"] != "succeeded" and (m["fell"] or "timed out" in (m["failure"] or "")):
-        pytest.xfail(f"policies not good enough yet: {m['failure']}")
+    failed = [st for st in m["steps"] if st["status"] not in ("done", "pending")]
+    # The follow policy is trained to its bar: a walk that fails is a failure. The
+    # sit / get-up policies are still training (issue 3): their misses are expected.
+    if (m["status"] != "succeeded" and failed and failed[0]["policy"] in ("sit", "getup")
+            and (m["fell"] or "timed out" in (m["failure"] or ""))):
+        pytest.xfail(f"sit / get-up policies not good enough yet: {m['failure']}")
     assert m["status"] == "succeeded", m["failure"]
     assert all(a["success"] for a in m["actions"])
 
