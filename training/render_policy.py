@@ -37,14 +37,20 @@ def rollout_qpos(task_name: str, policy, trials: int, seed: int, seconds: float)
 
 
 def render_policy(task_name: str, out: Path, trials: int = 2, seed: int = 11, seconds: float | None = None,
-                  columns: int = 8, model: str | None = None) -> Path:
+                  columns: int = 8, model: str | None = None, window: tuple[float, float] | None = None) -> Path:
+    """`window` (start, span) in seconds: frames from that stretch only (e.g. a
+    gait cycle at 15 frames a second) instead of the whole episode."""
     seconds = seconds or (12.0 if task_name == "follow" else 6.0)
     policy = OnnxPolicy(_model_path(task_name, model))
     env, qpos, end = rollout_qpos(task_name, policy, trials, seed, seconds)
     images = []
     for i in range(trials):
         last = max(1, int(end[i]) - 1)  # the frame before any reset
-        picks = np.linspace(0, last, columns).round().astype(int)
+        lo, hi = 0, last
+        if window is not None:
+            lo = min(last, int(round(window[0] / H.CONTROL_DT)))
+            hi = min(last, int(round((window[0] + window[1]) / H.CONTROL_DT)))
+        picks = np.linspace(lo, hi, columns).round().astype(int)
         mj_model = env.models[i] if env.models else env.model
         lookat, distance = None, 3.0
         if task_name != "follow":
@@ -68,9 +74,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=11)
     p.add_argument("--seconds", type=float, default=None)
     p.add_argument("--model", default=None)
+    p.add_argument("--window", type=float, nargs=2, metavar=("START", "SPAN"), default=None,
+                   help="frames from this stretch of each trial only (seconds)")
+    p.add_argument("--columns", type=int, default=8)
     p.add_argument("--out", required=True)
     a = p.parse_args(argv)
-    print(render_policy(a.task, Path(a.out), a.trials, a.seed, a.seconds, model=a.model))
+    print(render_policy(a.task, Path(a.out), a.trials, a.seed, a.seconds, columns=a.columns, model=a.model,
+                        window=tuple(a.window) if a.window else None))
     return 0
 
 
