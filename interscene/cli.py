@@ -77,7 +77,8 @@ def _train(args: argparse.Namespace) -> int:
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
-                     distill=args.distill, bc=args.bc)
+                     distill=args.distill, bc=args.bc,
+                     config_overrides={"std_bounds": (0.005, args.std_max)} if args.std_max else None)
 
 
 def _eval(args: argparse.Namespace) -> int:
@@ -159,6 +160,8 @@ def build_parser() -> argparse.ArgumentParser:
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")
     p.add_argument("--distill", action="store_true",
                    help="sit, with --init-from a follow checkpoint: that policy also teaches the approach")
+    p.add_argument("--std-max", type=float, default=None,
+                   help="cap on the exploration noise (action units); a resumed run keeps its own")
     p.add_argument("--bc", action="store_true",
                    help="with --init-from: then behaviour-clone the task's reference clips (getup)")
     p.set_defaults(func=_train)

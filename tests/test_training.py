@@ -193,3 +193,18 @@ def test_interaction_eval_reports_the_issue_fields(name):
         assert r["success_rate"] == 0.0 and r["exec_time_s"] is None
         f = eval_follow(hold, trials=4, seed=0, seconds=1.0)
         assert set(f) == {"task", "trials", "success_rate", "mean_error_m", "fall_rate"}
+
+
+def test_a_resumed_run_keeps_its_hyperparameters(tmp_path):
+    from training.train import run_config
+
+    assert run_config(tmp_path / "fresh") == AmpPpoConfig()
+    task = FollowTask()
+    lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
+    env = BatchedEnv(task, lib, SMALL["num_envs"], nthread=1)
+    trainer = AmpPpo(AmpPpoConfig(**SMALL, std_bounds=(0.005, 0.015)), env, lib.amp_transitions(), tmp_path / "run")
+    trainer.save()
+    env.close()
+    cfg = run_config(tmp_path / "run")
+    assert cfg.std_bounds == (0.005, 0.015) and cfg.actor_hidden == SMALL["actor_hidden"]
+    assert run_config(tmp_path / "run", overrides={"std_bounds": (0.005, 0.01)}).std_bounds == (0.005, 0.01)

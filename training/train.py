@@ -33,6 +33,26 @@ def make_task(task: str, **options):
     raise SystemExit(f"task {task!r} is not trainable yet")
 
 
+def run_config(run_dir: Path, seed: int = 0, overrides: dict | None = None) -> AmpPpoConfig:
+    """The hyperparameters of a run: those its checkpoint was trained with when it
+    has one (a resumed run keeps them; fields added since take their defaults),
+    else the defaults; then `overrides` (e.g. from the command line)."""
+    import dataclasses
+
+    import torch
+
+    fields = {f.name: f for f in dataclasses.fields(AmpPpoConfig)}
+    values: dict = {"seed": seed}
+    ckpt = Path(run_dir) / "checkpoint.pt"
+    if ckpt.exists():
+        saved = torch.load(ckpt, weights_only=False).get("config", {})
+        for k, v in saved.items():
+            if k in fields:
+                values[k] = tuple(v) if isinstance(v, list) else v
+    values.update(overrides or {})
+    return AmpPpoConfig(**values)
+
+
 def build_trainer(task: str, run_dir: Path, seed: int = 0, cfg: AmpPpoConfig | None = None,
                   task_options: dict | None = None) -> AmpPpo:
     from training.env import BatchedEnv
@@ -68,7 +88,8 @@ def warm_start(trainer: AmpPpo, task: str, steps: int = 1500) -> None:
 def train_cli(task: str, resume: bool = False, hours: float | None = None,
               iterations: int | None = None, run_dir: str | None = None, seed: int = 0,
               export: bool = True, task_options: dict | None = None,
-              init_from: str | None = None, distill: bool = False, bc: bool = False) -> int:
+              init_from: str | None = None, distill: bool = False, bc: bool = False,
+              config_overrides: dict | None = None) -> int:
     """`init_from`: a checkpoint of another task whose actor starts this one (see
     AmpPpo.init_actor_from); with `distill` (sit), that follow actor then also
     teaches the approach to the seat (training/distill.py); with `bc` the copied
@@ -76,7 +97,8 @@ def train_cli(task: str, resume: bool = False, hours: float | None = None,
     walker, the motion of the clips). Without `init_from` a fresh run is
     behaviour-cloned on the reference clips."""
     run = Path(run_dir) if run_dir else RUNS / task
-    trainer = build_trainer(task, run, seed, task_options=task_options)
+    cfg = run_config(run, seed, config_overrides) if resume else AmpPpoConfig(seed=seed, **(config_overrides or {}))
+    trainer = build_trainer(task, run, seed, cfg=cfg, task_options=task_options)
     if resume and (run / "checkpoint.pt").exists():
         trainer.load()
         print(f"resumed {task} at iteration {trainer.iteration}, {trainer.env_steps:,} env-steps")
