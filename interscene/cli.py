@@ -66,6 +66,15 @@ def _export(args: argparse.Namespace) -> int:
                       resolution=args.resolution, fps=args.fps, quiet=args.quiet)
 
 
+def _config_overrides(args: argparse.Namespace) -> dict | None:
+    out = {}
+    if args.std_max:
+        out["std_bounds"] = (0.005, args.std_max)
+    if args.desired_kl:
+        out["desired_kl"] = args.desired_kl
+    return out or None
+
+
 def _train(args: argparse.Namespace) -> int:
     from training.train import train_cli
 
@@ -78,7 +87,7 @@ def _train(args: argparse.Namespace) -> int:
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
                      distill=args.distill, bc=args.bc,
-                     config_overrides={"std_bounds": (0.005, args.std_max)} if args.std_max else None)
+                     config_overrides=_config_overrides(args))
 
 
 def _eval(args: argparse.Namespace) -> int:
@@ -162,6 +171,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="sit, with --init-from a follow checkpoint: that policy also teaches the approach")
     p.add_argument("--std-max", type=float, default=None,
                    help="cap on the exploration noise (action units); a resumed run keeps its own")
+    p.add_argument("--desired-kl", type=float, default=None,
+                   help="KL step the learning rate is adapted to (a smaller noise makes the same step a larger KL)")
     p.add_argument("--bc", action="store_true",
                    help="with --init-from: then behaviour-clone the task's reference clips (getup)")
     p.set_defaults(func=_train)
