@@ -62,14 +62,15 @@ def teacher_dataset(env, teacher, rng: np.random.Generator, steps: int, noise: f
     the teacher acting (with a little noise, so the data covers recoveries)."""
     task = env.task
     state = env.initial_state(rng)
+    # Each env keeps its object across resets: its seat geometry is fixed.
+    pos, yaw, corners, target = task.object_arrays(task.env_object)
+    facing = np.stack([np.cos(yaw), np.sin(yaw)], axis=1)
+    side = np.stack([-facing[:, 1], facing[:, 0]], axis=1)
+    half_width = np.abs(np.einsum("nkj,nj->nk", corners[:, :, :2] - pos[:, None, :2], side)).max(axis=1)
     obs_list, act_list = [], []
     for _ in range(steps):
         bs = O.body_states(state.qpos, state.qvel)
         obs = env.observe(state, bs)
-        pos, yaw, corners, target = task.object_arrays(task_index(state))
-        facing = np.stack([np.cos(yaw), np.sin(yaw)], axis=1)
-        side = np.stack([-facing[:, 1], facing[:, 0]], axis=1)
-        half_width = np.abs(np.einsum("nkj,nj->nk", corners[:, :, :2] - pos[:, None, :2], side)).max(axis=1)
         pts = approach_points(bs.pos[:, 0, :2], target[:, :2], facing, half_width)
         teacher_obs = np.concatenate([O.character_state(bs), O.follow_goal(bs, pts)], axis=1)
         with torch.no_grad():
@@ -78,10 +79,6 @@ def teacher_dataset(env, teacher, rng: np.random.Generator, steps: int, noise: f
         act_list.append(np.clip(action, -1.0, 1.0))
         state, _ = env.step(rng, state, action + noise * rng.standard_normal(action.shape))
     return np.concatenate(obs_list), np.concatenate(act_list)
-
-
-def task_index(state) -> np.ndarray:
-    return state.task["obj_index"]
 
 
 def distill_warm_start(trainer, teacher_path: Path, steps: int = 240, fit_steps: int = 4000) -> float:

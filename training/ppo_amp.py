@@ -484,9 +484,7 @@ class AmpPpo:
                     dst[name][:, :shared_dim] = value[:, :shared_dim]
                 elif name.startswith("norm.") and value.ndim == 1:
                     dst[name][:shared_dim] = value[:shared_dim]
-                elif name == "norm.count":
-                    dst[name].copy_(value)
-                elif dst[name].shape == value.shape:
+                elif dst[name].shape == value.shape:  # hidden layers, log_std, norm.count
                     dst[name].copy_(value)
                 else:
                     raise ValueError(f"actor parameter {name}: {tuple(value.shape)} in {path}, "

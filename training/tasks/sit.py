@@ -166,13 +166,13 @@ class SitTask:
         self._ref_joints = (np.concatenate([m.qpos[:, 7:] for m in clips]) if clips
                             else np.zeros((0, H.NUM_DOF)))
         self._ref_tracked = [bool(tracked(m)) for m in clips]
+        self._ref_number = {id(m): c for c, m in enumerate(clips)}
         # per global frame: the last frame of its clip (the reference holds there)
-        self._ref_last = (np.concatenate([np.full(m.num_frames, self._ref_offset[i + 1] - 1)
-                                          for i, m in enumerate(clips)]) if clips else np.zeros(0, np.int64))
+        self._ref_last = np.repeat(self._ref_offset[1:] - 1, [m.num_frames for m in clips])
         self._init_refs: list[np.ndarray] = []
 
     def _ref_index(self, clip: Motion, frames: np.ndarray) -> np.ndarray:
-        c = self._ref_clips.index(clip)
+        c = self._ref_number[id(clip)]
         if not self._ref_tracked[c]:
             return np.full(len(frames), -1)
         return self._ref_offset[c] + frames
