@@ -653,8 +653,10 @@ SEAT_OBJECTS: dict[float, tuple[str, dict]] = {
     0.35: ("sofa", dict(seat_height=0.35, seat_width=1.6, seat_depth=0.58, back_height=0.38,
                         arm_height=0.2)),
     0.42: ("chair", dict(seat_height=0.42, seat_width=0.46, seat_depth=0.44, back_height=0.42)),
+    0.46: ("stool", dict(seat_height=0.46, seat_width=0.40, seat_depth=0.40)),
     0.50: ("chair", dict(seat_height=0.50, seat_width=0.50, seat_depth=0.46, back_height=0.40,
                          arm_height=0.22)),
+    0.55: ("chair", dict(seat_height=0.55, seat_width=0.48, seat_depth=0.44, back_height=0.40)),
     0.60: ("stool", dict(seat_height=0.60, seat_width=0.38, seat_depth=0.38, round_seat=True)),
 }
 SEAT_FOOT_HALF_WIDTH = 0.115  # ankles from the midline while seated (and just before)
@@ -673,6 +675,9 @@ class SeatLayout:
     foot_x: float  # seated (and standing-before) ankle x
     centre: np.ndarray  # world (x, y) of the seat-top centre
     facing: float  # world yaw the seated person faces
+    foot_pitch: float = 0.0  # seated heels raised over the toe edge (high seats)
+    foot_lift: float = 0.0  # and the feet off the floor (higher seats still)
+    perch: np.ndarray | None = None  # pelvis resting nearer the front edge with flat feet
 
     def to_world(self, p) -> np.ndarray:
         p = np.asarray(p, float)
@@ -720,43 +725,74 @@ def _knee_flexion_for(height: float) -> float:
     return math.radians(float(np.interp(height, [0.35, 0.42, 0.5, 0.6], [108, 102, 95, 88])))
 
 
-def _foot_x_for(height: float, pelvis: np.ndarray) -> float:
-    """Ankle x where the hip-ankle distance gives the wanted seated knee bend."""
+def _foot_x_for(height: float, pelvis: np.ndarray, pitch: float = 0.0, lift: float = 0.0) -> float:
+    """Foot placement x (ankle-xy of the flat foot) where the hip-ankle distance
+    gives the wanted seated knee bend, with the heel raised by `pitch` and the foot
+    by `lift`."""
     k = _knee_flexion_for(height)
     d2 = ik.THIGH_LEN ** 2 + ik.SHIN_LEN ** 2 + 2 * ik.THIGH_LEN * ik.SHIN_LEN * math.cos(k)
-    dz = pelvis[2] - ik.ANKLE_HEIGHT
+    ankle, _rot = ik.foot_pose(0.0, 0.0, 0.0, pitch, lift)
+    dz = pelvis[2] - ankle[2]
     dy = SEAT_FOOT_HALF_WIDTH - ik.HIP_Y
-    return float(pelvis[0] + math.sqrt(max(d2 - dz * dz - dy * dy, 0.01)))
+    return float(pelvis[0] + math.sqrt(max(d2 - dz * dz - dy * dy, 0.01)) - ankle[0])
 
 
 _LAYOUTS: dict = {}
 
 
+# (heel pitch rad, lift m) tried in turn for a high seat: up on the toes first, then
+# the feet hang clear of the floor.
+SEATED_FEET = ((0.0, 0.0), (0.3, 0.0), (0.55, 0.0), (0.8, 0.0), (0.8, 0.04), (0.8, 0.08),
+               (0.8, 0.12))
+PERCH_OK = 0.06  # m ahead of the seat centre that flat feet may still take
+SLIDE_S = 0.7  # s to slide between the front part and the centre of a high seat
+SLIDE_RAISE = 0.04  # m the pelvis rises mid-slide (the thighs clear the front edge)
+
+
 def seat_layout(height: float, centre=(0.0, 0.0), facing: float = 0.0) -> SeatLayout:
-    """Seated pose for a seat of `height`: the pelvis as near the seat centre as the
-    thighs allow (on a high seat the thighs slope down to the knees and would cut
-    into the front edge, so one perches further forward), resting on the seat top."""
+    """Seated pose for a seat of `height`: the pelvis on the seat centre (the sit
+    target is above it), resting on the seat top. On a high seat flat feet pull the
+    knees down until the thighs would cut into the front edge: one perches a little
+    forward (up to PERCH_OK) with flat feet, else comes up on the toes and then lets
+    the feet hang, as people sit on a bar stool."""
     key = round(height, 3)
     if key not in _LAYOUTS:
         kind, dims = SEAT_OBJECTS[round(height, 2)]
-        best = None
-        for px in np.arange(0.0, 0.5 * dims["seat_depth"], 0.02):
-            pelvis = np.array([px, 0.0, height + 0.06])
-            lay = SeatLayout(height, kind, dims, pelvis, 0.0, np.zeros(2), 0.0)
-            z = _resting_pelvis_height(lay)
-            lay.pelvis[2] = z
-            lay.foot_x = _foot_x_for(height, lay.pelvis)
-            best = lay
-            if z - height <= 0.09:
-                break
+
+        def rest(px: float, pitch: float, lift: float) -> SeatLayout:
+            lay = SeatLayout(height, kind, dims, np.array([px, 0.0, height + 0.06]), 0.0,
+                             np.zeros(2), 0.0, pitch, lift)
+            lay.pelvis[2] = _resting_pelvis_height(lay)
+            lay.foot_x = _foot_x_for(height, lay.pelvis, pitch, lift)
+            return lay
+
+        def first_resting(tries) -> SeatLayout:
+            lay = None
+            for px, pitch, lift in tries:
+                lay = rest(px, pitch, lift)
+                if lay.pelvis[2] - height <= 0.09:
+                    break
+            return lay
+
+        # Where flat feet let one sit (the front edge on a high seat): sitting down
+        # lands there and slides back, getting up slides forward to it first.
+        flat = first_resting([(px, 0.0, 0.0) for px in np.arange(0.0, 0.5 * dims["seat_depth"], 0.02)])
+        best = flat
+        if flat.pelvis[0] > PERCH_OK + 1e-9:
+            best = first_resting([(px, pitch, lift) for px in np.arange(0.0, 0.5 * dims["seat_depth"], 0.02)
+                                  for pitch, lift in SEATED_FEET[1:]])
+        # The perch with the feet where the seated pose has them (flat).
+        perch = SeatLayout(height, kind, dims, flat.pelvis.copy(), best.foot_x, np.zeros(2), 0.0)
+        perch.pelvis[2] = _resting_pelvis_height(perch, keep_feet=True)
+        best.perch = perch.pelvis
         _LAYOUTS[key] = best
     b = _LAYOUTS[key]
     return SeatLayout(b.height, b.kind, dict(b.dims), b.pelvis.copy(), b.foot_x,
-                      np.array(centre, float), facing)
+                      np.array(centre, float), facing, b.foot_pitch, b.foot_lift, b.perch.copy())
 
 
 def _seated_targets(lay: SeatLayout, pelvis_seat: np.ndarray, pitch: float = 0.0) -> ik.Targets:
-    feet = {side: ik.foot_pose(*pl) for side, pl in lay.feet().items()}
+    feet = {side: ik.foot_pose(*pl, pitch=lay.foot_pitch, lift=lay.foot_lift) for side, pl in lay.feet().items()}
     return ik.Targets(pelvis_pos=lay.to_world(pelvis_seat),
                       pelvis_rot=ik.ypr_matrix(lay.facing, pitch, 0.0), feet=feet,
                       posture=rest_posture())
@@ -786,9 +822,10 @@ def object_clearance(model, data, q: np.ndarray, arms: bool = False) -> float:
     return best
 
 
-def _resting_pelvis_height(lay: SeatLayout, squash: float = 0.002) -> float:
+def _resting_pelvis_height(lay: SeatLayout, squash: float = 0.002, keep_feet: bool = False) -> float:
     """Pelvis height (seat frame x, y fixed) at which the body rests on the seat,
-    sunk `squash` into it; the feet follow the seated knee-bend rule."""
+    sunk `squash` into it; the feet follow the seated knee-bend rule (or stay where
+    they are, `keep_feet`)."""
     import mujoco
 
     meta = {"object": {"kind": lay.kind, "dims": lay.dims, "position": [0.0, 0.0, 0.0],
@@ -799,7 +836,8 @@ def _resting_pelvis_height(lay: SeatLayout, squash: float = 0.002) -> float:
     def clearance(z: float) -> float:
         p = lay.pelvis.copy()
         p[2] = z
-        lay.foot_x = _foot_x_for(lay.height, p)
+        if not keep_feet:
+            lay.foot_x = _foot_x_for(lay.height, p, lay.foot_pitch, lay.foot_lift)
         q = H.standing_qpos()
         q[7:] = rest_posture()
         for _ in range(2):
@@ -938,7 +976,10 @@ def sit_down(height: float, turn: int = 1, name: str | None = None,
     _retime(steps)
     t_down0 = steps[-1].t_on + 0.45
     down = float(np.interp(height, [0.35, 0.6], [2.0, 1.6]))
-    t_seated = t_down0 + down
+    # On a high seat the buttocks land on the front part (flat feet) and then slide
+    # back onto the centre as the heels come up.
+    settle = SLIDE_S if np.linalg.norm(lay.perch - lay.pelvis) > 0.01 else 0.0
+    t_seated = t_down0 + down + settle
     t_end = t_seated + seconds_seated
     plan = locomotion_plan(start, steps, t_end, swing_gain=0.5, sway=0.045, fwd=0.07,
                            head_lead=0.45)
@@ -948,11 +989,16 @@ def sit_down(height: float, turn: int = 1, name: str | None = None,
     m = t >= t_down0
     # Pelvis: back and down onto the seat; its start is where the stand left it.
     p0 = lay.to_seat(plan.pelvis[i0])
-    p1 = lay.pelvis
-    xs = p0[0] + (p1[0] - p0[0]) * ease(s[m]) ** 1.6
+    p1 = lay.perch
+    u = np.clip((t[m] - t_down0 - down) / max(settle, 1e-6), 0.0, 1.0) if settle else np.zeros(m.sum())
+    xs = p0[0] + (p1[0] - p0[0]) * ease(s[m]) ** 1.6 + (lay.pelvis[0] - p1[0]) * ease(u)
     ys = p0[1] + (p1[1] - p0[1]) * ease(s[m])
-    zs = p0[2] + (p1[2] - p0[2]) * ease(s[m])
+    zs = (p0[2] + (p1[2] - p0[2]) * ease(s[m]) + (lay.pelvis[2] - p1[2]) * ease(u)
+          + SLIDE_RAISE * bump(u))  # weight off the thighs while sliding back
     plan.pelvis[m] = lay.to_world(np.stack([xs, ys, zs], axis=1))
+    for side in ik.SIDES:
+        plan.feet[side][m, 3] = lay.foot_pitch * ease(u / 0.7)
+        plan.feet[side][m, 4] = lay.foot_lift * ease((u - 0.4) / 0.6)
     yaw0 = plan.pelvis_ypr[i0, 0]
     plan.pelvis_ypr[m, 0] = yaw0 + wrap(lay.facing - yaw0) * ease(s[m] * 2)
     lean = float(np.interp(height, [0.35, 0.6], [0.55, 0.35]))
@@ -977,7 +1023,7 @@ def sit_down(height: float, turn: int = 1, name: str | None = None,
     _seated_channels(plan, lay, seated, np.random.default_rng(int(height * 100)), amount=0.4)
     # Weight on the feet over the first part of the descent; the last part is the
     # braked drop onto the seat, with the centre of mass going behind the heels.
-    need = m & (plan.pelvis[:, 2] > lay.pelvis[2] + 0.5 * (p0[2] - p1[2]))
+    need = m & (plan.pelvis[:, 2] > p1[2] + 0.5 * (p0[2] - p1[2]))
     q = _balance(plan, lay, need, margin=0.0)
     hand_w = ease((s - 0.55) / 0.45) * m
     _hands_plan(plan, q, hand_w)
@@ -1007,6 +1053,7 @@ def _seated_plan(lay: SeatLayout, t_end: float, fps: float = FPS) -> Plan:
     for side, (x, y, yaw) in lay.feet().items():
         tr = np.zeros((n, 7))
         tr[:, 0], tr[:, 1], tr[:, 2], tr[:, 5] = x, y, yaw, -1.0
+        tr[:, 3], tr[:, 4] = lay.foot_pitch, lay.foot_lift
         feet[side] = tr
     posture = np.tile(rest_posture(), (n, 1))
     posture[:, _h("abdomen_y")] = SEATED_ABDOMEN
@@ -1046,8 +1093,11 @@ def get_up(height: float, step_away: bool = True, name: str | None = None,
     the trunk forward until the centre of mass is over the feet, rise, and
     (`step_away`) walk a few steps away from the seat."""
     lay = sit_scene(height)
-    t_lean, lean_dur = 0.5, 0.8
-    t_rise, rise_dur = 1.05, float(np.interp(height, [0.35, 0.6], [1.3, 1.0]))
+    # On a high seat first slide forward onto the front part, the feet coming down.
+    slide = SLIDE_S if np.linalg.norm(lay.perch - lay.pelvis) > 0.01 else 0.0
+    t_slide = 0.4
+    t_lean, lean_dur = 0.5 + slide, 0.8
+    t_rise, rise_dur = 1.05 + slide, float(np.interp(height, [0.35, 0.6], [1.3, 1.0]))
     t_stood = t_rise + rise_dur
     start = lay.feet()
     steps = walk_steps(start, t_stood + 0.35, list(lengths), yaw=lay.facing) if step_away else []
@@ -1067,10 +1117,15 @@ def get_up(height: float, step_away: bool = True, name: str | None = None,
     scoot = float(np.interp(height, [0.35, 0.6], [0.05, 0.02]))
     # Lean builds up, holds through seat-off and fades as the body comes upright.
     amount = ease(s1) * (1 - ease((s2 - 0.3) / 0.7))
-    p = lay.pelvis
-    x = p[0] + scoot * ease(s1) + (stand_p[0] - p[0] - scoot) * ease(s2) ** 0.7
-    z = p[2] + (stand_p[2] - p[2]) * ease(s2)
+    p, pf = lay.pelvis, lay.perch
+    s0 = np.clip((t - t_slide) / max(slide, 1e-6), 0, 1) if slide else np.ones_like(t)
+    x = (p[0] + (pf[0] - p[0]) * ease(s0) + scoot * ease(s1)
+         + (stand_p[0] - pf[0] - scoot) * ease(s2) ** 0.7)
+    z = p[2] + (pf[2] - p[2]) * ease(s0) + SLIDE_RAISE * bump(s0) * (slide > 0) + (stand_p[2] - pf[2]) * ease(s2)
     y = p[1] + (stand_p[1] - p[1]) * ease(s2)
+    for side in ik.SIDES:
+        plan.feet[side][pre, 3] = (lay.foot_pitch * (1 - ease((s0 - 0.3) / 0.7)))[pre]
+        plan.feet[side][pre, 4] = (lay.foot_lift * (1 - ease(s0 / 0.6)))[pre]
     m = pre
     plan.pelvis[m] = lay.to_world(np.stack([x, y, z], axis=1))[m]
     plan.pelvis_ypr[m, 1] = (SEATED_PITCH * (1 - ease(s2)) + 0.55 * lean * amount)[m]
@@ -1087,7 +1142,7 @@ def get_up(height: float, step_away: bool = True, name: str | None = None,
         for side in ik.SIDES:
             plan.foot_shift[side][pre] = 0.0
     _seated_channels(plan, lay, t < t_lean, np.random.default_rng(int(height * 100) + 7), 0.4)
-    need = pre & (z > p[2] + 0.02)
+    need = pre & (t >= t_rise) & (z > pf[2] + 0.02)
     q = _balance(plan, lay, need, margin=0.01)
     # Hands rest on the thighs until the trunk has leaned, then come away.
     hand_w = 1.0 - ease((t - (t_lean + 0.3)) / 0.6)
@@ -1098,7 +1153,7 @@ def get_up(height: float, step_away: bool = True, name: str | None = None,
         arr[still] = np.array([_hand_on_thigh(q[i], side) for i in np.flatnonzero(still)])
     q = solve_plan(plan)
     meta = lay.meta()
-    meta["phases"] = {"seat_off": int(np.flatnonzero(z > p[2] + 0.02)[0]),
+    meta["phases"] = {"seat_off": int(np.flatnonzero((t >= t_rise) & (z > pf[2] + 0.02))[0]),
                       "standing_from": i_st}
     suffix = "" if step_away else "_stay"
     return _finish(name or f"get_up_h{int(round(height * 100)):03d}{suffix}", q, ("getup",), meta)

@@ -112,17 +112,22 @@ def clips_below(clips: list[Motion], height: float) -> list[Motion]:
 
 def align_to_seat(motion: Motion, seat: F.Seat) -> tuple[np.ndarray, np.ndarray]:
     """The clip's frames moved so its seat's front edge lands on `seat`'s (the legs
-    relate to the front edge, whatever the seat depth) with the same facing; the
-    seated frames are raised by the difference in seat height."""
+    relate to the front edge, whatever the seat depth) with the same facing; where
+    that would seat the pelvis behind the centre of a shallower seat, the clip moves
+    forward until the pelvis is on the centre. The seated frames are raised by the
+    difference in seat height."""
     clip_seat = motion.meta["seat"]
     clip_yaw = np.radians(clip_seat["facing_yaw_deg"])
-    front_clip = (np.asarray(clip_seat["center"][:2])
-                  + clip_seat["front_offset"] * np.array([np.cos(clip_yaw), np.sin(clip_yaw)]))
+    clip_facing = np.array([np.cos(clip_yaw), np.sin(clip_yaw)])
+    front_clip = np.asarray(clip_seat["center"][:2]) + clip_seat["front_offset"] * clip_facing
+    seated_behind_front = float(np.dot(front_clip - np.asarray(motion.meta["seated_pelvis"][:2]),
+                                       clip_facing))
+    forward = max(0.0, seated_behind_front - seat.front_offset)
     turn = np.radians(seat.facing_yaw_deg) - clip_yaw
     c, s_ = np.cos(turn), np.sin(turn)
     rel = motion.qpos[:, :2] - front_clip
     xy = np.stack([c * rel[:, 0] - s_ * rel[:, 1], s_ * rel[:, 0] + c * rel[:, 1]], 1)
-    xy += np.asarray(seat.front_center)
+    xy += np.asarray(seat.front_center) + forward * np.asarray(seat.facing)
     qpos, qvel = place_states(motion.qpos, motion.qvel(), xy, np.full(motion.num_frames, turn))
     qpos[seated_frames(motion), 2] += seat.height - clip_seat["height"]
     return qpos, qvel
