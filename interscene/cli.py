@@ -86,7 +86,7 @@ def _train(args: argparse.Namespace) -> int:
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
-                     distill=args.distill, bc=args.bc,
+                     distill=args.distill, bc=args.bc, bc_steps=args.bc_steps,
                      config_overrides=_config_overrides(args))
 
 
@@ -174,7 +174,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--desired-kl", type=float, default=None,
                    help="KL step the learning rate is adapted to (a smaller noise makes the same step a larger KL)")
     p.add_argument("--bc", action="store_true",
-                   help="with --init-from: then behaviour-clone the task's reference clips (getup)")
+                   help="with --init-from (or --resume): then behaviour-clone the task's reference clips")
+    p.add_argument("--bc-steps", type=int, default=1500, help="regression steps of --bc")
     p.set_defaults(func=_train)
 
     p = sub.add_parser("eval", help="evaluate a policy over held-out trials")

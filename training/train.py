@@ -89,19 +89,22 @@ def train_cli(task: str, resume: bool = False, hours: float | None = None,
               iterations: int | None = None, run_dir: str | None = None, seed: int = 0,
               export: bool = True, task_options: dict | None = None,
               init_from: str | None = None, distill: bool = False, bc: bool = False,
-              config_overrides: dict | None = None) -> int:
+              config_overrides: dict | None = None, bc_steps: int = 1500) -> int:
     """`init_from`: a checkpoint of another task whose actor starts this one (see
     AmpPpo.init_actor_from); with `distill` (sit), that follow actor then also
     teaches the approach to the seat (training/distill.py); with `bc` the copied
     actor is then behaviour-cloned on the task's clips (get-up: the balance of the
     walker, the motion of the clips). Without `init_from` a fresh run is
-    behaviour-cloned on the reference clips."""
+    behaviour-cloned on the reference clips; a resumed run is with `bc`
+    (`bc_steps` regression steps)."""
     run = Path(run_dir) if run_dir else RUNS / task
     cfg = run_config(run, seed, config_overrides) if resume else AmpPpoConfig(seed=seed, **(config_overrides or {}))
     trainer = build_trainer(task, run, seed, cfg=cfg, task_options=task_options)
     if resume and (run / "checkpoint.pt").exists():
         trainer.load()
         print(f"resumed {task} at iteration {trainer.iteration}, {trainer.env_steps:,} env-steps")
+        if bc:  # a nudge towards the clips of a run that has not found them by itself
+            warm_start(trainer, task, steps=bc_steps)
     elif init_from:
         from services.observations import CHARACTER_STATE_DIM
 
@@ -113,7 +116,7 @@ def train_cli(task: str, resume: bool = False, hours: float | None = None,
             loss = distill_warm_start(trainer, Path(init_from))
             print(f"approach distilled from {init_from}: final loss {loss:.2e}")
         elif bc:
-            warm_start(trainer, task)
+            warm_start(trainer, task, steps=bc_steps)
     else:
         warm_start(trainer, task)
     trainer.train(iterations=iterations, hours=hours,

@@ -182,7 +182,7 @@ def check_clip(motion: Motion, **limits: float) -> list[str]:
     return [f"{motion.name}: {p}" for p in out]
 
 
-HEIGHTS = (0.35, 0.42, 0.46, 0.50, 0.55, 0.60)
+HEIGHTS = (0.35, 0.42, 0.44, 0.46, 0.50, 0.55, 0.60)
 
 
 def generated_motions() -> list[Motion]:

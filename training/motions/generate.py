@@ -653,6 +653,8 @@ SEAT_OBJECTS: dict[float, tuple[str, dict]] = {
     0.35: ("sofa", dict(seat_height=0.35, seat_width=1.6, seat_depth=0.58, back_height=0.38,
                         arm_height=0.2)),
     0.42: ("chair", dict(seat_height=0.42, seat_width=0.46, seat_depth=0.44, back_height=0.42)),
+    0.44: ("sofa", dict(seat_height=0.44, seat_width=1.7, seat_depth=0.64, back_height=0.40,
+                        arm_height=0.2)),
     0.46: ("stool", dict(seat_height=0.46, seat_width=0.40, seat_depth=0.40)),
     0.50: ("chair", dict(seat_height=0.50, seat_width=0.50, seat_depth=0.46, back_height=0.40,
                          arm_height=0.22)),
@@ -660,6 +662,7 @@ SEAT_OBJECTS: dict[float, tuple[str, dict]] = {
     0.60: ("stool", dict(seat_height=0.60, seat_width=0.38, seat_depth=0.38, round_seat=True)),
 }
 SEAT_FOOT_HALF_WIDTH = 0.115  # ankles from the midline while seated (and just before)
+SHIN_CLEAR = 0.05  # m the seated ankles stay ahead of the seat's front edge
 TURN_CLEARANCE = 0.2  # the turn in front of a seat starts this much further out
 
 
@@ -691,6 +694,15 @@ class SeatLayout:
         out[..., :2] = (p[..., :2] - self.centre) @ _rot2(self.facing)
         return out
 
+    @property
+    def front_offset(self) -> float:
+        return 0.5 * float(self.dims["seat_width"] if self.dims.get("round_seat") else self.dims["seat_depth"])
+
+    @property
+    def min_foot_x(self) -> float:
+        """Seated ankles no nearer than this (the shins clear the front edge)."""
+        return self.front_offset + SHIN_CLEAR
+
     def feet(self) -> dict[str, Placement]:
         out = {}
         for side, sign in (("right", -1.0), ("left", 1.0)):
@@ -709,8 +721,7 @@ class SeatLayout:
         seated_pelvis: the pelvis position once seated."""
         c = [float(self.centre[0]), float(self.centre[1]), float(self.height)]
         yaw_deg = math.degrees(self.facing)
-        front = 0.5 * float(self.dims["seat_width"] if self.dims.get("round_seat")
-                            else self.dims["seat_depth"])
+        front = self.front_offset
         return {
             "seat": {"center": c, "facing_yaw_deg": yaw_deg, "height": float(self.height),
                      "front_offset": front},
@@ -725,16 +736,18 @@ def _knee_flexion_for(height: float) -> float:
     return math.radians(float(np.interp(height, [0.35, 0.42, 0.5, 0.6], [108, 102, 95, 88])))
 
 
-def _foot_x_for(height: float, pelvis: np.ndarray, pitch: float = 0.0, lift: float = 0.0) -> float:
+def _foot_x_for(height: float, pelvis: np.ndarray, pitch: float = 0.0, lift: float = 0.0,
+                min_x: float = -np.inf) -> float:
     """Foot placement x (ankle-xy of the flat foot) where the hip-ankle distance
     gives the wanted seated knee bend, with the heel raised by `pitch` and the foot
-    by `lift`."""
+    by `lift`; at least `min_x` (ahead of a deep seat's front edge, the knees
+    opening up instead)."""
     k = _knee_flexion_for(height)
     d2 = ik.THIGH_LEN ** 2 + ik.SHIN_LEN ** 2 + 2 * ik.THIGH_LEN * ik.SHIN_LEN * math.cos(k)
     ankle, _rot = ik.foot_pose(0.0, 0.0, 0.0, pitch, lift)
     dz = pelvis[2] - ankle[2]
     dy = SEAT_FOOT_HALF_WIDTH - ik.HIP_Y
-    return float(pelvis[0] + math.sqrt(max(d2 - dz * dz - dy * dy, 0.01)) - ankle[0])
+    return max(float(pelvis[0] + math.sqrt(max(d2 - dz * dz - dy * dy, 0.01)) - ankle[0]), min_x)
 
 
 _LAYOUTS: dict = {}
@@ -763,7 +776,7 @@ def seat_layout(height: float, centre=(0.0, 0.0), facing: float = 0.0) -> SeatLa
             lay = SeatLayout(height, kind, dims, np.array([px, 0.0, height + 0.06]), 0.0,
                              np.zeros(2), 0.0, pitch, lift)
             lay.pelvis[2] = _resting_pelvis_height(lay)
-            lay.foot_x = _foot_x_for(height, lay.pelvis, pitch, lift)
+            lay.foot_x = _foot_x_for(height, lay.pelvis, pitch, lift, lay.min_foot_x)
             return lay
 
         def first_resting(tries) -> SeatLayout:
@@ -837,7 +850,7 @@ def _resting_pelvis_height(lay: SeatLayout, squash: float = 0.002, keep_feet: bo
         p = lay.pelvis.copy()
         p[2] = z
         if not keep_feet:
-            lay.foot_x = _foot_x_for(lay.height, p, lay.foot_pitch, lay.foot_lift)
+            lay.foot_x = _foot_x_for(lay.height, p, lay.foot_pitch, lay.foot_lift, lay.min_foot_x)
         q = H.standing_qpos()
         q[7:] = rest_posture()
         for _ in range(2):

@@ -101,13 +101,32 @@ def seated_frames(motion: Motion) -> np.ndarray:
     return np.zeros(motion.num_frames, dtype=bool)
 
 
-def clips_below(clips: list[Motion], height: float) -> list[Motion]:
-    """The clips made for the highest seat not above `height` (seated frames are
-    then raised onto the seat; a lower clip never sinks into it)."""
+def _seated_behind_front(motion: Motion) -> float:
+    """How far behind its seat's front edge the clip's pelvis sits."""
+    seat = motion.meta["seat"]
+    yaw = np.radians(seat["facing_yaw_deg"])
+    facing = np.array([np.cos(yaw), np.sin(yaw)])
+    front = np.asarray(seat["center"][:2]) + seat["front_offset"] * facing
+    return float(np.dot(front - np.asarray(motion.meta["seated_pelvis"][:2]), facing))
+
+
+def clips_for_seat(clips: list[Motion], seat: F.Seat) -> list[Motion]:
+    """The clips of the one seat that fits `seat` best: not higher (seated frames
+    are then raised onto it; a lower clip never sinks into it), as little lower as
+    possible, and seating the pelvis at least as far behind the front edge as the
+    seat's centre is (align_to_seat moves such a clip forward onto the centre; one
+    that sits less deep leaves the pelvis ahead of the centre of a deep seat)."""
     heights = np.array([m.meta["seat"]["height"] for m in clips])
-    ok = heights <= height + 1e-6
-    best = heights[ok].max() if ok.any() else heights.min()
-    return [m for m, h in zip(clips, heights) if abs(h - best) < 1e-6]
+    ok = heights <= seat.height + 1e-6
+    if not ok.any():
+        ok = heights <= heights.min() + 1e-6
+    score = {}
+    for m, h, fits in zip(clips, heights, ok):
+        if fits:
+            key = (round(float(h), 3), m.meta["object"]["kind"])
+            score[key] = (seat.height - h) + max(0.0, seat.front_offset - _seated_behind_front(m))
+    best = min(score, key=score.get)
+    return [m for m in clips if (round(m.meta["seat"]["height"], 3), m.meta["object"]["kind"]) == best]
 
 
 def align_to_seat(motion: Motion, seat: F.Seat) -> tuple[np.ndarray, np.ndarray]:
@@ -120,9 +139,7 @@ def align_to_seat(motion: Motion, seat: F.Seat) -> tuple[np.ndarray, np.ndarray]
     clip_yaw = np.radians(clip_seat["facing_yaw_deg"])
     clip_facing = np.array([np.cos(clip_yaw), np.sin(clip_yaw)])
     front_clip = np.asarray(clip_seat["center"][:2]) + clip_seat["front_offset"] * clip_facing
-    seated_behind_front = float(np.dot(front_clip - np.asarray(motion.meta["seated_pelvis"][:2]),
-                                       clip_facing))
-    forward = max(0.0, seated_behind_front - seat.front_offset)
+    forward = max(0.0, _seated_behind_front(motion) - seat.front_offset)
     turn = np.radians(seat.facing_yaw_deg) - clip_yaw
     c, s_ = np.cos(turn), np.sin(turn)
     rel = motion.qpos[:, :2] - front_clip
@@ -183,12 +200,12 @@ class SitTask:
         return self._ref_offset[c] + frames
 
     def _clip_frames_for(self, obj: SeatObject) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Frames of the sit clips made for the nearest lower seat, aligned to `obj`,
+        """Frames of the sit clips made for the seat that fits `obj` best, aligned to it,
         with their reference index (see _set_reference_clips)."""
         if not self.clips:
             return np.zeros((0, H.QPOS_SIZE)), np.zeros((0, H.QVEL_SIZE)), np.zeros(0, np.int64)
         qs, vs, refs = [], [], []
-        for m in clips_below(self.clips, obj.furniture.seat.height):
+        for m in clips_for_seat(self.clips, obj.furniture.seat):
             q, v = align_to_seat(m, obj.furniture.seat)
             qs.append(q)
             vs.append(v)
@@ -350,7 +367,7 @@ class GetUpTask(SitTask):
     def _clip_frames_for(self, obj: SeatObject) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Seated frames only: seated idle clips, and get-up clips before the seat-off."""
         qs, vs, refs = [], [], []
-        for m in clips_below(self.init_clips, obj.furniture.seat.height):
+        for m in clips_for_seat(self.init_clips, obj.furniture.seat):
             q, v = align_to_seat(m, obj.furniture.seat)
             seated = seated_frames(m)
             qs.append(q[seated])
