@@ -149,7 +149,7 @@ def test_library_has_the_expected_families():
               "walk_start_stop", "turn_left_90", "turn_right_90", "turn_left_180",
               "turn_right_180", "side_step_left", "side_step_right", "back_step"):
         assert n in names, n
-    for h in ("035", "042", "050", "060"):
+    for h in ("035", "042", "044", "046", "050", "055", "060"):
         for n in (f"sit_down_h{h}", f"sit_down_h{h}_b", f"seated_idle_h{h}", f"get_up_h{h}"):
             assert n in names, n
     lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
@@ -183,8 +183,9 @@ def test_sit_clips_carry_a_matching_seat(path):
     seated = m.qpos[-1] if m.name.startswith(("sit_down", "seated")) else m.qpos[0]
     above = seated[2] - seat["height"]
     assert 0.04 <= above <= 0.10, above
-    half = 0.5 * max(obj["dims"]["seat_depth"], obj["dims"]["seat_width"])
-    assert np.linalg.norm(seated[:2] - np.array(seat["center"][:2])) < half
+    # On the centre (the sit target is 10 cm above it), whatever the seat height:
+    # high seats are sat on with the heels up or the feet hanging, not perched.
+    assert np.linalg.norm(seated[:2] - np.array(seat["center"][:2])) <= 0.06 + 1e-9
     w, z = seated[3], seated[6]
     yaw = 2 * math.atan2(z, w)
     assert abs((yaw - math.radians(seat["facing_yaw_deg"]) + math.pi) % (2 * math.pi) - math.pi) < 0.15
@@ -211,10 +212,36 @@ def test_sit_down_phases_look_like_sitting():
     assert abs(2 * math.atan2(q[-1, 6], q[-1, 3])) > 2.8
 
 
-def test_get_up_has_weight_over_the_feet_at_seat_off():
-    m = Motion.load(CLIP_DIR / "get_up_h042.npz")
+@pytest.mark.parametrize("name", ["get_up_h042", "get_up_h060"])
+def test_get_up_has_weight_over_the_feet_at_seat_off(name):
+    m = Motion.load(CLIP_DIR / f"{name}.npz")
     i = m.meta["phases"]["seat_off"]
     lay = G.sit_scene(m.meta["seat"]["height"])
     com = lay.to_seat(G.solver().com(m.qpos[i]))
     assert com[0] >= lay.foot_x + ik.HEEL_X  # centre of mass over the feet (seat frame)
     assert m.qpos[-1, 2] > 0.85  # it ends standing
+
+
+def test_high_seat_feet_come_down_before_seat_off():
+    """On the 0.60 m stool the seated feet hang; getting up slides forward until the
+    soles are on the floor before the buttocks leave the seat."""
+    m = Motion.load(CLIP_DIR / "get_up_h060.npz")
+    lay = G.seat_layout(0.60)
+    assert lay.foot_lift > 0 and lay.foot_pitch > 0
+    bs_first = lowest_sole(m.qpos[0])
+    bs_off = lowest_sole(m.qpos[m.meta["phases"]["seat_off"]])
+    assert bs_first > 0.02 and bs_off < 0.005, (bs_first, bs_off)
+
+
+def lowest_sole(q: np.ndarray) -> float:
+    """Height of the lowest foot-box corner of a pose."""
+    from services.observations import body_states
+
+    bs = body_states(q[None], np.zeros((1, H.QVEL_SIZE)))
+    low = np.inf
+    for fid in H.FOOT_BODY_IDS:
+        g = H.BODIES[fid].geoms[0]
+        corners = np.array(g.pos) + np.array([[sx, sy, -1.0] for sx in (-1, 1) for sy in (-1, 1)]) * np.array(g.size)
+        world = bs.pos[0, fid] + corners @ bs.rot[0, fid].T
+        low = min(low, float(world[:, 2].min()))
+    return low

@@ -138,6 +138,43 @@ def test_distill_warm_start_fits_the_teacher(tmp_path):
     sit.env.close()
 
 
+def test_distill_with_clips_mixes_in_the_clip_frames(tmp_path):
+    from training.bc import bc_dataset
+    from training.distill import distill_warm_start
+    from services.observations import CHARACTER_STATE_DIM
+
+    follow = _trainer(FollowTask(), ("locomotion", "idle"), tmp_path / "follow")
+    follow.save()
+    sit = _trainer(SitTask(objects_per_kind=1), ("locomotion", "idle"), tmp_path / "sit")
+    sit.init_actor_from(tmp_path / "follow" / "checkpoint.pt", CHARACTER_STATE_DIM)
+    task = sit.env.task
+    obs, act = bc_dataset(task.bc_motions(sit.env.motion_lib), task.demo_goals)
+    import torch
+
+    before = float(((sit.actor(torch.as_tensor(obs, dtype=torch.float32)) - torch.as_tensor(act)) ** 2).mean())
+    distill_warm_start(sit, tmp_path / "follow" / "checkpoint.pt", steps=5, fit_steps=300, extra=(obs, act))
+    after = float(((sit.actor(torch.as_tensor(obs, dtype=torch.float32)) - torch.as_tensor(act)) ** 2).mean())
+    assert after < 0.5 * before, (before, after)  # the clips' frames were fitted too
+    follow.env.close()
+    sit.env.close()
+
+
+def test_aligned_seated_frames_sit_near_the_target_on_every_training_object():
+    """Each training object's mid-seated clip frame, aligned to it, puts the pelvis
+    within 8 cm of the sit target (10 cm above the seat-top centre): on high seats
+    and deep sofas too."""
+    from training.tasks.sit import align_to_seat, clips_for_seat, seated_frames
+
+    task = SitTask()
+    worst = 0.0
+    for obj in task.objects:
+        m = clips_for_seat(task.clips, obj.furniture.seat)[0]
+        q, _v = align_to_seat(m, obj.furniture.seat)
+        seated = np.flatnonzero(seated_frames(m))
+        worst = max(worst, float(np.linalg.norm(q[seated[len(seated) // 2], :3] - obj.target)))
+    assert worst < 0.08, worst
+
+
 @pytest.mark.parametrize("cls", [SitTask, GetUpTask])
 def test_clip_starts_track_the_rest_of_their_clip(cls):
     task = cls(objects_per_kind=1, clip_init_prob=1.0, imitation_weight=1.0)

@@ -81,9 +81,12 @@ def teacher_dataset(env, teacher, rng: np.random.Generator, steps: int, noise: f
     return np.concatenate(obs_list), np.concatenate(act_list)
 
 
-def distill_warm_start(trainer, teacher_path: Path, steps: int = 240, fit_steps: int = 4000) -> float:
+def distill_warm_start(trainer, teacher_path: Path, steps: int = 240, fit_steps: int = 4000,
+                       extra: tuple[np.ndarray, np.ndarray] | None = None, extra_share: float = 0.25) -> float:
     """Regress the trainer's actor onto the teacher walking the trainer's envs to
-    their seats; returns the final loss. The envs restart afterwards."""
+    their seats, and onto `extra` (observations, actions; e.g. the sit clips' frames,
+    which show the turn and the lowering the teacher never does), repeated to make
+    `extra_share` of the data; returns the final loss. The envs restart afterwards."""
     env = trainer.env
     task = env.task
     keep = task.clip_init_prob
@@ -93,6 +96,10 @@ def distill_warm_start(trainer, teacher_path: Path, steps: int = 240, fit_steps:
                                        steps)
     finally:
         task.clip_init_prob = keep
+    if extra is not None and len(extra[0]):
+        repeat = max(1, int(round(extra_share / (1 - extra_share) * len(obs) / len(extra[0]))))
+        obs = np.concatenate([obs] + [extra[0].astype(np.float32)] * repeat)
+        actions = np.concatenate([actions] + [extra[1].astype(np.float32)] * repeat)
     loss = pretrain_actor(trainer.actor, obs, actions, steps=fit_steps, seed=trainer.cfg.seed)
     trainer.state = env.initial_state(trainer.rng)
     trainer.obs = torch.as_tensor(env.observe(trainer.state), dtype=torch.float32)

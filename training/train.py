@@ -94,7 +94,8 @@ def train_cli(task: str, resume: bool = False, hours: float | None = None,
     AmpPpo.init_actor_from); with `distill` (sit), that follow actor then also
     teaches the approach to the seat (training/distill.py); with `bc` the copied
     actor is then behaviour-cloned on the task's clips (get-up: the balance of the
-    walker, the motion of the clips). Without `init_from` a fresh run is
+    walker, the motion of the clips); `distill` and `bc` together regress onto the
+    teacher's approach and the clips' frames at once (sit). Without `init_from` a fresh run is
     behaviour-cloned on the reference clips; a resumed run is with `bc`
     (`bc_steps` regression steps)."""
     run = Path(run_dir) if run_dir else RUNS / task
@@ -111,10 +112,15 @@ def train_cli(task: str, resume: bool = False, hours: float | None = None,
         trainer.init_actor_from(Path(init_from), CHARACTER_STATE_DIM)
         print(f"actor initialised from {init_from} (character-state inputs)")
         if distill:
+            from training.bc import bc_dataset
             from training.distill import distill_warm_start
 
-            loss = distill_warm_start(trainer, Path(init_from))
-            print(f"approach distilled from {init_from}: final loss {loss:.2e}")
+            task_obj = trainer.env.task
+            # With `bc` the clips' frames join the teacher's: the approach from the
+            # teacher, the turn and the lowering onto the seat from the clips.
+            extra = bc_dataset(task_obj.bc_motions(trainer.env.motion_lib), task_obj.demo_goals) if bc else None
+            loss = distill_warm_start(trainer, Path(init_from), extra=extra)
+            print(f"approach distilled from {init_from}{' with the clips' if bc else ''}: final loss {loss:.2e}")
         elif bc:
             warm_start(trainer, task, steps=bc_steps)
     else:
