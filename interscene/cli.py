@@ -96,7 +96,7 @@ def _eval(args: argparse.Namespace) -> int:
     from training.evaluate import eval_cli
 
     return eval_cli(task=args.task, trials=args.trials, seed=args.seed,
-                    as_json=args.json, model=args.model)
+                    as_json=args.json, model=args.model, start_distance=args.start_distance)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -188,6 +188,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=11)
     p.add_argument("--json", action="store_true")
     p.add_argument("--model", default=None, help="ONNX file (default: from models/manifest.json)")
+    p.add_argument("--start-distance", type=float, nargs=2, default=None, metavar=("MIN", "MAX"),
+                   help="sit: stand this far from the object instead of 1-5 m (a diagnostic)")
     p.set_defaults(func=_eval)
     return parser
 
