@@ -228,20 +228,6 @@ def test_high_seat_feet_come_down_before_seat_off():
     m = Motion.load(CLIP_DIR / "get_up_h060.npz")
     lay = G.seat_layout(0.60)
     assert lay.foot_lift > 0 and lay.foot_pitch > 0
-    bs_first = lowest_sole(m.qpos[0])
-    bs_off = lowest_sole(m.qpos[m.meta["phases"]["seat_off"]])
+    bs_first, bs_off = lowest_point(m.qpos[[0, m.meta["phases"]["seat_off"]]])
     assert bs_first > 0.02 and bs_off < 0.005, (bs_first, bs_off)
 
-
-def lowest_sole(q: np.ndarray) -> float:
-    """Height of the lowest foot-box corner of a pose."""
-    from services.observations import body_states
-
-    bs = body_states(q[None], np.zeros((1, H.QVEL_SIZE)))
-    low = np.inf
-    for fid in H.FOOT_BODY_IDS:
-        g = H.BODIES[fid].geoms[0]
-        corners = np.array(g.pos) + np.array([[sx, sy, -1.0] for sx in (-1, 1) for sy in (-1, 1)]) * np.array(g.size)
-        world = bs.pos[0, fid] + corners @ bs.rot[0, fid].T
-        low = min(low, float(world[:, 2].min()))
-    return low

@@ -699,6 +699,11 @@ class SeatLayout:
         return 0.5 * float(self.dims["seat_width"] if self.dims.get("round_seat") else self.dims["seat_depth"])
 
     @property
+    def slides(self) -> bool:
+        """Whether sitting down / getting up slides between the perch and the centre."""
+        return self.perch is not None and float(np.linalg.norm(self.perch - self.pelvis)) > 0.01
+
+    @property
     def min_foot_x(self) -> float:
         """Seated ankles no nearer than this (the shins clear the front edge)."""
         return self.front_offset + SHIN_CLEAR
@@ -753,10 +758,9 @@ def _foot_x_for(height: float, pelvis: np.ndarray, pitch: float = 0.0, lift: flo
 _LAYOUTS: dict = {}
 
 
-# (heel pitch rad, lift m) tried in turn for a high seat: up on the toes first, then
-# the feet hang clear of the floor.
-SEATED_FEET = ((0.0, 0.0), (0.3, 0.0), (0.55, 0.0), (0.8, 0.0), (0.8, 0.04), (0.8, 0.08),
-               (0.8, 0.12))
+# (heel pitch rad, lift m) tried in turn where flat feet do not let one sit on the
+# centre: up on the toes first, then the feet hang clear of the floor.
+SEATED_FEET = ((0.3, 0.0), (0.55, 0.0), (0.8, 0.0), (0.8, 0.04), (0.8, 0.08), (0.8, 0.12))
 PERCH_OK = 0.06  # m ahead of the seat centre that flat feet may still take
 SLIDE_S = 0.7  # s to slide between the front part and the centre of a high seat
 SLIDE_RAISE = 0.04  # m the pelvis rises mid-slide (the thighs clear the front edge)
@@ -793,7 +797,7 @@ def seat_layout(height: float, centre=(0.0, 0.0), facing: float = 0.0) -> SeatLa
         best = flat
         if flat.pelvis[0] > PERCH_OK + 1e-9:
             best = first_resting([(px, pitch, lift) for px in np.arange(0.0, 0.5 * dims["seat_depth"], 0.02)
-                                  for pitch, lift in SEATED_FEET[1:]])
+                                  for pitch, lift in SEATED_FEET])
         # The perch with the feet where the seated pose has them (flat).
         perch = SeatLayout(height, kind, dims, flat.pelvis.copy(), best.foot_x, np.zeros(2), 0.0)
         perch.pelvis[2] = _resting_pelvis_height(perch, keep_feet=True)
@@ -991,7 +995,7 @@ def sit_down(height: float, turn: int = 1, name: str | None = None,
     down = float(np.interp(height, [0.35, 0.6], [2.0, 1.6]))
     # On a high seat the buttocks land on the front part (flat feet) and then slide
     # back onto the centre as the heels come up.
-    settle = SLIDE_S if np.linalg.norm(lay.perch - lay.pelvis) > 0.01 else 0.0
+    settle = SLIDE_S if lay.slides else 0.0
     t_seated = t_down0 + down + settle
     t_end = t_seated + seconds_seated
     plan = locomotion_plan(start, steps, t_end, swing_gain=0.5, sway=0.045, fwd=0.07,
@@ -1107,7 +1111,7 @@ def get_up(height: float, step_away: bool = True, name: str | None = None,
     (`step_away`) walk a few steps away from the seat."""
     lay = sit_scene(height)
     # On a high seat first slide forward onto the front part, the feet coming down.
-    slide = SLIDE_S if np.linalg.norm(lay.perch - lay.pelvis) > 0.01 else 0.0
+    slide = SLIDE_S if lay.slides else 0.0
     t_slide = 0.4
     t_lean, lean_dur = 0.5 + slide, 0.8
     t_rise, rise_dur = 1.05 + slide, float(np.interp(height, [0.35, 0.6], [1.3, 1.0]))
