@@ -89,7 +89,8 @@ def _train(args: argparse.Namespace) -> int:
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
                      distill=args.distill, bc=args.bc, bc_steps=args.bc_steps,
-                     config_overrides=_config_overrides(args))
+                     config_overrides=_config_overrides(args),
+                     new_discriminator=args.new_discriminator)
 
 
 def _eval(args: argparse.Namespace) -> int:
@@ -180,6 +181,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--bc", action="store_true",
                    help="with --init-from (or --resume): then behaviour-clone the task's reference clips")
     p.add_argument("--bc-steps", type=int, default=1500, help="regression steps of --bc")
+    p.add_argument("--new-discriminator", action="store_true",
+                   help="with --resume: start a fresh discriminator (the reference transitions changed)")
     p.set_defaults(func=_train)
 
     p = sub.add_parser("eval", help="evaluate a policy over held-out trials")

@@ -245,3 +245,23 @@ def test_a_resumed_run_keeps_its_hyperparameters(tmp_path):
     cfg = run_config(tmp_path / "run")
     assert cfg.std_bounds == (0.005, 0.015) and cfg.actor_hidden == SMALL["actor_hidden"]
     assert run_config(tmp_path / "run", overrides={"std_bounds": (0.005, 0.01)}).std_bounds == (0.005, 0.01)
+
+
+@pytest.mark.parametrize("cls", [SitTask, GetUpTask])
+def test_discriminator_demos_show_every_training_object(cls):
+    """The discriminator's reference transitions are conditioned on the same objects
+    as the rollouts (each training object, the clips aligned to it), not only on the
+    clips' own few seats, and no pair spans the raise of the seated frames."""
+    from services.observations import AMP_FRAME_DIM, OBJECT_FEATURE_DIM
+
+    task = cls(objects_per_kind=2)
+    demo = task.demo_amp(None)
+    corners = demo[:, -OBJECT_FEATURE_DIM + 11:].reshape(-1, 8, 3)
+    # the bounding box's size does not depend on where the character stands
+    size = np.round(np.linalg.norm(corners[:, :, None] - corners[:, None], axis=-1).max(axis=(1, 2)), 4)
+    objects = {round(float(np.linalg.norm(o.bbox_corners[:, None] - o.bbox_corners[None], axis=-1).max()), 4)
+               for o in task.objects}
+    assert set(size.tolist()) == objects and len(objects) == len(task.objects)
+    clip_step = max(np.abs(np.diff(m.qpos[:, 2])).max() for m in task.clips)
+    root_height_step = np.abs(demo[:, AMP_FRAME_DIM] - demo[:, 0])
+    assert root_height_step.max() <= clip_step + 1e-6, (root_height_step.max(), clip_step)

@@ -491,13 +491,16 @@ class AmpPpo:
                                      f"{tuple(dst[name].shape)} here")
         self.actor.load_state_dict(dst)
 
-    def load(self, path: Path | None = None) -> None:
+    def load(self, path: Path | None = None, discriminator: bool = True) -> None:
+        """`discriminator=False` keeps this trainer's fresh discriminator (the
+        reference set changed since the checkpoint)."""
         ckpt = torch.load(path or self.run_dir / "checkpoint.pt", weights_only=False)
         actor_state = dict(ckpt["actor"])
         actor_state.setdefault("log_std", self.actor.log_std.detach().clone())  # older checkpoints
         self.actor.load_state_dict(actor_state)
         self.critic.load_state_dict(ckpt["critic"])
-        self.disc.load_state_dict(ckpt["disc"])
+        if discriminator:
+            self.disc.load_state_dict(ckpt["disc"])
         self.iteration = ckpt["iteration"]
         self.env_steps = ckpt["env_steps"]
         self.train_seconds = ckpt.get("train_seconds", 0.0)

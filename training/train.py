@@ -89,7 +89,8 @@ def train_cli(task: str, resume: bool = False, hours: float | None = None,
               iterations: int | None = None, run_dir: str | None = None, seed: int = 0,
               export: bool = True, task_options: dict | None = None,
               init_from: str | None = None, distill: bool = False, bc: bool = False,
-              config_overrides: dict | None = None, bc_steps: int = 1500) -> int:
+              config_overrides: dict | None = None, bc_steps: int = 1500,
+              new_discriminator: bool = False) -> int:
     """`init_from`: a checkpoint of another task whose actor starts this one (see
     AmpPpo.init_actor_from); with `distill` (sit), that follow actor then also
     teaches the approach to the seat (training/distill.py); with `bc` the copied
@@ -97,13 +98,15 @@ def train_cli(task: str, resume: bool = False, hours: float | None = None,
     walker, the motion of the clips); `distill` and `bc` together regress onto the
     teacher's approach and the clips' frames at once (sit). Without `init_from` a fresh run is
     behaviour-cloned on the reference clips; a resumed run is with `bc`
-    (`bc_steps` regression steps)."""
+    (`bc_steps` regression steps). `new_discriminator`: a resumed run starts a fresh
+    discriminator (after a change to the reference transitions)."""
     run = Path(run_dir) if run_dir else RUNS / task
     cfg = run_config(run, seed, config_overrides) if resume else AmpPpoConfig(seed=seed, **(config_overrides or {}))
     trainer = build_trainer(task, run, seed, cfg=cfg, task_options=task_options)
     if resume and (run / "checkpoint.pt").exists():
-        trainer.load()
-        print(f"resumed {task} at iteration {trainer.iteration}, {trainer.env_steps:,} env-steps")
+        trainer.load(discriminator=not new_discriminator)
+        print(f"resumed {task} at iteration {trainer.iteration}, {trainer.env_steps:,} env-steps"
+              + (" with a new discriminator" if new_discriminator else ""))
         if bc:  # a nudge towards the clips of a run that has not found them by itself
             warm_start(trainer, task, steps=bc_steps)
     elif init_from:

@@ -298,14 +298,20 @@ class SitTask:
         return O.object_goal(bs, pos, yaw, corners, target)
 
     def demo_amp(self, motion_lib) -> np.ndarray:
-        """Reference transitions of the sit clips with their own object as condition."""
+        """Reference transitions of the clips aligned to every training object (as for
+        reference state init), conditioned on that object. Conditioned on the clips'
+        own seats, the demos show 7 objects and the rollouts 90: the discriminator
+        then tells them apart by the object alone, whatever the motion."""
         out = []
-        for m in self.clips:
-            qv = m.qvel()
-            bs = O.body_states(m.qpos, qv)
-            frame = O.amp_frame(bs, m.qpos, qv)
-            cond = SeatObject.from_clip_meta(m.meta).features(bs)[:, :O.OBJECT_FEATURE_DIM]
-            out.append(np.concatenate([frame[:-1], frame[1:], cond[1:]], axis=1))
+        for obj in self.objects:
+            for m in clips_for_seat(self.clips, obj.furniture.seat):
+                qpos, qvel = align_to_seat(m, obj.furniture.seat)
+                bs = O.body_states(qpos, qvel)
+                frame = O.amp_frame(bs, qpos, qvel)
+                cond = obj.features(bs)[:, :O.OBJECT_FEATURE_DIM]
+                seated = seated_frames(m)
+                smooth = seated[1:] == seated[:-1]  # no pair across the raise onto this seat
+                out.append(np.concatenate([frame[:-1], frame[1:], cond[1:]], axis=1)[smooth])
         return np.concatenate(out)
 
     def bc_motions(self, motion_lib) -> list[Motion]:
