@@ -85,6 +85,8 @@ def _train(args: argparse.Namespace) -> int:
         options["seated_db"] = args.seated_db
     if args.start_distance:
         options["start_distance"] = tuple(args.start_distance)
+    if args.lowering_share is not None:
+        options["lowering_share"] = args.lowering_share
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
@@ -169,6 +171,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-export", action="store_true", help="don't refresh models/ (ablation runs)")
     p.add_argument("--start-distance", type=float, nargs=2, default=None, metavar=("MIN", "MAX"),
                    help="sit: standing starts this far from the object (default 1 5; the eval's range)")
+    p.add_argument("--lowering-share", type=float, default=None,
+                   help="sit: share of clip starts drawn from the turn and lowering onto the seat (default 0: uniform)")
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")

@@ -265,3 +265,21 @@ def test_discriminator_demos_show_every_training_object(cls):
     clip_step = max(np.abs(np.diff(m.qpos[:, 2])).max() for m in task.clips)
     root_height_step = np.abs(demo[:, AMP_FRAME_DIM] - demo[:, 0])
     assert root_height_step.max() <= clip_step + 1e-6, (root_height_step.max(), clip_step)
+
+
+def test_lowering_share_starts_in_the_turn_and_lowering():
+    """`lowering_share=1`: every clip start lies in the last seconds before a sit-down
+    clip's pelvis rests on the seat (or just after)."""
+    from training.motion_lib import MotionLibrary
+
+    task = SitTask(objects_per_kind=1, clip_init_prob=1.0, lowering_share=1.0)
+    task.build_models(6)
+    _q, _v, info = task.reset(np.random.default_rng(0), np.arange(6).repeat(20),
+                              MotionLibrary.from_dir(tags=("idle",)))
+    ref = info["ref_start"]
+    assert (ref >= 0).all() and task._ref_lowering[ref].all()
+    clip = np.searchsorted(task._ref_offset, ref, side="right") - 1
+    for r, c in zip(ref, clip):
+        m = task._ref_clips[c]
+        before = (m.meta["phases"]["seated_from"] - (r - task._ref_offset[c])) / m.fps
+        assert -0.5 < before <= task.lowering_s + 1e-9

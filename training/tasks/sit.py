@@ -158,6 +158,12 @@ class SitTask:
     split: str = "train"
     start_distance: tuple[float, float] = (1.0, 5.0)
     clip_init_prob: float = 0.7  # share of resets from sit clips aligned to the env's seat
+    # Of those, the share drawn from the turn and lowering (the last `lowering_s`
+    # before a sit-down clip's pelvis rests on the seat, and its first half second
+    # seated) rather than uniformly: the approach is ~9 s of a ~10 s clip, and
+    # uniform starts leave the part a walker cannot do already to one start in five.
+    lowering_share: float = 0.0
+    lowering_s: float = 3.0
     max_init_penetration: float = 0.01  # reference frames deeper into the object are skipped
     goal_dim: int = O.OBJECT_GOAL_DIM
     objects: list[SeatObject] = field(default_factory=list)
@@ -191,7 +197,16 @@ class SitTask:
         self._ref_number = {id(m): c for c, m in enumerate(clips)}
         # per global frame: the last frame of its clip (the reference holds there)
         self._ref_last = np.repeat(self._ref_offset[1:] - 1, [m.num_frames for m in clips])
+        self._ref_lowering = np.concatenate([self._lowering_frames(m) for m in clips]) if clips \
+            else np.zeros(0, dtype=bool)
         self._init_refs: list[np.ndarray] = []
+
+    def _lowering_frames(self, m: Motion) -> np.ndarray:
+        t = np.arange(m.num_frames)
+        seated_from = (m.meta or {}).get("phases", {}).get("seated_from")
+        if seated_from is None:
+            return np.zeros(m.num_frames, dtype=bool)
+        return (t >= seated_from - self.lowering_s * m.fps) & (t < seated_from + 0.5 * m.fps)
 
     def _ref_index(self, clip: Motion, frames: np.ndarray) -> np.ndarray:
         c = self._ref_number[id(clip)]
@@ -239,6 +254,8 @@ class SitTask:
         valid = [self._valid_frames(m, o) for m, o in zip(models, self.objects)]
         self._init_states = [(q, v) for q, v, _ in valid]
         self._init_refs = [r for _, _, r in valid]
+        self._init_lowering = [np.flatnonzero((r >= 0) & self._ref_lowering[np.maximum(r, 0)])
+                               for r in self._init_refs]
         self.env_object = np.arange(num_envs) % len(models)
         if self.assignment_seed is not None:
             self.env_object = np.random.default_rng(self.assignment_seed).integers(0, len(models), num_envs)
@@ -287,7 +304,11 @@ class SitTask:
         for i in np.flatnonzero(from_clip):
             frames_q, frames_v = self._init_states[obj_index[i]] if self._init_states else ((), ())
             if len(frames_q):
-                f = rng.integers(len(frames_q))
+                lowering = self._init_lowering[obj_index[i]]
+                if len(lowering) and rng.random() < self.lowering_share:
+                    f = lowering[rng.integers(len(lowering))]
+                else:
+                    f = rng.integers(len(frames_q))
                 qpos[i], qvel[i] = frames_q[f], frames_v[f]
                 ref_start[i] = self._init_refs[obj_index[i]][f]
         return qpos, qvel, {"obj_index": obj_index, "near_steps": np.zeros(n, dtype=np.int64),
