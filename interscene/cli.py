@@ -87,6 +87,8 @@ def _train(args: argparse.Namespace) -> int:
         options["start_distance"] = tuple(args.start_distance)
     if args.lowering_share is not None:
         options["lowering_share"] = args.lowering_share
+    if args.hold_seated_starts:
+        options["hold_seated_starts"] = True
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
@@ -173,6 +175,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="sit: standing starts this far from the object (default 1 5; the eval's range)")
     p.add_argument("--lowering-share", type=float, default=None,
                    help="sit: share of clip starts drawn from the turn and lowering onto the seat (default 0: uniform)")
+    p.add_argument("--hold-seated-starts", action="store_true",
+                   help="sit: episodes that start seated run to their end without IET (they teach holding the seat)")
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")

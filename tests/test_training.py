@@ -283,3 +283,23 @@ def test_lowering_share_starts_in_the_turn_and_lowering():
         m = task._ref_clips[c]
         before = (m.meta["phases"]["seated_from"] - (r - task._ref_offset[c])) / m.fps
         assert -0.5 < before <= task.lowering_s + 1e-9
+
+
+def test_hold_seated_starts_run_past_the_iet():
+    """With `hold_seated_starts`, an episode that starts seated is not cut by IET
+    (it teaches holding the seat); one that starts on the approach still is."""
+    from services import observations as O
+
+    task = SitTask(objects_per_kind=1, clip_init_prob=1.0, hold_seated_starts=True, iet_steps=2)
+    task.build_models(3)
+    from training.motion_lib import MotionLibrary
+
+    qpos, qvel, info = task.reset(np.random.default_rng(1), np.arange(3).repeat(30),
+                                  MotionLibrary.from_dir(tags=("idle",)))
+    seated = task._ref_seated[info["ref_start"]]
+    assert seated.any() and (~seated).any()
+    assert (info["iet_exempt"] == seated).all()
+    bs = O.body_states(qpos, qvel)
+    info["near_steps"][:] = 5  # past the IET threshold for all
+    _, success, _, trunc = task.evaluate(info, bs, np.zeros(len(qpos), dtype=int))
+    assert not trunc[seated].any() and trunc[~seated].all()

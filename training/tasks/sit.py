@@ -164,6 +164,10 @@ class SitTask:
     # uniform starts leave the part a walker cannot do already to one start in five.
     lowering_share: float = 0.0
     lowering_s: float = 3.0
+    # Episodes that start seated run their full length, without IET: the only ones
+    # that teach holding the seat (with IET they end after 1 s, and a policy trained
+    # so kicks its legs out and falls off a stool within 2 s).
+    hold_seated_starts: bool = False
     max_init_penetration: float = 0.01  # reference frames deeper into the object are skipped
     goal_dim: int = O.OBJECT_GOAL_DIM
     objects: list[SeatObject] = field(default_factory=list)
@@ -198,6 +202,8 @@ class SitTask:
         # per global frame: the last frame of its clip (the reference holds there)
         self._ref_last = np.repeat(self._ref_offset[1:] - 1, [m.num_frames for m in clips])
         self._ref_lowering = np.concatenate([self._lowering_frames(m) for m in clips]) if clips \
+            else np.zeros(0, dtype=bool)
+        self._ref_seated = np.concatenate([seated_frames(m) for m in clips]) if clips \
             else np.zeros(0, dtype=bool)
         self._init_refs: list[np.ndarray] = []
 
@@ -311,8 +317,10 @@ class SitTask:
                     f = rng.integers(len(frames_q))
                 qpos[i], qvel[i] = frames_q[f], frames_v[f]
                 ref_start[i] = self._init_refs[obj_index[i]][f]
+        seated_start = (ref_start >= 0) & self._ref_seated[np.maximum(ref_start, 0)] if len(self._ref_seated) \
+            else np.zeros(n, dtype=bool)
         return qpos, qvel, {"obj_index": obj_index, "near_steps": np.zeros(n, dtype=np.int64),
-                            "ref_start": ref_start}
+                            "ref_start": ref_start, "iet_exempt": seated_start & self.hold_seated_starts}
 
     def goal(self, task, bs, steps):
         pos, yaw, corners, target = self.object_arrays(task["obj_index"])
@@ -362,6 +370,8 @@ class SitTask:
         success = err < SUCCESS_RADIUS
         task["near_steps"] += success
         trunc = (task["near_steps"] >= self.iet_steps) if self.iet_steps else np.zeros_like(success)
+        if "iet_exempt" in task:
+            trunc = trunc & ~task["iet_exempt"]
         return reward, success, np.zeros_like(success), trunc
 
     def fallen(self, bs):
