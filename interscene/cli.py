@@ -66,8 +66,32 @@ def _export(args: argparse.Namespace) -> int:
                       resolution=args.resolution, fps=args.fps, quiet=args.quiet)
 
 
+def _config_value(item: str) -> tuple[str, object]:
+    """`--config KEY=VALUE`: a field of training.ppo_amp.AmpPpoConfig, VALUE parsed
+    as the field's default is typed (tuples comma-separated)."""
+    import dataclasses
+
+    from training.ppo_amp import AmpPpoConfig
+
+    key, sep, raw = item.partition("=")
+    fields = {f.name: f for f in dataclasses.fields(AmpPpoConfig)}
+    if not sep or key not in fields:
+        raise SystemExit(f"--config {item!r}: expected KEY=VALUE with KEY one of {', '.join(fields)}")
+    default = getattr(AmpPpoConfig(), key)
+    try:
+        if isinstance(default, bool):
+            if raw.lower() not in ("true", "false", "1", "0"):
+                raise ValueError(raw)
+            return key, raw.lower() in ("true", "1")
+        if isinstance(default, tuple):
+            return key, tuple(type(default[0])(v) for v in raw.split(","))
+        return key, type(default)(raw)
+    except ValueError:
+        raise SystemExit(f"--config {item!r}: {raw!r} is not a valid {type(default).__name__}") from None
+
+
 def _config_overrides(args: argparse.Namespace) -> dict | None:
-    out = {}
+    out = dict(_config_value(item) for item in (args.config or []))
     if args.std_max:
         out["std_bounds"] = (0.005, args.std_max)
     if args.desired_kl:
@@ -186,6 +210,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="cap on the exploration noise (action units); a resumed run keeps its own")
     p.add_argument("--desired-kl", type=float, default=None,
                    help="KL step the learning rate is adapted to (a smaller noise makes the same step a larger KL)")
+    p.add_argument("--config", action="append", metavar="KEY=VALUE",
+                   help="set a hyperparameter of training.ppo_amp.AmpPpoConfig (repeatable; a resumed run keeps "
+                        "its own otherwise), e.g. --config disc_grad_penalty=50")
     p.add_argument("--bc", action="store_true",
                    help="with --init-from (or --resume): then behaviour-clone the task's reference clips")
     p.add_argument("--bc-steps", type=int, default=1500, help="regression steps of --bc")
