@@ -303,3 +303,15 @@ def test_hold_seated_starts_run_past_the_iet():
     info["near_steps"][:] = 5  # past the IET threshold for all
     _, success, _, trunc = task.evaluate(info, bs, np.zeros(len(qpos), dtype=int))
     assert not trunc[seated].any() and trunc[~seated].all()
+
+
+def test_config_flag_sets_typed_hyperparameters_and_names_bad_ones():
+    from interscene.cli import _config_value
+
+    assert _config_value("disc_grad_penalty=50") == ("disc_grad_penalty", 50.0)
+    assert _config_value("std_bounds=0.005,0.03") == ("std_bounds", (0.005, 0.03))
+    assert _config_value("disc_bf16=false") == ("disc_bf16", False)
+    with pytest.raises(SystemExit, match="nope"):
+        _config_value("nope=1")
+    with pytest.raises(SystemExit, match="num_envs"):
+        _config_value("num_envs=many")
