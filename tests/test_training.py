@@ -315,3 +315,21 @@ def test_config_flag_sets_typed_hyperparameters_and_names_bad_ones():
         _config_value("nope=1")
     with pytest.raises(SystemExit, match="num_envs"):
         _config_value("num_envs=many")
+
+
+def test_sit_discriminator_demos_include_walks_under_standing_start_placements():
+    """The sit demos add the library's walks (a `walk_demo_share` of the set), each
+    conditioned on a training object 1-5 m away, as the standing starts place it."""
+    from services.observations import AMP_FRAME_DIM, OBJECT_FEATURE_DIM
+    from training.motion_lib import MotionLibrary
+
+    lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
+    task = SitTask(objects_per_kind=2)
+    seats_only = task.demo_amp(None)
+    demo = task.demo_amp(lib)
+    walks = demo[len(seats_only):]
+    assert abs(len(walks) / len(demo) - task.walk_demo_share) < 0.02
+    object_xy = walks[:, 2 * AMP_FRAME_DIM:2 * AMP_FRAME_DIM + 2]
+    d = np.linalg.norm(object_xy, axis=1)
+    assert d.min() > task.start_distance[0] - 0.05 and d.max() < task.start_distance[1] + 0.05
+    assert not GetUpTask(objects_per_kind=1).walk_demos

@@ -168,6 +168,8 @@ class SitTask:
     # that teach holding the seat (with IET they end after 1 s, and a policy trained
     # so kicks its legs out and falls off a stool within 2 s).
     hold_seated_starts: bool = False
+    walk_demos: bool = True  # the discriminator's demos include the library's walks
+    walk_demo_share: float = 0.3
     max_init_penetration: float = 0.01  # reference frames deeper into the object are skipped
     goal_dim: int = O.OBJECT_GOAL_DIM
     objects: list[SeatObject] = field(default_factory=list)
@@ -330,7 +332,8 @@ class SitTask:
         """Reference transitions of the clips aligned to every training object (as for
         reference state init), conditioned on that object. Conditioned on the clips'
         own seats, the demos show 7 objects and the rollouts 90: the discriminator
-        then tells them apart by the object alone, whatever the motion."""
+        then tells them apart by the object alone, whatever the motion. With
+        `walk_demos`, the motion library's walks join them (see _walk_demos)."""
         out = []
         for obj in self.objects:
             for m in clips_for_seat(self.clips, obj.furniture.seat):
@@ -341,7 +344,42 @@ class SitTask:
                 seated = seated_frames(m)
                 smooth = seated[1:] == seated[:-1]  # no pair across the raise onto this seat
                 out.append(np.concatenate([frame[:-1], frame[1:], cond[1:]], axis=1)[smooth])
+        clips = sum(len(o) for o in out)
+        if self.walk_demos and motion_lib is not None:
+            # The walks are a few seconds against minutes of seat clips: repeated,
+            # each time under other placements, to make `walk_demo_share` of the set.
+            walks = [self._walk_demos(motion_lib, seed=0)]
+            want = self.walk_demo_share / (1.0 - self.walk_demo_share) * clips
+            while len(walks[0]) and sum(len(w) for w in walks) < want:
+                walks.append(self._walk_demos(motion_lib, seed=len(walks)))
+            out.append(np.concatenate(walks)[:int(round(want))])
         return np.concatenate(out)
+
+    def _walk_demos(self, motion_lib, seed: int = 0) -> np.ndarray:
+        """The library's locomotion transitions, each conditioned on a training object
+        placed as standing starts place it (1-5 m away, any bearing and yaw). The sit
+        clips walk up slowly (about 0.5 m/s) while r_far asks for 1.5 m/s: with those
+        walks alone the discriminator rejects every brisk approach (D -1.1 at 3 m and
+        more, -0.8 near the seat), with the condition playing no part in it."""
+        rng = np.random.default_rng(seed)
+        out = []
+        for m in motion_lib.motions:
+            if "locomotion" not in m.tags:
+                continue
+            qv = m.qvel()
+            bs = O.body_states(m.qpos, qv)
+            frame = O.amp_frame(bs, m.qpos, qv)
+            n = m.num_frames
+            objs = [self.objects[k] for k in rng.integers(len(self.objects), size=n)]
+            dist = rng.uniform(*self.start_distance, n)
+            bearing = rng.uniform(-np.pi, np.pi, n)
+            yaw = rng.uniform(-np.pi, np.pi, n)
+            pos = np.zeros((n, 3))
+            pos[:, :2] = bs.pos[:, 0, :2] + dist[:, None] * np.stack([np.cos(bearing), np.sin(bearing)], 1)
+            corners = np.stack([F.pose_points(o.bbox_corners, p, np.degrees(y)) for o, p, y in zip(objs, pos, yaw)])
+            cond = O.object_goal(bs, pos, yaw, corners, pos)[:, :O.OBJECT_FEATURE_DIM]
+            out.append(np.concatenate([frame[:-1], frame[1:], cond[1:]], axis=1))
+        return np.concatenate(out) if out else np.zeros((0, 2 * O.AMP_FRAME_DIM + O.OBJECT_FEATURE_DIM))
 
     def bc_motions(self, motion_lib) -> list[Motion]:
         return self.clips
@@ -391,6 +429,7 @@ class GetUpTask(SitTask):
 
     clip_init_prob: float = 1.0
     seated_db: str | None = None  # npz of seated states per object, when available
+    walk_demos: bool = False  # the get-up clips end in steps; the trained policy had only them
 
     def __post_init__(self):
         super().__post_init__()
