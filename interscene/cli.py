@@ -113,6 +113,8 @@ def _train(args: argparse.Namespace) -> int:
         options["lowering_share"] = args.lowering_share
     if args.hold_seated_starts:
         options["hold_seated_starts"] = True
+    if args.root_tracking:
+        options["root_tracking"] = True
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
@@ -201,6 +203,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="sit: share of clip starts drawn from the turn and lowering onto the seat (default 0: uniform)")
     p.add_argument("--hold-seated-starts", action="store_true",
                    help="sit: episodes that start seated run to their end without IET (they teach holding the seat)")
+    p.add_argument("--root-tracking", action="store_true",
+                   help="sit/getup: the imitation reward of clip starts also tracks the aligned clip's root")
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")

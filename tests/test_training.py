@@ -333,3 +333,24 @@ def test_sit_discriminator_demos_include_walks_under_standing_start_placements()
     d = np.linalg.norm(object_xy, axis=1)
     assert d.min() > task.start_distance[0] - 0.05 and d.max() < task.start_distance[1] + 0.05
     assert not GetUpTask(objects_per_kind=1).walk_demos
+
+
+def test_root_tracking_rewards_the_aligned_clip_root():
+    """With `root_tracking`, a clip start's imitation reward is highest on the clip's
+    own aligned root and falls when the root is turned away or moved."""
+    from services import observations as O
+    from training.motion_lib import MotionLibrary
+
+    task = SitTask(objects_per_kind=1, clip_init_prob=1.0, root_tracking=True, imitation_weight=1.0)
+    task.build_models(3)
+    qpos, qvel, info = task.reset(np.random.default_rng(2), np.arange(3).repeat(8),
+                                  MotionLibrary.from_dir(tags=("idle",)))
+    steps = np.zeros(len(qpos), dtype=int)
+    ref = task.reference_roots(info["obj_index"], info["ref_start"], steps)
+    assert np.allclose(ref[:, :3], qpos[:, :3], atol=1e-5)
+    bs = O.body_states(qpos, qvel)
+    on_clip, *_ = task.evaluate(dict(info), bs, steps, qpos)
+    moved = qpos.copy()
+    moved[:, 0] += 0.5
+    off, *_ = task.evaluate(dict(info, near_steps=np.zeros(len(qpos), dtype=np.int64)), bs, steps, moved)
+    assert (on_clip - off > 0.1).all()

@@ -36,3 +36,15 @@ def pose_term(ref_joints: np.ndarray, qpos: np.ndarray) -> np.ndarray:
     valid = ~np.isnan(ref_joints[:, 0])
     err = np.sum((np.nan_to_num(ref_joints) - qpos[:, 7:]) ** 2, axis=1)
     return np.where(valid, np.exp(-2.0 * err), 0.0)
+
+
+def root_term(ref_root: np.ndarray, qpos: np.ndarray) -> np.ndarray:
+    """Root reward exp(-5 |p_ref - p|^2 - 2 dyaw^2) against reference root positions
+    and headings (n, 4); 0 where there is no reference (a NaN row)."""
+    from services.observations import heading_yaw, quat_to_mat
+
+    valid = ~np.isnan(ref_root[:, 0])
+    ref = np.nan_to_num(ref_root)
+    pos_err = np.sum((ref[:, :3] - qpos[:, :3]) ** 2, axis=1)
+    dyaw = np.angle(np.exp(1j * (ref[:, 3] - heading_yaw(quat_to_mat(qpos[:, 3:7])))))
+    return np.where(valid, np.exp(-5.0 * pos_err - 2.0 * dyaw ** 2), 0.0)

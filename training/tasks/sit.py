@@ -20,7 +20,7 @@ from services import furniture as F
 from services import humanoid as H
 from services import observations as O
 from services.motion import Motion
-from training.tasks.common import HEAD, PELVIS, place_states, pose_term
+from training.tasks.common import HEAD, PELVIS, place_states, pose_term, root_term
 
 SUCCESS_RADIUS = 0.2
 TARGET_SPEED = 1.5
@@ -169,6 +169,7 @@ class SitTask:
     # so kicks its legs out and falls off a stool within 2 s).
     hold_seated_starts: bool = False
     walk_demos: bool = True  # the discriminator's demos include the library's walks
+    root_tracking: bool = False  # the imitation reward also tracks the aligned clip's root
     walk_demo_share: float = 0.3
     max_init_penetration: float = 0.01  # reference frames deeper into the object are skipped
     goal_dim: int = O.OBJECT_GOAL_DIM
@@ -208,6 +209,7 @@ class SitTask:
         self._ref_seated = np.concatenate([seated_frames(m) for m in clips]) if clips \
             else np.zeros(0, dtype=bool)
         self._init_refs: list[np.ndarray] = []
+        self._root_refs: np.ndarray | None = None  # (objects, reference frames, 4), per build
 
     def _lowering_frames(self, m: Motion) -> np.ndarray:
         t = np.arange(m.num_frames)
@@ -245,10 +247,39 @@ class SitTask:
             out[has] = self._ref_joints[g]
         return out
 
+    def _note_reference_roots(self, obj: SeatObject, qpos: np.ndarray, refs: np.ndarray) -> None:
+        """Remember where the clips aligned to `obj` put the root (x, y, z, heading) at
+        each reference frame: the root term of the imitation reward tracks it."""
+        if self._root_refs is None:
+            self._root_refs = np.full((len(self.objects), len(self._ref_joints), 4), np.nan, np.float32)
+        k = next(i for i, o in enumerate(self.objects) if o is obj)
+        has = refs >= 0
+        yaw = O.heading_yaw(O.quat_to_mat(qpos[has, 3:7]))
+        self._root_refs[k, refs[has]] = np.concatenate([qpos[has, :3], yaw[:, None]], axis=1)
+
+    def reference_roots(self, obj_index: np.ndarray, ref_start: np.ndarray, steps: np.ndarray) -> np.ndarray:
+        """(n, 4) root x, y, z and heading of each env's start clip, aligned to its
+        object, `steps` after the start frame; NaN rows without a reference."""
+        out = np.full((len(ref_start), 4), np.nan)
+        has = ref_start >= 0
+        if has.any() and self._root_refs is not None:
+            g = np.minimum(ref_start[has] + steps[has], self._ref_last[ref_start[has]])
+            out[has] = self._root_refs[obj_index[has], g]
+        return out
+
     def _imitation(self, task, steps, qpos) -> np.ndarray:
+        """Pose term of the rest of the start clip and, with `root_tracking`, a root
+        term of where that clip, aligned to the seat, puts the root: joint angles
+        alone are met by stepping in place in front of the seat without turning."""
         if self.imitation_weight <= 0.0 or qpos is None or "ref_start" not in task:
             return 0.0
-        return self.imitation_weight * pose_term(self.reference_joints(task["ref_start"], steps), qpos)
+        pose = pose_term(self.reference_joints(task["ref_start"], steps), qpos)
+        if not self.root_tracking:
+            return self.imitation_weight * pose
+        root_ref = self.reference_roots(task["obj_index"], task["ref_start"], steps)
+        root = root_term(root_ref, qpos)
+        term = np.where(np.isnan(root_ref[:, 0]), pose, 0.5 * pose + 0.5 * root)
+        return self.imitation_weight * term
 
     @property
     def episode_steps(self) -> int:
@@ -275,6 +306,7 @@ class SitTask:
         import mujoco
 
         qpos, qvel, refs = self._clip_frames_for(obj)
+        self._note_reference_roots(obj, qpos, refs)
         data = mujoco.MjData(model)
         obj_geoms = {i for i in range(model.ngeom) if model.geom(i).name.startswith("obj:")}
         keep = np.zeros(len(qpos), dtype=bool)
