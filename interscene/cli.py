@@ -115,6 +115,8 @@ def _train(args: argparse.Namespace) -> int:
         options["hold_seated_starts"] = True
     if args.root_tracking:
         options["root_tracking"] = True
+    if args.front_start_share is not None:
+        options["front_start_share"] = args.front_start_share
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
@@ -205,6 +207,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="sit: episodes that start seated run to their end without IET (they teach holding the seat)")
     p.add_argument("--root-tracking", action="store_true",
                    help="sit/getup: the imitation reward of clip starts also tracks the aligned clip's root")
+    p.add_argument("--front-start-share", type=float, default=None,
+                   help="sit: share of standing starts just in front of the seat, any heading (default 0)")
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")

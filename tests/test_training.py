@@ -354,3 +354,20 @@ def test_root_tracking_rewards_the_aligned_clip_root():
     moved[:, 0] += 0.5
     off, *_ = task.evaluate(dict(info, near_steps=np.zeros(len(qpos), dtype=np.int64)), bs, steps, moved)
     assert (on_clip - off > 0.1).all()
+
+
+def test_front_starts_stand_just_in_front_of_the_seat():
+    """`front_start_share=1`: standing starts within `front_start_m` ahead of the
+    seat's front edge (and 15 cm to either side)."""
+    from training.motion_lib import MotionLibrary
+
+    task = SitTask(objects_per_kind=1, clip_init_prob=0.0, front_start_share=1.0)
+    task.build_models(3)
+    qpos, _v, info = task.reset(np.random.default_rng(3), np.arange(3).repeat(10),
+                                MotionLibrary.from_dir(tags=("idle",)))
+    for q, k in zip(qpos, info["obj_index"]):
+        seat = task.objects[k].furniture.seat
+        rel = q[:2] - np.asarray(seat.front_center)
+        ahead = rel @ np.asarray(seat.facing)
+        side = rel @ np.array([-seat.facing[1], seat.facing[0]])
+        assert task.front_start_m[0] - 1e-9 <= ahead <= task.front_start_m[1] + 1e-9 and abs(side) <= 0.15

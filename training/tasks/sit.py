@@ -168,6 +168,11 @@ class SitTask:
     # that teach holding the seat (with IET they end after 1 s, and a policy trained
     # so kicks its legs out and falls off a stool within 2 s).
     hold_seated_starts: bool = False
+    # Share of standing starts just in front of the seat (this far ahead of its front
+    # edge, any heading), where the service's walk hands over to the sit policy:
+    # between the clip starts in the turn and the eval's 1-5 m.
+    front_start_share: float = 0.0
+    front_start_m: tuple[float, float] = (0.25, 0.7)  # root ahead of the front edge: the feet clear it
     walk_demos: bool = True  # the discriminator's demos include the library's walks
     root_tracking: bool = False  # the imitation reward also tracks the aligned clip's root
     walk_demo_share: float = 0.3
@@ -333,6 +338,13 @@ class SitTask:
         bearing = rng.uniform(-np.pi, np.pi, n)
         obj_pos, *_ = self.object_arrays(obj_index)
         xy = obj_pos[:, :2] + dist[:, None] * np.stack([np.cos(bearing), np.sin(bearing)], 1)
+        front = rng.random(n) < self.front_start_share
+        for i in np.flatnonzero(front):
+            o = self.objects[obj_index[i]]
+            seat = o.furniture.seat.posed(o.position, np.degrees(o.yaw))
+            facing, across = np.asarray(seat.facing), np.array([-seat.facing[1], seat.facing[0]])
+            xy[i] = (np.asarray(seat.front_center) + rng.uniform(*self.front_start_m) * facing
+                     + rng.uniform(-0.15, 0.15) * across)
         # Turn the reference frame to a random heading about its own root.
         from services.observations import body_states, heading_yaw
 
