@@ -371,3 +371,12 @@ def test_front_starts_stand_just_in_front_of_the_seat():
         ahead = rel @ np.asarray(seat.facing)
         side = rel @ np.array([-seat.facing[1], seat.facing[0]])
         assert task.front_start_m[0] - 1e-9 <= ahead <= task.front_start_m[1] + 1e-9 and abs(side) <= 0.15
+
+
+def test_clip_start_eval_bins_every_start():
+    from training.clip_starts import BINS_S, clip_start_eval
+    from training.evaluate import OnnxPolicy, _model_path
+
+    rows = clip_start_eval(OnnxPolicy(_model_path("sit", None)), starts=16, seconds=0.2)
+    assert len(rows) == len(BINS_S) and sum(r["starts"] for r in rows) == 16
+    assert all(r["reached"] is None or 0.0 <= r["reached"] <= 1.0 for r in rows)
