@@ -421,6 +421,7 @@ class SitTask:
             pos = np.zeros((n, 3))
             pos[:, :2] = bs.pos[:, 0, :2] + dist[:, None] * np.stack([np.cos(bearing), np.sin(bearing)], 1)
             corners = np.stack([F.pose_points(o.bbox_corners, p, np.degrees(y)) for o, p, y in zip(objs, pos, yaw)])
+            # (the target slot is cut off: the condition is the object features only)
             cond = O.object_goal(bs, pos, yaw, corners, pos)[:, :O.OBJECT_FEATURE_DIM]
             out.append(np.concatenate([frame[:-1], frame[1:], cond[1:]], axis=1))
         return np.concatenate(out) if out else np.zeros((0, 2 * O.AMP_FRAME_DIM + O.OBJECT_FEATURE_DIM))
