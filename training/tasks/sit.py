@@ -252,12 +252,11 @@ class SitTask:
             out[has] = self._ref_joints[g]
         return out
 
-    def _note_reference_roots(self, obj: SeatObject, qpos: np.ndarray, refs: np.ndarray) -> None:
-        """Remember where the clips aligned to `obj` put the root (x, y, z, heading) at
-        each reference frame: the root term of the imitation reward tracks it."""
+    def _note_reference_roots(self, k: int, qpos: np.ndarray, refs: np.ndarray) -> None:
+        """Remember where the clips aligned to object `k` put the root (x, y, z,
+        heading) at each reference frame: the root term of the imitation reward tracks it."""
         if self._root_refs is None:
             self._root_refs = np.full((len(self.objects), len(self._ref_joints), 4), np.nan, np.float32)
-        k = next(i for i, o in enumerate(self.objects) if o is obj)
         has = refs >= 0
         yaw = O.heading_yaw(O.quat_to_mat(qpos[has, 3:7]))
         self._root_refs[k, refs[has]] = np.concatenate([qpos[has, :3], yaw[:, None]], axis=1)
@@ -295,7 +294,7 @@ class SitTask:
 
         models = [mujoco.MjModel.from_xml_string(H.humanoid_mjcf(furniture_geoms_xml(o.furniture)))
                   for o in self.objects]
-        valid = [self._valid_frames(m, o) for m, o in zip(models, self.objects)]
+        valid = [self._valid_frames(m, k) for k, m in enumerate(models)]
         self._init_states = [(q, v) for q, v, _ in valid]
         self._init_refs = [r for _, _, r in valid]
         self._init_lowering = [np.flatnonzero((r >= 0) & self._ref_lowering[np.maximum(r, 0)])
@@ -305,13 +304,13 @@ class SitTask:
             self.env_object = np.random.default_rng(self.assignment_seed).integers(0, len(models), num_envs)
         return [models[k] for k in self.env_object]
 
-    def _valid_frames(self, model, obj: SeatObject) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Aligned reference frames that don't sink into this object (the paper skips
+    def _valid_frames(self, model, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Aligned reference frames that don't sink into object `k` (the paper skips
         penetrating frames during reference state init), with their reference index."""
         import mujoco
 
-        qpos, qvel, refs = self._clip_frames_for(obj)
-        self._note_reference_roots(obj, qpos, refs)
+        qpos, qvel, refs = self._clip_frames_for(self.objects[k])
+        self._note_reference_roots(k, qpos, refs)
         data = mujoco.MjData(model)
         obj_geoms = {i for i in range(model.ngeom) if model.geom(i).name.startswith("obj:")}
         keep = np.zeros(len(qpos), dtype=bool)
@@ -388,43 +387,46 @@ class SitTask:
                 seated = seated_frames(m)
                 smooth = seated[1:] == seated[:-1]  # no pair across the raise onto this seat
                 out.append(np.concatenate([frame[:-1], frame[1:], cond[1:]], axis=1)[smooth])
-        clips = sum(len(o) for o in out)
         if self.walk_demos and motion_lib is not None:
-            # The walks are a few seconds against minutes of seat clips: repeated,
-            # each time under other placements, to make `walk_demo_share` of the set.
-            walks = [self._walk_demos(motion_lib, seed=0)]
-            want = self.walk_demo_share / (1.0 - self.walk_demo_share) * clips
-            while len(walks[0]) and sum(len(w) for w in walks) < want:
-                walks.append(self._walk_demos(motion_lib, seed=len(walks)))
-            out.append(np.concatenate(walks)[:int(round(want))])
+            want = self.walk_demo_share / (1.0 - self.walk_demo_share) * sum(len(o) for o in out)
+            out.append(self._walk_demos(motion_lib, int(round(want))))
         return np.concatenate(out)
 
-    def _walk_demos(self, motion_lib, seed: int = 0) -> np.ndarray:
-        """The library's locomotion transitions, each conditioned on a training object
-        placed as standing starts place it (1-5 m away, any bearing and yaw). The sit
-        clips walk up slowly (about 0.5 m/s) while r_far asks for 1.5 m/s: with those
-        walks alone the discriminator rejects every brisk approach (D -1.1 at 3 m and
-        more, -0.8 near the seat), with the condition playing no part in it."""
-        rng = np.random.default_rng(seed)
-        out = []
+    def _walk_demos(self, motion_lib, count: int) -> np.ndarray:
+        """`count` of the library's locomotion transitions, each conditioned on a
+        training object placed as standing starts place it (1-5 m away, any bearing
+        and yaw); the walks are a few seconds against minutes of seat clips, so they
+        repeat, each time under other placements. The sit clips walk up slowly (about
+        0.5 m/s) while r_far asks for 1.5 m/s: with those walks alone the
+        discriminator rejects every brisk approach (D -1.1 at 3 m and more, -0.8 near
+        the seat), with the condition playing no part in it."""
+        walks = []
         for m in motion_lib.motions:
-            if "locomotion" not in m.tags:
-                continue
-            qv = m.qvel()
-            bs = O.body_states(m.qpos, qv)
-            frame = O.amp_frame(bs, m.qpos, qv)
-            n = m.num_frames
-            objs = [self.objects[k] for k in rng.integers(len(self.objects), size=n)]
-            dist = rng.uniform(*self.start_distance, n)
-            bearing = rng.uniform(-np.pi, np.pi, n)
-            yaw = rng.uniform(-np.pi, np.pi, n)
-            pos = np.zeros((n, 3))
-            pos[:, :2] = bs.pos[:, 0, :2] + dist[:, None] * np.stack([np.cos(bearing), np.sin(bearing)], 1)
-            corners = np.stack([F.pose_points(o.bbox_corners, p, np.degrees(y)) for o, p, y in zip(objs, pos, yaw)])
-            # (the target slot is cut off: the condition is the object features only)
-            cond = O.object_goal(bs, pos, yaw, corners, pos)[:, :O.OBJECT_FEATURE_DIM]
-            out.append(np.concatenate([frame[:-1], frame[1:], cond[1:]], axis=1))
-        return np.concatenate(out) if out else np.zeros((0, 2 * O.AMP_FRAME_DIM + O.OBJECT_FEATURE_DIM))
+            if "locomotion" in m.tags:
+                qv = m.qvel()
+                bs = O.body_states(m.qpos, qv)
+                walks.append((bs, O.amp_frame(bs, m.qpos, qv)))
+        out, total, repeat = [], 0, 0
+        while walks and total < count:
+            rng = np.random.default_rng(repeat)
+            for bs, frame in walks:
+                n = len(frame)
+                objs = [self.objects[k] for k in rng.integers(len(self.objects), size=n)]
+                dist = rng.uniform(*self.start_distance, n)
+                bearing = rng.uniform(-np.pi, np.pi, n)
+                yaw = rng.uniform(-np.pi, np.pi, n)
+                pos = np.zeros((n, 3))
+                pos[:, :2] = bs.pos[:, 0, :2] + dist[:, None] * np.stack([np.cos(bearing), np.sin(bearing)], 1)
+                corners = np.stack([F.pose_points(o.bbox_corners, p, np.degrees(y))
+                                    for o, p, y in zip(objs, pos, yaw)])
+                # (the target slot is cut off: the condition is the object features only)
+                cond = O.object_goal(bs, pos, yaw, corners, pos)[:, :O.OBJECT_FEATURE_DIM]
+                out.append(np.concatenate([frame[:-1], frame[1:], cond[1:]], axis=1))
+                total += n - 1
+            repeat += 1
+        if not out:
+            return np.zeros((0, 2 * O.AMP_FRAME_DIM + O.OBJECT_FEATURE_DIM))
+        return np.concatenate(out)[:count]
 
     def bc_motions(self, motion_lib) -> list[Motion]:
         return self.clips
