@@ -876,8 +876,13 @@ def _resting_pelvis_height(lay: SeatLayout, squash: float = 0.002, keep_feet: bo
     return hi
 
 
-SEATED_PITCH = -0.05  # the pelvis tips back a little when seated
-SEATED_ABDOMEN = 0.10  # and the spine leans forward a little
+# Seated posture: the pelvis tipped forward and the spine leaning forward a little,
+# so the centre of mass stays ahead of the buttocks. Held by the PD targets alone,
+# the earlier pose (pelvis tipped back 0.05 rad, spine forward 0.10) toppled
+# backwards off a stool in 27 % of seated starts and off backless chairs in 14 %
+# within 6 s; this one in none.
+SEATED_PITCH = 0.08
+SEATED_ABDOMEN = 0.15
 
 
 ARM_LEN = float(-H.BODY_OFFSETS[H.BODY_NAMES.index("right_lower_arm")][2]
@@ -929,14 +934,15 @@ def _balance(plan: Plan, lay: SeatLayout, need: np.ndarray, margin: float = 0.03
     return q
 
 
-def _hands_plan(plan: Plan, q: np.ndarray, weight: np.ndarray, along: float = 0.62) -> None:
+def _hands_plan(plan: Plan, q: np.ndarray, weight: np.ndarray, along: float = 0.62,
+                out: float = 0.012) -> None:
     """Hand targets blending (weight 0..1) from where the arms hang in `q` to the thighs."""
     hands = {}
     for side in ik.SIDES:
         arr = np.full((plan.num_frames, 3), np.nan)
         for i in np.flatnonzero(weight > 0):
             free = solver().body_pose(q[i], f"{side}_hand")[0]
-            arr[i] = free + (_hand_on_thigh(q[i], side, along) - free) * weight[i]
+            arr[i] = free + (_hand_on_thigh(q[i], side, along, out) - free) * weight[i]
             arr[i, 2] += 0.06 * math.sin(math.pi * weight[i])  # over the thigh, not through it
         hands[side] = arr
     plan.hands = hands
@@ -1104,6 +1110,9 @@ def seated_idle(height: float, seconds: float = 5.0, seed: int = 0, name: str | 
     return _finish(name or f"seated_idle_h{int(round(height * 100)):03d}", q, ("sit", "seated"), meta)
 
 
+HANDS_OFF_THIGH = 0.03  # m between hand and thigh as a get-up begins
+
+
 def get_up(height: float, step_away: bool = True, name: str | None = None,
            lengths=(0.3, 0.5, 0.45)) -> Motion:
     """From sitting on the seat of `sit_scene(height)`: slide forward a little, lean
@@ -1163,11 +1172,13 @@ def get_up(height: float, step_away: bool = True, name: str | None = None,
     q = _balance(plan, lay, need, margin=0.01)
     # Hands rest on the thighs until the trunk has leaned, then come away.
     hand_w = 1.0 - ease((t - (t_lean + 0.3)) / 0.6)
-    _hands_plan(plan, q, hand_w)
+    # (a little above the thighs: with the pelvis tipped forward, hands lying on them
+    # pass through the thigh as they come away)
+    _hands_plan(plan, q, hand_w, out=HANDS_OFF_THIGH)
     for side in ik.SIDES:  # no arc while the hands are still lying on the thighs
         arr = plan.hands[side]
         still = t < t_lean + 0.3
-        arr[still] = np.array([_hand_on_thigh(q[i], side) for i in np.flatnonzero(still)])
+        arr[still] = np.array([_hand_on_thigh(q[i], side, out=HANDS_OFF_THIGH) for i in np.flatnonzero(still)])
     q = solve_plan(plan)
     meta = lay.meta()
     meta["phases"] = {"seat_off": int(np.flatnonzero((t >= t_rise) & (z > pf[2] + 0.02))[0]),
