@@ -231,3 +231,20 @@ def test_high_seat_feet_come_down_before_seat_off():
     bs_first, bs_off = lowest_point(m.qpos[[0, m.meta["phases"]["seat_off"]]])
     assert bs_first > 0.02 and bs_off < 0.005, (bs_first, bs_off)
 
+
+
+def test_seated_frames_hold_on_their_seats_without_a_policy():
+    """A seated idle frame aligned to training seats of every kind stays seated with
+    its PD targets held (the old posture, pelvis tipped back, toppled backwards off
+    6 of these 30 seats)."""
+    from training.motions.build_library import seated_hold_drift
+    from training.tasks.sit import align_to_seat, clips_for_seat, furniture_geoms_xml
+
+    clips = [Motion.load(p) for p in sorted(CLIP_DIR.glob("seated_idle*.npz"))]
+    drifts = []
+    for kind in F.KINDS:
+        for s in F.furniture_split("train", 10, kind=kind):
+            f = s.build()
+            qpos, _ = align_to_seat(clips_for_seat(clips, f.seat)[0], f.seat)
+            drifts.append(seated_hold_drift(qpos[0], furniture_geoms_xml(f)))
+    assert max(drifts) < 0.15, np.round(drifts, 2)

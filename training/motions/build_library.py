@@ -182,6 +182,24 @@ def check_clip(motion: Motion, **limits: float) -> list[str]:
     return [f"{motion.name}: {p}" for p in out]
 
 
+
+def seated_hold_drift(qpos: np.ndarray, worldbody_extra: str, seconds: float = 4.0) -> float:
+    """Physics check of a seated frame: `qpos` on the seat in `worldbody_extra`,
+    the PD targets held at its own joint angles for `seconds` (no policy). Returns
+    how far the pelvis moved (m): a pose whose centre of mass is behind the buttocks
+    topples backwards off a stool and moves half a metre or more."""
+    import mujoco
+
+    model = H.build_model(worldbody_extra=worldbody_extra)
+    data = mujoco.MjData(model)
+    data.qpos[:] = qpos
+    data.ctrl[:] = qpos[7:]
+    mujoco.mj_forward(model, data)
+    start = data.qpos[:3].copy()
+    for _ in range(int(round(seconds / H.PHYSICS_DT))):
+        mujoco.mj_step(model, data)
+    return float(np.linalg.norm(data.qpos[:3] - start))
+
 HEIGHTS = (0.35, 0.42, 0.44, 0.46, 0.50, 0.55, 0.60)
 
 
