@@ -129,7 +129,8 @@ def _eval(args: argparse.Namespace) -> int:
     from training.evaluate import eval_cli
 
     return eval_cli(task=args.task, trials=args.trials, seed=args.seed,
-                    as_json=args.json, model=args.model, start_distance=args.start_distance)
+                    as_json=args.json, model=args.model, start_distance=args.start_distance,
+                    front_start=args.front)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -236,6 +237,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--model", default=None, help="ONNX file (default: from models/manifest.json)")
     p.add_argument("--start-distance", type=float, nargs=2, default=None, metavar=("MIN", "MAX"),
                    help="sit: stand this far from the object instead of 1-5 m (a diagnostic)")
+    p.add_argument("--front", action="store_true",
+                   help="sit: start 0.25-0.7 m in front of the seat at any heading, where the service's "
+                        "walk hands over (a diagnostic)")
     p.set_defaults(func=_eval)
     return parser
 

@@ -232,6 +232,21 @@ def test_interaction_eval_reports_the_issue_fields(name):
         assert set(f) == {"task", "trials", "success_rate", "mean_error_m", "fall_rate"}
 
 
+def test_front_start_sit_trials_stand_just_in_front_of_the_seat():
+    """`interscene eval sit --front`: held-out trials start where the service's walk
+    hands over, 0.25-0.7 m ahead of the seat's front edge (not 1-5 m away)."""
+    from training.evaluate import _start_trials, interaction_task
+
+    task = interaction_task("sit", 1.0, front_start=True)
+    env, state, _obs, _rng, _steps = _start_trials(task, 16, 0, 1.0)
+    env.close()
+    for i, k in enumerate(state.task["obj_index"]):
+        seat = task.objects[k].furniture.seat
+        ahead = float(np.dot(state.qpos[i, :2] - np.asarray(seat.front_center), seat.facing))
+        assert task.front_start_m[0] - 0.01 < ahead < task.front_start_m[1] + 0.01
+    assert interaction_task("sit", 1.0).front_start_share == 0.0
+
+
 def test_a_resumed_run_keeps_its_hyperparameters(tmp_path):
     from training.train import run_config
 
