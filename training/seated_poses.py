@@ -1,9 +1,10 @@
 """Seated pose sampling: the trained sit policy makes the get-up policy's start states.
 
     python -m training.seated_poses [--per-object 300] [--out training/runs/getup/seated_poses.npz]
+                                    [--front-start-share S]
 
 The sit policy (models/sit.onnx) runs on every training object from random 1-5 m
-starts. Once the root has held within 20 cm of the sit target for a while, each
+starts (a share S of them just in front of the seat). Once the root has held within 20 cm of the sit target for a while, each
 later state is a candidate; it is kept only if it passes the checks a seated person
 passes: the pelvis or thighs touch the seat (no floating), nothing sinks more than
 1 cm into the object, and the pelvis is over the seat. The database stores qpos and
@@ -23,6 +24,7 @@ from training.tasks.sit import SUCCESS_RADIUS, SitTask
 SETTLE_STEPS = 30  # steps within the target radius before states count as seated
 MAX_PENETRATION = 0.01
 SEAT_CONTACT_BODIES = ("pelvis", "right_thigh", "left_thigh")
+KEEP_EVERY = 10  # control steps between the states one trial contributes
 
 
 def seated_checks(model, data, seat, obj_geoms: set[int]) -> bool:
@@ -46,11 +48,16 @@ def seated_checks(model, data, seat, obj_geoms: set[int]) -> bool:
 
 
 def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8, seconds: float = 10.0,
-                        seed: int = 0, max_rounds: int = 20) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+                        seed: int = 0, max_rounds: int = 20, front_start_share: float = 0.0,
+                        every: int = KEEP_EVERY) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+    """Up to `per_object` seated states per training object, from sit trials 1-5 m
+    away (or, a `front_start_share` of them, just in front of the seat, where the
+    service's walk hands over); a trial contributes one state every `every` steps
+    once settled, so a database is many sit-downs, not a few held poses."""
     from training.env import BatchedEnv
     from training.motion_lib import MotionLibrary
 
-    task = SitTask(iet_steps=None, clip_init_prob=0.0, episode_s=seconds)
+    task = SitTask(iet_steps=None, clip_init_prob=0.0, episode_s=seconds, front_start_share=front_start_share)
     n_obj = len(task.objects)
     env = BatchedEnv(task, MotionLibrary.from_dir(tags=("idle", "locomotion")), n_obj * envs_per_object)
     rng = np.random.default_rng(seed)
@@ -69,7 +76,7 @@ def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8,
             err = np.linalg.norm(target - state.qpos[:, :3], axis=1)
             near = np.where(err < SUCCESS_RADIUS, near + 1, 0)
             near[out.terminated | out.truncated] = 0
-            for i in np.flatnonzero(near > SETTLE_STEPS):
+            for i in np.flatnonzero((near > SETTLE_STEPS) & ((near - SETTLE_STEPS) % every == 1)):
                 o = int(state.task["obj_index"][i])
                 if len(kept[o]) >= per_object:
                     continue
@@ -108,8 +115,11 @@ def main() -> None:
     parser.add_argument("--per-object", type=int, default=300)
     parser.add_argument("--out", default="training/runs/getup/seated_poses.npz")
     parser.add_argument("--model", default=str(MODELS_DIR / "sit.onnx"))
+    parser.add_argument("--front-start-share", type=float, default=0.0,
+                        help="share of trials that start just in front of the seat instead of 1-5 m away")
     args = parser.parse_args()
-    db = sample_seated_poses(OnnxPolicy(Path(args.model)), per_object=args.per_object)
+    db = sample_seated_poses(OnnxPolicy(Path(args.model)), per_object=args.per_object,
+                             front_start_share=args.front_start_share)
     save_database(db, Path(args.out))
     counts = [len(q) for q, _ in db.values()]
     print(f"{len(db)} objects, {sum(counts)} seated states (min {min(counts) if counts else 0} per object)"
