@@ -395,3 +395,42 @@ def test_clip_start_eval_bins_every_start():
     rows = clip_start_eval(OnnxPolicy(_model_path("sit", None)), starts=16, seconds=0.2)
     assert len(rows) == len(BINS_S) and sum(r["starts"] for r in rows) == 16
     assert all(r["reached"] is None or 0.0 <= r["reached"] <= 1.0 for r in rows)
+
+
+def test_sit_bc_pairs_are_observed_as_the_policy_observes_them(tmp_path):
+    """SitTask.bc_pairs: each pair's observation is what BatchedEnv.observe gives for
+    that aligned clip state on that object; with `bc_weight` the trainer fits them."""
+    from services import observations as O
+
+    task = SitTask(objects_per_kind=1)
+    obs, actions = task.bc_pairs()
+    assert obs.shape[1] == O.CHARACTER_STATE_DIM + task.goal_dim and actions.shape == (len(obs), 28)
+    assert np.abs(actions).max() <= 1.0
+    # The first pair of object 0 is the first kept frame of its first aligned clip.
+    from training.tasks.sit import align_to_seat, clips_for_seat, seated_frames
+
+    obj = task.objects[0]
+    m = clips_for_seat(task.clips, obj.furniture.seat)[0]
+    qpos, qvel = align_to_seat(m, obj.furniture.seat)
+    keep = (task._lowering_frames(m) | seated_frames(m))[:-1]
+    f = int(np.flatnonzero(keep)[0])
+    lib = MotionLibrary.from_dir(tags=("idle",))
+    env = BatchedEnv(task, lib, 1, nthread=1)
+    state = env.initial_state(np.random.default_rng(0))
+    state.physics[:] = 0.0
+    state.qpos[:] = qpos[f]
+    state.qvel[:] = qvel[f]
+    state.task["obj_index"][:] = 0
+    assert np.allclose(env.observe(state)[0], obs[0], atol=1e-5)
+    env.close()
+
+    lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
+    env = BatchedEnv(task, lib, SMALL["num_envs"], nthread=1)
+    trainer = AmpPpo(AmpPpoConfig(**SMALL, bc_weight=1.0), env, task.demo_amp(lib), tmp_path / "run")
+    trainer.train(iterations=2)
+    log = [json.loads(line) for line in (tmp_path / "run" / "log.jsonl").read_text().splitlines()]
+    assert all(r["bc_loss"] > 0.0 for r in log)
+    env.close()
+    with pytest.raises(ValueError, match="bc_pairs"):
+        AmpPpo(AmpPpoConfig(**SMALL, bc_weight=1.0), BatchedEnv(FollowTask(), lib, 4, nthread=1),
+               lib.amp_transitions(), tmp_path / "run2")

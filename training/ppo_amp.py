@@ -55,6 +55,12 @@ class AmpPpoConfig:
     # the start clip, from this weight down to 0 over this many env-steps.
     imitation_weight: float = 1.0
     imitation_anneal_steps: int = 40_000_000
+    # Behaviour-cloning term on the task's reference (observation, action) pairs
+    # (tasks with `bc_pairs`, e.g. sit: the turn, the lowering and the seated frames
+    # aligned to every training object), added to the actor loss with this weight
+    # in every minibatch; 0 turns it off. It keeps the policy's knees and hips at
+    # the clips' while PPO explores: RL alone settled on stiff legs on the seat.
+    bc_weight: float = 0.0
     obs_clip: float = 5.0
     # Autocast the discriminator to bf16 on CPUs with AMX. Never the actor: bf16's
     # 8-bit mantissa turns the PPO ratio of a 28-D Gaussian with std 0.055 into noise.
@@ -210,6 +216,13 @@ class AmpPpo:
         self.replay_fill = 0
         self.replay_next = 0
         self.storage = Rollout.allocate(cfg.horizon, cfg.num_envs, obs_dim, act_dim, amp_dim)
+        self.bc_obs = self.bc_actions = None
+        if cfg.bc_weight > 0.0:
+            if not hasattr(env.task, "bc_pairs"):
+                raise ValueError(f"bc_weight > 0 needs a task with bc_pairs; {type(env.task).__name__} has none")
+            bc_obs, bc_actions = env.task.bc_pairs()
+            self.bc_obs = torch.as_tensor(bc_obs, dtype=torch.float32)
+            self.bc_actions = torch.as_tensor(bc_actions, dtype=torch.float32)
         self.iteration = 0
         self.env_steps = 0
         self.train_seconds = 0.0
@@ -302,7 +315,7 @@ class AmpPpo:
         returns_n = (returns - v_shift) / v_scale
         mb = n // cfg.minibatches
         log = {"policy_loss": 0.0, "value_loss": 0.0, "disc_loss": 0.0, "disc_demo": 0.0,
-               "disc_policy": 0.0, "grad_penalty": 0.0, "clip_frac": 0.0, "kl": 0.0}
+               "disc_policy": 0.0, "grad_penalty": 0.0, "clip_frac": 0.0, "kl": 0.0, "bc_loss": 0.0}
         count = 0
         for _ in range(cfg.epochs):
             perm = torch.randperm(n)
@@ -332,6 +345,11 @@ class AmpPpo:
                 # Keep the action means inside the valid range.
                 bound = torch.clamp(mean.abs() - 1.0, min=0.0).pow(2).sum(-1).mean()
                 loss = pl + 0.5 * vl + 10.0 * bound
+                if self.bc_obs is not None:
+                    pick = torch.randint(0, self.bc_obs.shape[0], (len(idx),))
+                    bc = (self.actor(self.bc_obs[pick]) - self.bc_actions[pick]).pow(2).mean()
+                    loss = loss + cfg.bc_weight * bc
+                    log["bc_loss"] += float(bc.detach())
                 self.opt.zero_grad(set_to_none=True)
                 loss.backward()
                 pl, vl = pl.detach(), vl.detach()

@@ -428,6 +428,28 @@ class SitTask:
             return np.zeros((0, 2 * O.AMP_FRAME_DIM + O.OBJECT_FEATURE_DIM))
         return np.concatenate(out)[:count]
 
+    def bc_pairs(self) -> tuple[np.ndarray, np.ndarray]:
+        """Reference (observation, action) pairs for the trainer's behaviour-cloning
+        term: the frames of the sit clips aligned to every training object from the
+        turn (`lowering_s` before the seat) on, seated frames included, each observed
+        as the policy observes that state on that object (character state + object
+        goal from services.observations), labelled with the action whose PD target is
+        a little past the next frame's pose (training/bc.py's rule)."""
+        obs, act = [], []
+        for obj in self.objects:
+            for m in clips_for_seat(self.clips, obj.furniture.seat):
+                qpos, qvel = align_to_seat(m, obj.furniture.seat)
+                seated = seated_frames(m)
+                keep = (self._lowering_frames(m) | seated)[:-1] & (seated[1:] == seated[:-1])
+                if not keep.any():
+                    continue
+                bs = O.body_states(qpos, qvel)
+                o = np.concatenate([O.character_state(bs), obj.features(bs)], axis=1)[:-1]
+                target = qpos[1:, 7:] + 0.5 * (qpos[1:, 7:] - qpos[:-1, 7:])
+                obs.append(o[keep])
+                act.append(np.clip(H.target_to_action(target), -1.0, 1.0)[keep])
+        return np.concatenate(obs), np.concatenate(act)
+
     def bc_motions(self, motion_lib) -> list[Motion]:
         return self.clips
 
