@@ -130,7 +130,7 @@ def _eval(args: argparse.Namespace) -> int:
 
     return eval_cli(task=args.task, trials=args.trials, seed=args.seed,
                     as_json=args.json, model=args.model, start_distance=args.start_distance,
-                    front_start=args.front)
+                    front_start=args.front, seated_db=args.seated_db)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -240,6 +240,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--front", action="store_true",
                    help="sit: start 0.25-0.7 m in front of the seat at any heading, where the service's "
                         "walk hands over (a diagnostic)")
+    p.add_argument("--seated-db", default=None,
+                   help="getup: start from the sit policy's seated states on the test objects "
+                        "(python -m training.seated_poses --split test) instead of seated clip frames")
     p.set_defaults(func=_eval)
     return parser
 

@@ -434,3 +434,25 @@ def test_sit_bc_pairs_are_observed_as_the_policy_observes_them(tmp_path):
     with pytest.raises(ValueError, match="bc_pairs"):
         AmpPpo(AmpPpoConfig(**SMALL, bc_weight=1.0), BatchedEnv(FollowTask(), lib, 4, nthread=1),
                lib.amp_transitions(), tmp_path / "run2")
+
+
+def test_getup_eval_starts_from_a_seated_database(tmp_path):
+    """`interscene eval getup --seated-db`: the held-out trials start from the
+    database's states on the test objects (here: a database of 2 states per object)."""
+    from training.evaluate import eval_interaction, interaction_task
+    from training.seated_poses import save_database
+    from worker.stub_policy import hold_action
+
+    clip_task = interaction_task("getup", 1.0)
+    clip_task.build_models(1)
+    db = {o: (q[:2], v[:2]) for o, (q, v) in enumerate(clip_task._init_states)}
+    save_database(db, tmp_path / "test_seated.npz")
+    task = interaction_task("getup", 1.0, seated_db=str(tmp_path / "test_seated.npz"))
+    task.build_models(1)
+    assert all(len(q) == 2 for q, _ in task._init_states)
+
+    def hold(obs):
+        return np.tile(hold_action(), (len(obs), 1)).astype(np.float64)
+
+    r = eval_interaction(hold, "getup", trials=4, seed=0, seconds=1.0, seated_db=str(tmp_path / "test_seated.npz"))
+    assert r["trials"] == 4 and r["success_rate"] == 0.0  # the standing PD pose held: no rise in 1 s

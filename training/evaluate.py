@@ -61,11 +61,13 @@ def follow_task(seconds: float):
 
 
 def interaction_task(task_name: str, seconds: float, start_distance: tuple[float, float] = (1.0, 5.0),
-                     front_start: bool = False):
+                     front_start: bool = False, seated_db: str | None = None):
     """Held-out sit / get-up trials: each a random test object (never trained on);
     sit trials start standing `start_distance` m from it (the issue's 1-5 m), or with
     `front_start` just in front of its seat at any heading (SitTask.front_start_m),
-    where the service's walk hands over to the sit policy."""
+    where the service's walk hands over to the sit policy. Get-up trials start from
+    the seated clip frames aligned to the object or, with `seated_db`, from the sit
+    policy's seated states on it (`python -m training.seated_poses --split test`)."""
     from training.tasks.sit import GetUpTask, SitTask
 
     if task_name == "sit":
@@ -73,7 +75,8 @@ def interaction_task(task_name: str, seconds: float, start_distance: tuple[float
                        episode_s=seconds + 1.0, start_distance=tuple(start_distance),
                        front_start_share=1.0 if front_start else 0.0)
     else:
-        task = GetUpTask(split="test", objects_per_kind=10, iet_steps=None, episode_s=seconds + 1.0)
+        task = GetUpTask(split="test", objects_per_kind=10, iet_steps=None, episode_s=seconds + 1.0,
+                         seated_db=seated_db)
     task.assignment_seed = EVAL_SEED_OFFSET  # the trial -> object draw
     return task
 
@@ -127,7 +130,7 @@ def _max_object_penetration(env, state) -> np.ndarray:
 
 def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: float = 10.0,
                      penetration_every: int = 5, start_distance: tuple[float, float] = (1.0, 5.0),
-                     front_start: bool = False) -> dict:
+                     front_start: bool = False, seated_db: str | None = None) -> dict:
     """Sit: a random test object 1-5 m away at a random orientation, character standing.
     Get-up: a seated start on a test object. Success: root within 20 cm of the target,
     without a fall. A sit trial runs its full time (in the service the sit policy also
@@ -136,7 +139,7 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
     from training.tasks.sit import SUCCESS_RADIUS
     from worker.scheduler import HOLD_S
 
-    task = interaction_task(task_name, seconds, start_distance, front_start)
+    task = interaction_task(task_name, seconds, start_distance, front_start, seated_db)
     task.assignment_seed = EVAL_SEED_OFFSET + seed  # each trial: a random test object
     env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
     active = np.ones(trials, dtype=bool)
@@ -180,7 +183,7 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
 
 def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = False,
              model: str | None = None, start_distance: tuple[float, float] | None = None,
-             front_start: bool = False) -> int:
+             front_start: bool = False, seated_db: str | None = None) -> int:
     """`start_distance` (sit only): other standing distances than the issue's 1-5 m;
     `front_start` (sit only): just in front of the seat, where the service starts
     the sit policy after walking there. Both are diagnostics beside the issue's figure."""
@@ -192,11 +195,14 @@ def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = Fals
     else:
         result = eval_interaction(policy, task, trials, seed,
                                   start_distance=tuple(start_distance or (1.0, 5.0)),
-                                  front_start=front_start and task == "sit")
+                                  front_start=front_start and task == "sit",
+                                  seated_db=seated_db if task == "getup" else None)
         if start_distance:
             result["start_distance_m"] = list(start_distance)
         if front_start and task == "sit":
             result["start"] = "front"
+        if seated_db and task == "getup":
+            result["seated_db"] = str(seated_db)
     result["wall_s"] = round(time.time() - t0, 1)
     if not as_json:
         for k, v in result.items():

@@ -49,15 +49,19 @@ def seated_checks(model, data, seat, obj_geoms: set[int]) -> bool:
 
 def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8, seconds: float = 10.0,
                         seed: int = 0, max_rounds: int = 20, front_start_share: float = 0.0,
-                        every: int = KEEP_EVERY) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+                        every: int = KEEP_EVERY, split: str = "train", objects_per_kind: int = 30
+                        ) -> dict[int, tuple[np.ndarray, np.ndarray]]:
     """Up to `per_object` seated states per training object, from sit trials 1-5 m
     away (or, a `front_start_share` of them, just in front of the seat, where the
     service's walk hands over); a trial contributes one state every `every` steps
-    once settled, so a database is many sit-downs, not a few held poses."""
+    once settled, so a database is many sit-downs, not a few held poses. `split`
+    "test" (10 objects per kind, as `interscene eval getup` uses) makes the
+    held-out get-up starts."""
     from training.env import BatchedEnv
     from training.motion_lib import MotionLibrary
 
-    task = SitTask(iet_steps=None, clip_init_prob=0.0, episode_s=seconds, front_start_share=front_start_share)
+    task = SitTask(iet_steps=None, clip_init_prob=0.0, episode_s=seconds, front_start_share=front_start_share,
+                   split=split, objects_per_kind=objects_per_kind)
     n_obj = len(task.objects)
     env = BatchedEnv(task, MotionLibrary.from_dir(tags=("idle", "locomotion")), n_obj * envs_per_object)
     rng = np.random.default_rng(seed)
@@ -117,9 +121,12 @@ def main() -> None:
     parser.add_argument("--model", default=str(MODELS_DIR / "sit.onnx"))
     parser.add_argument("--front-start-share", type=float, default=0.0,
                         help="share of trials that start just in front of the seat instead of 1-5 m away")
+    parser.add_argument("--split", choices=["train", "test"], default="train",
+                        help="test: the held-out objects of `interscene eval getup --seated-db`")
     args = parser.parse_args()
     db = sample_seated_poses(OnnxPolicy(Path(args.model)), per_object=args.per_object,
-                             front_start_share=args.front_start_share)
+                             front_start_share=args.front_start_share, split=args.split,
+                             objects_per_kind=30 if args.split == "train" else 10)
     save_database(db, Path(args.out))
     counts = [len(q) for q, _ in db.values()]
     print(f"{len(db)} objects, {sum(counts)} seated states (min {min(counts) if counts else 0} per object)"
