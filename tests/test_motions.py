@@ -189,8 +189,9 @@ def test_sit_clips_carry_a_matching_seat(path):
     w, z = seated[3], seated[6]
     yaw = 2 * math.atan2(z, w)
     assert abs((yaw - math.radians(seat["facing_yaw_deg"]) + math.pi) % (2 * math.pi) - math.pi) < 0.15
-    np.testing.assert_allclose(m.meta["seated_pelvis"], G.sit_scene(seat["height"]).to_world(
-        G.seat_layout(seat["height"]).pelvis), atol=1e-6)
+    # (the seat's own frame: the near sit-downs stand their seat closer to the start)
+    lay = G.seat_layout(seat["height"], centre=seat["center"][:2], facing=math.radians(seat["facing_yaw_deg"]))
+    np.testing.assert_allclose(m.meta["seated_pelvis"], lay.to_world(lay.pelvis), atol=1e-6)
 
 
 def test_sit_down_phases_look_like_sitting():

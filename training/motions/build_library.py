@@ -201,6 +201,7 @@ def seated_hold_drift(qpos: np.ndarray, worldbody_extra: str, seconds: float = 4
     return float(np.linalg.norm(data.qpos[:3] - start))
 
 HEIGHTS = (0.35, 0.42, 0.44, 0.46, 0.50, 0.55, 0.60)
+NEAR_APPROACH = (0.2, 0.3)  # steps of the sit-downs that start in front of the seat
 
 
 def generated_motions() -> list[Motion]:
@@ -216,6 +217,9 @@ def generated_motions() -> list[Motion]:
         tag = f"h{int(round(h * 100)):03d}"
         out.append(G.sit_down(h, turn=1 if k % 2 == 0 else -1))
         out.append(G.sit_down(h, turn=-1 if k % 2 == 0 else 1, name=f"sit_down_{tag}_b"))
+        # From standing just in front of the seat, facing it (two short steps, the
+        # turn, the lowering): where the service's walk hands over to the sit policy.
+        out.append(G.sit_down(h, turn=1 if k % 2 == 0 else -1, lengths=NEAR_APPROACH, name=f"sit_down_{tag}_near"))
         out.append(G.seated_idle(h, seconds=5.0))
         out.append(G.get_up(h))
     out.append(G.get_up(0.42, step_away=False))
