@@ -69,7 +69,7 @@ def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8,
     obj_geoms = {i for i in range(env.model.ngeom) if env.model.geom(i).name.startswith("obj:")}
     kept: dict[int, list[tuple[np.ndarray, np.ndarray]]] = {i: [] for i in range(n_obj)}
     steps = int(round(seconds / H.CONTROL_DT))
-    for _ in range(max_rounds):
+    for _r in range(max_rounds):
         state = env.initial_state(rng)
         obs = env.observe(state)
         near = np.zeros(env.num_envs, dtype=np.int64)
@@ -90,7 +90,10 @@ def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8,
                 mujoco.mj_forward(model, data)
                 if seated_checks(model, data, task.objects[o].furniture.seat, obj_geoms):
                     kept[o].append((state.qpos[i].copy(), state.qvel[i].copy()))
-        if all(len(v) >= per_object for v in kept.values()):
+        counts = [len(v) for v in kept.values()]
+        print(f"round {_r + 1}: {sum(counts)} seated states, {sum(c >= per_object for c in counts)} of "
+              f"{n_obj} objects full, fewest {min(counts)}", flush=True)
+        if all(c >= per_object for c in counts):
             break
     env.close()
     return {o: (np.array([q for q, _ in v]), np.array([v_ for _, v_ in v])) for o, v in kept.items() if v}
@@ -121,11 +124,13 @@ def main() -> None:
     parser.add_argument("--model", default=str(MODELS_DIR / "sit.onnx"))
     parser.add_argument("--front-start-share", type=float, default=0.0,
                         help="share of trials that start just in front of the seat instead of 1-5 m away")
+    parser.add_argument("--max-rounds", type=int, default=20, help="rounds of 10 s trials at most")
     parser.add_argument("--split", choices=["train", "test"], default="train",
                         help="test: the held-out objects of `interscene eval getup --seated-db`")
     args = parser.parse_args()
     db = sample_seated_poses(OnnxPolicy(Path(args.model)), per_object=args.per_object,
                              front_start_share=args.front_start_share, split=args.split,
+                             max_rounds=args.max_rounds,
                              objects_per_kind=30 if args.split == "train" else 10)
     save_database(db, Path(args.out))
     counts = [len(q) for q, _ in db.values()]
