@@ -456,3 +456,42 @@ def test_getup_eval_starts_from_a_seated_database(tmp_path):
 
     r = eval_interaction(hold, "getup", trials=4, seed=0, seconds=1.0, seated_db=str(tmp_path / "test_seated.npz"))
     assert r["trials"] == 4 and r["success_rate"] == 0.0  # the standing PD pose held: no rise in 1 s
+
+
+def test_seated_checks_keep_a_seated_frame_and_reject_lying_back():
+    """The database's checks pass an aligned seated clip frame on a stool and reject
+    the same body tipped back 75 degrees about the pelvis (lying across the seat with
+    the feet in the air), which touches the seat just as well."""
+    import mujoco
+
+    from services import humanoid as H
+    from services.motion import quat_mul
+    from training.seated_poses import seated_checks
+    from training.tasks.sit import furniture_geoms_xml
+
+    task = GetUpTask(objects_per_kind=2)
+    task.build_models(1)
+    k = next(i for i, o in enumerate(task.objects) if o.furniture.kind == "stool")
+    model = mujoco.MjModel.from_xml_string(H.humanoid_mjcf(furniture_geoms_xml(task.objects[k].furniture)))
+    data = mujoco.MjData(model)
+    obj_geoms = {i for i in range(model.ngeom) if model.geom(i).name.startswith("obj:")}
+    seat = task.objects[k].furniture.seat
+    data.qpos[:] = task._init_states[k][0][0]
+    data.ctrl[:] = data.qpos[7:]
+    for _ in range(60):  # settle onto the seat (the aligned frame hovers a few mm)
+        mujoco.mj_step(model, data)
+    data.qvel[:] = 0.0
+    mujoco.mj_forward(model, data)
+    assert seated_checks(model, data, seat, obj_geoms)
+    q = data.qpos.copy()
+    # Tip back about the seat's lateral axis (the seat faces `facing`).
+    fx, fy = seat.facing
+    axis = np.array([fy, -fx, 0.0])  # turning about it takes the head backwards
+    half = np.radians(75) / 2
+    tilt = np.concatenate([[np.cos(half)], np.sin(half) * axis])
+    q[3:7] = quat_mul(tilt[None], q[None, 3:7])[0]
+    data.qpos[:] = q
+    mujoco.mj_forward(model, data)
+    head_minus_pelvis = data.xpos[H.BODY_NAMES.index("head") + 1][2] - data.xpos[1][2]
+    assert head_minus_pelvis < 0.35
+    assert not seated_checks(model, data, seat, obj_geoms)

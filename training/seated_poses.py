@@ -25,11 +25,16 @@ SETTLE_STEPS = 30  # steps within the target radius before states count as seate
 MAX_PENETRATION = 0.01
 SEAT_CONTACT_BODIES = ("pelvis", "right_thigh", "left_thigh")
 KEEP_EVERY = 10  # control steps between the states one trial contributes
+# A seated person's head is well above the pelvis and the feet are below it: the
+# first sampling (session 5) kept poses lying across a chair with the legs in the
+# air, which pass the contact and footprint checks.
+MIN_HEAD_ABOVE_PELVIS = 0.35
 
 
 def seated_checks(model, data, seat, obj_geoms: set[int]) -> bool:
     """Pelvis or thighs on the object, nothing deeper than 1 cm into it, pelvis above
-    the seat surface's footprint."""
+    the seat surface's footprint, upright (head at least MIN_HEAD_ABOVE_PELVIS above
+    the pelvis, both feet below it)."""
     contact_bodies = {H.BODY_NAMES.index(b) + 1 for b in SEAT_CONTACT_BODIES}
     touching = False
     for c in data.contact[: data.ncon]:
@@ -44,7 +49,10 @@ def seated_checks(model, data, seat, obj_geoms: set[int]) -> bool:
     rel = pelvis[:2] - np.asarray(seat.center[:2])
     along, across = rel @ facing, rel @ np.array([-facing[1], facing[0]])
     over_seat = abs(along) <= seat.depth / 2 + 0.05 and abs(across) <= seat.width / 2
-    return touching and over_seat and pelvis[2] > seat.height
+    head = data.xpos[H.BODY_NAMES.index("head") + 1]
+    feet = data.xpos[H.FOOT_BODY_IDS + 1]
+    upright = head[2] - pelvis[2] >= MIN_HEAD_ABOVE_PELVIS and bool((feet[:, 2] < pelvis[2]).all())
+    return touching and over_seat and pelvis[2] > seat.height and upright
 
 
 def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8, seconds: float = 10.0,
