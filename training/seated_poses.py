@@ -4,10 +4,11 @@
                                     [--front-start-share S]
 
 The sit policy (models/sit.onnx) runs on every training object from random 1-5 m
-starts (a share S of them just in front of the seat). Once the root has held within 20 cm of the sit target for a while, each
-later state is a candidate; it is kept only if it passes the checks a seated person
-passes: the pelvis or thighs touch the seat (no floating), nothing sinks more than
-1 cm into the object, and the pelvis is over the seat. The database stores qpos and
+starts (a share S of them just in front of the seat). Once the root has held within
+20 cm of the sit target for a while, later states are candidates; one is kept only
+if it passes the checks a seated person passes: the pelvis or thighs touch the seat
+(no floating), nothing sinks more than 1 cm into the object, the pelvis is over the
+seat, and the body is upright (head well above the pelvis, feet below it). The database stores qpos and
 qvel per object, and GetUpTask(seated_db=...) starts its episodes from it.
 """
 from __future__ import annotations
