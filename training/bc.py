@@ -21,11 +21,16 @@ def bc_dataset(motions, demo_goals) -> tuple[np.ndarray, np.ndarray]:
         qv = m.qvel()
         bs = O.body_states(m.qpos, qv)
         o = np.concatenate([O.character_state(bs), demo_goals(m)], axis=1)[:-1]
-        # PD lag: aim a little past the next pose along its velocity.
-        target = m.qpos[1:, 7:] + 0.5 * (m.qpos[1:, 7:] - m.qpos[:-1, 7:])
         obs.append(o)
-        act.append(np.clip(H.target_to_action(target), -1.0, 1.0))
+        act.append(next_pose_actions(m.qpos))
     return np.concatenate(obs), np.concatenate(act)
+
+
+def next_pose_actions(qpos: np.ndarray) -> np.ndarray:
+    """(frames - 1, 28) the action of each frame of a clip: the PD target a little
+    past the next frame's joint angles along their velocity (the PD lags)."""
+    target = qpos[1:, 7:] + 0.5 * (qpos[1:, 7:] - qpos[:-1, 7:])
+    return np.clip(H.target_to_action(target), -1.0, 1.0)
 
 
 def pretrain_actor(actor, obs: np.ndarray, actions: np.ndarray, steps: int = 3000,

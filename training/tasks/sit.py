@@ -150,6 +150,14 @@ def align_to_seat(motion: Motion, seat: F.Seat) -> tuple[np.ndarray, np.ndarray]
     return qpos, qvel
 
 
+def aligned_clips(clips: list[Motion], seat: F.Seat):
+    """(clip, qpos, qvel) of the clips that fit `seat` best (clips_for_seat), each
+    aligned to it (align_to_seat)."""
+    for m in clips_for_seat(clips, seat):
+        qpos, qvel = align_to_seat(m, seat)
+        yield m, qpos, qvel
+
+
 @dataclass
 class SitTask:
     episode_s: float = 10.0
@@ -235,8 +243,7 @@ class SitTask:
         if not self.clips:
             return np.zeros((0, H.QPOS_SIZE)), np.zeros((0, H.QVEL_SIZE)), np.zeros(0, np.int64)
         qs, vs, refs = [], [], []
-        for m in clips_for_seat(self.clips, obj.furniture.seat):
-            q, v = align_to_seat(m, obj.furniture.seat)
+        for m, q, v in aligned_clips(self.clips, obj.furniture.seat):
             qs.append(q)
             vs.append(v)
             refs.append(self._ref_index(m, np.arange(m.num_frames)))
@@ -379,8 +386,7 @@ class SitTask:
         `walk_demos`, the motion library's walks join them (see _walk_demos)."""
         out = []
         for obj in self.objects:
-            for m in clips_for_seat(self.clips, obj.furniture.seat):
-                qpos, qvel = align_to_seat(m, obj.furniture.seat)
+            for m, qpos, qvel in aligned_clips(self.clips, obj.furniture.seat):
                 bs = O.body_states(qpos, qvel)
                 frame = O.amp_frame(bs, qpos, qvel)
                 cond = obj.features(bs)[:, :O.OBJECT_FEATURE_DIM]
@@ -434,20 +440,20 @@ class SitTask:
         turn (`lowering_s` before the seat) on, seated frames included, each observed
         as the policy observes that state on that object (character state + object
         goal from services.observations), labelled with the action whose PD target is
-        a little past the next frame's pose (training/bc.py's rule)."""
+        a little past the next frame's pose (training/bc.py)."""
+        from training.bc import next_pose_actions
+
         obs, act = [], []
         for obj in self.objects:
-            for m in clips_for_seat(self.clips, obj.furniture.seat):
-                qpos, qvel = align_to_seat(m, obj.furniture.seat)
+            for m, qpos, qvel in aligned_clips(self.clips, obj.furniture.seat):
                 seated = seated_frames(m)
                 keep = (self._lowering_frames(m) | seated)[:-1] & (seated[1:] == seated[:-1])
                 if not keep.any():
                     continue
                 bs = O.body_states(qpos, qvel)
                 o = np.concatenate([O.character_state(bs), obj.features(bs)], axis=1)[:-1]
-                target = qpos[1:, 7:] + 0.5 * (qpos[1:, 7:] - qpos[:-1, 7:])
                 obs.append(o[keep])
-                act.append(np.clip(H.target_to_action(target), -1.0, 1.0)[keep])
+                act.append(next_pose_actions(qpos)[keep])
         return np.concatenate(obs), np.concatenate(act)
 
     def bc_motions(self, motion_lib) -> list[Motion]:
@@ -512,8 +518,7 @@ class GetUpTask(SitTask):
     def _clip_frames_for(self, obj: SeatObject) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Seated frames only: seated idle clips, and get-up clips before the seat-off."""
         qs, vs, refs = [], [], []
-        for m in clips_for_seat(self.init_clips, obj.furniture.seat):
-            q, v = align_to_seat(m, obj.furniture.seat)
+        for m, q, v in aligned_clips(self.init_clips, obj.furniture.seat):
             seated = seated_frames(m)
             qs.append(q[seated])
             vs.append(v[seated])
