@@ -107,6 +107,8 @@ def _train(args: argparse.Namespace) -> int:
         options["iet_steps"] = None if args.iet == "off" else int(args.iet)
     if args.seated_db:
         options["seated_db"] = args.seated_db
+    if args.seated_db_share is not None:
+        options["seated_db_share"] = args.seated_db_share
     if args.start_distance:
         options["start_distance"] = tuple(args.start_distance)
     if args.lowering_share is not None:
@@ -199,6 +201,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--iet", default=None, help="sit/getup: interaction early termination steps, or 'off'")
     p.add_argument("--seated-db", default=None, help="getup: seated states from training/seated_poses.py")
+    p.add_argument("--seated-db-share", type=float, default=None,
+                   help="getup: share of starts from the database on the objects it covers (default 1; "
+                        "the rest from the aligned seated clip frames)")
     p.add_argument("--no-export", action="store_true", help="don't refresh models/ (ablation runs)")
     p.add_argument("--start-distance", type=float, nargs=2, default=None, metavar=("MIN", "MAX"),
                    help="sit: standing starts this far from the object (default 1 5; the eval's range)")

@@ -150,7 +150,8 @@ def test_library_has_the_expected_families():
               "turn_right_180", "side_step_left", "side_step_right", "back_step"):
         assert n in names, n
     for h in ("035", "042", "044", "046", "050", "055", "060"):
-        for n in (f"sit_down_h{h}", f"sit_down_h{h}_b", f"seated_idle_h{h}", f"get_up_h{h}"):
+        for n in (f"sit_down_h{h}", f"sit_down_h{h}_b", f"sit_down_h{h}_near", f"sit_down_h{h}_side_left",
+                  f"sit_down_h{h}_side_right", f"sit_down_h{h}_side_far", f"seated_idle_h{h}", f"get_up_h{h}"):
             assert n in names, n
     lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
     assert {"walk", "idle_stand", "walk_start_stop", "back_step"} <= {m.name for m in lib.motions}
@@ -211,6 +212,23 @@ def test_sit_down_phases_look_like_sitting():
     assert abd.max() > 0.15
     # It turned around: the clip starts facing +x and sits facing the seat's way (-x).
     assert abs(2 * math.atan2(q[-1, 6], q[-1, 3])) > 2.8
+
+
+@pytest.mark.parametrize("name,turn", [("sit_down_h042_side_left", 1), ("sit_down_h042_side_right", -1)])
+def test_side_sit_downs_arrive_along_the_front_and_turn_a_quarter(name, turn):
+    m = Motion.load(CLIP_DIR / f"{name}.npz")
+    q, seat = m.qpos, m.meta["seat"]
+    # The seat faces across the walk (+x), from the side the character turns away from.
+    assert abs(seat["facing_yaw_deg"] - turn * 90.0) < 1e-6
+    assert np.sign(q[0, 1] - seat["center"][1]) == turn
+    # It starts beside the seat (ahead of its front edge, level with it along x),
+    # facing along the front, and ends seated having turned a quarter, not a half.
+    assert abs(2 * math.atan2(q[0, 6], q[0, 3])) < 0.15
+    assert abs(q[0, 0] - seat["center"][0]) < 0.6
+    yaw_end = 2 * math.atan2(q[-1, 6], q[-1, 3])
+    assert abs(yaw_end - turn * math.pi / 2) < 0.15
+    heading = np.unwrap(2 * np.arctan2(q[:, 6], q[:, 3]))
+    assert np.ptp(heading) < 0.6 * math.pi  # no extra half turn on the way
 
 
 @pytest.mark.parametrize("name", ["get_up_h042", "get_up_h060"])

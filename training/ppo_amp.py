@@ -10,6 +10,7 @@ the task is any object from training/tasks/.
 """
 from __future__ import annotations
 
+import functools
 import json
 import math
 import time
@@ -19,6 +20,15 @@ from pathlib import Path
 import numpy as np
 import torch
 from torch import nn
+
+
+@functools.cache
+def cpu_has_amx() -> bool:
+    """Whether this CPU multiplies bf16 in hardware (Linux: the amx_bf16 flag)."""
+    try:
+        return "amx_bf16" in Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return False
 
 
 @dataclass
@@ -62,8 +72,10 @@ class AmpPpoConfig:
     # the clips' while PPO explores: RL alone settled on stiff legs on the seat.
     bc_weight: float = 0.0
     obs_clip: float = 5.0
-    # Autocast the discriminator to bf16 on CPUs with AMX. Never the actor: bf16's
-    # 8-bit mantissa turns the PPO ratio of a 28-D Gaussian with std 0.055 into noise.
+    # Autocast the discriminator to bf16 where the CPU has AMX (elsewhere bf16 is
+    # emulated: the update took 37 s instead of 3 on an AMD EPYC without it). Never
+    # the actor: bf16's 8-bit mantissa turns the PPO ratio of a 28-D Gaussian with
+    # std 0.055 into noise.
     disc_bf16: bool = True
     seed: int = 0
     torch_threads: int = 1  # the learner on one core: robust when the other core is busy
@@ -293,7 +305,7 @@ class AmpPpo:
 
     # -- learning ---------------------------------------------------------------------
     def _autocast(self):
-        return torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.disc_bf16)
+        return torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.disc_bf16 and cpu_has_amx())
 
     def update(self) -> dict:
         cfg, s = self.cfg, self.storage

@@ -220,6 +220,11 @@ def generated_motions() -> list[Motion]:
         # From standing just in front of the seat, facing it (two short steps, the
         # turn, the lowering): where the service's walk hands over to the sit policy.
         out.append(G.sit_down(h, turn=1 if k % 2 == 0 else -1, lengths=NEAR_APPROACH, name=f"sit_down_{tag}_near"))
+        # Arriving along the seat's front, it beside the end of the walk: a quarter
+        # turn, either way, from just beside it, and one from further along.
+        out.append(G.sit_down(h, turn=1, lengths=NEAR_APPROACH, side=True, name=f"sit_down_{tag}_side_left"))
+        out.append(G.sit_down(h, turn=-1, lengths=NEAR_APPROACH, side=True, name=f"sit_down_{tag}_side_right"))
+        out.append(G.sit_down(h, turn=-1 if k % 2 == 0 else 1, side=True, name=f"sit_down_{tag}_side_far"))
         out.append(G.seated_idle(h, seconds=5.0))
         out.append(G.get_up(h))
     out.append(G.get_up(0.42, step_away=False))
@@ -253,6 +258,8 @@ PREVIEWS = {
     "side_back_step": (("side_step_left", "back_step"), dict(azimuth=150)),
     "sit_down": (tuple(f"sit_down_h{int(round(h * 100)):03d}" for h in HEIGHTS),
                  dict(azimuth=90)),
+    "sit_down_side": (("sit_down_h035_side_left", "sit_down_h046_side_right", "sit_down_h060_side_far"),
+                      dict(azimuth=130, columns=8, seat=True)),
     "seated_idle": (("seated_idle_h035", "seated_idle_h060"), dict(azimuth=35, seat=True)),
     "get_up": (("get_up_h035", "get_up_h060"), dict(azimuth=60, columns=8)),
 }

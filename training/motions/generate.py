@@ -965,28 +965,33 @@ def _seated_channels(plan: Plan, lay: SeatLayout, m: np.ndarray, rng: np.random.
 APPROACH = (0.3, 0.5, 0.55, 0.45)  # walking steps up to a seat
 
 
-def sit_scene(height: float, lengths=APPROACH) -> SeatLayout:
+def sit_scene(height: float, lengths=APPROACH, facing: float = math.pi) -> SeatLayout:
     """The seat of the sit clips in their world frame: the clip starts standing at
-    the origin facing +x, the seat stands ahead, facing back towards the start,
-    beyond the point where the walk ends and the turn begins. Seated idle and
-    get-up clips of the same height use the same frame, so the three chain."""
+    the origin facing +x and walks to the point where the turn begins; the seat
+    stands beyond it, facing back towards the start (`facing` pi), or beside it
+    (+-pi/2: the walk passes along the seat's front). Seated idle and get-up clips
+    of the same height use the head-on frame, so the three chain."""
     lay = seat_layout(height)
-    lay.facing = math.pi
-    lay.centre = np.array([float(sum(lengths)) + lay.foot_x + TURN_CLEARANCE, 0.0])
+    lay.facing = facing
+    turn_start = np.array([float(sum(lengths)), 0.0])
+    toward = np.round([math.cos(facing), math.sin(facing)], 12)  # exact axes: no 1e-16 offsets
+    lay.centre = turn_start - (lay.foot_x + TURN_CLEARANCE) * toward
     return lay
 
 
 def sit_down(height: float, turn: int = 1, name: str | None = None,
-             lengths=APPROACH, seconds_seated: float = 1.2) -> Motion:
+             lengths=APPROACH, seconds_seated: float = 1.2, side: bool = False) -> Motion:
     """Walk up to a seat (straight ahead along +x), turn around in front of it
-    (`turn` +1: to the left), lower onto it and stay seated for a moment."""
-    lay = sit_scene(height, lengths)
+    (`turn` +1: to the left), lower onto it and stay seated for a moment. With
+    `side` the seat stands beside the end of the walk (on the right for `turn` +1)
+    and the turn is a quarter: arriving along the seat's front rather than at it."""
+    lay = sit_scene(height, lengths, facing=turn * math.pi / 2 if side else math.pi)
     start = standing_feet()
     steps = walk_steps(start, 0.7, list(lengths), swing=0.42, double=0.13)
     t_turn = steps[-1].t_on + 0.12
     c_start = lay.to_world([lay.foot_x + TURN_CLEARANCE, 0.0, 0.0])[:2]
     c_end = lay.to_world([lay.foot_x, 0.0, 0.0])[:2]
-    tsteps = turn_steps(turn * math.pi, t_turn, centre=c_start, yaw0=0.0,
+    tsteps = turn_steps(turn * math.pi / (2 if side else 1), t_turn, centre=c_start, yaw0=0.0,
                         half_width=SEAT_FOOT_HALF_WIDTH, swing=0.42, double=0.14,
                         centre_end=c_end, max_spread=math.radians(50))
     if steps[-2].side != tsteps[0].side:

@@ -504,6 +504,10 @@ class GetUpTask(SitTask):
 
     clip_init_prob: float = 1.0
     seated_db: str | None = None  # npz of seated states per object, when available
+    # Share of starts drawn from the database on the objects it covers; the rest
+    # from the aligned clip frames, so a policy trained on those keeps their skill
+    # while it learns the sit policy's seated poses.
+    seated_db_share: float = 1.0
     walk_demos: bool = False  # the get-up clips end in steps; the trained policy had only them
 
     def __post_init__(self):
@@ -532,10 +536,8 @@ class GetUpTask(SitTask):
             # aligned reference frames for every object the database covers.
             from training.seated_poses import load_database
 
-            for obj, states in load_database(Path(self.seated_db)).items():
-                if obj < len(self._init_states) and len(states[0]):
-                    self._init_states[obj] = states
-                    self._init_refs[obj] = np.full(len(states[0]), -1)  # no clip to track
+            self._db_states = {obj: states for obj, states in load_database(Path(self.seated_db)).items()
+                               if obj < len(self._init_states) and len(states[0])}
         return models
 
     def reset(self, rng, env_ids, motion_lib):
@@ -544,7 +546,13 @@ class GetUpTask(SitTask):
         qpos = np.empty((n, H.QPOS_SIZE))
         qvel = np.empty((n, H.QVEL_SIZE))
         ref_start = np.full(n, -1, dtype=np.int64)
+        db = getattr(self, "_db_states", {})
         for i, o in enumerate(obj_index):
+            if o in db and rng.random() < self.seated_db_share:
+                frames_q, frames_v = db[o]
+                f = rng.integers(len(frames_q))
+                qpos[i], qvel[i] = frames_q[f], frames_v[f]  # no clip to track
+                continue
             frames_q, frames_v = self._init_states[o]
             f = rng.integers(len(frames_q))
             qpos[i], qvel[i] = frames_q[f], frames_v[f]
