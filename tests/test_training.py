@@ -63,9 +63,22 @@ def test_seated_pose_database_round_trip_and_getup_starts(tmp_path):
     back = load_database(tmp_path / "seated.npz")
     assert sorted(back) == sorted(db)
     np.testing.assert_allclose(back[0][0], db[0][0], atol=1e-6)
-    from_db = GetUpTask(objects_per_kind=1, seated_db=str(tmp_path / "seated.npz"))
-    from_db.build_models(3)
-    assert all(len(q) == 5 for q, _ in from_db._init_states)
+    # A moved copy of the states, so a start from the database is told by its qpos.
+    moved = {o: (q + np.r_[0.0, 0.0, 0.001, np.zeros(q.shape[1] - 3)], v) for o, (q, v) in db.items()}
+    save_database(moved, tmp_path / "seated.npz")
+    rng = np.random.default_rng(0)
+
+    def share_from_db(share):
+        task = GetUpTask(objects_per_kind=1, seated_db=str(tmp_path / "seated.npz"), seated_db_share=share)
+        task.build_models(3)
+        qpos, _, info = task.reset(rng, np.arange(3).repeat(20), None)
+        hits = [np.isclose(q, moved[o][0], atol=1e-6).all(axis=1).any() for q, o in zip(qpos, info["obj_index"])]
+        assert all(h == (r < 0) for h, r in zip(hits, info["ref_start"]) if h)  # no clip to track from the db
+        return np.mean(hits)
+
+    assert share_from_db(1.0) == 1.0
+    assert share_from_db(0.0) == 0.0
+    assert 0.25 < share_from_db(0.5) < 0.75
 
 
 def test_sit_actor_starts_from_a_follow_checkpoint(tmp_path):

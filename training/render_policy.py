@@ -18,9 +18,12 @@ from services.render import contact_sheet, render_frames, save_png
 from training.evaluate import OnnxPolicy, _model_path, _start_trials, follow_task, interaction_task
 
 
-def rollout_qpos(task_name: str, policy, trials: int, seed: int, seconds: float):
-    """(env, qpos per step (steps, trials, nq), per-trial end step)."""
-    task = follow_task(seconds) if task_name == "follow" else interaction_task(task_name, seconds)
+def rollout_qpos(task_name: str, policy, trials: int, seed: int, seconds: float,
+                 front_start: bool = False, seated_db: str | None = None):
+    """(env, qpos per step (steps, trials, nq), per-trial end step); `front_start`
+    and `seated_db` as for the eval (training.evaluate.interaction_task)."""
+    task = follow_task(seconds) if task_name == "follow" else interaction_task(
+        task_name, seconds, front_start=front_start, seated_db=seated_db)
     if task_name != "follow":
         task.assignment_seed += seed
     env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
@@ -37,12 +40,13 @@ def rollout_qpos(task_name: str, policy, trials: int, seed: int, seconds: float)
 
 
 def render_policy(task_name: str, out: Path, trials: int = 2, seed: int = 11, seconds: float | None = None,
-                  columns: int = 8, model: str | None = None, window: tuple[float, float] | None = None) -> Path:
+                  columns: int = 8, model: str | None = None, window: tuple[float, float] | None = None,
+                  front_start: bool = False, seated_db: str | None = None) -> Path:
     """`window` (start, span) in seconds: frames from that stretch only (e.g. a
     gait cycle at 15 frames a second) instead of the whole episode."""
     seconds = seconds or (12.0 if task_name == "follow" else 6.0)
     policy = OnnxPolicy(_model_path(task_name, model))
-    env, qpos, end = rollout_qpos(task_name, policy, trials, seed, seconds)
+    env, qpos, end = rollout_qpos(task_name, policy, trials, seed, seconds, front_start, seated_db)
     images = []
     for i in range(trials):
         last = max(1, int(end[i]) - 1)  # the frame before any reset
@@ -77,10 +81,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--window", type=float, nargs=2, metavar=("START", "SPAN"), default=None,
                    help="frames from this stretch of each trial only (seconds)")
     p.add_argument("--columns", type=int, default=8)
+    p.add_argument("--front", action="store_true", help="sit: start just in front of the seat")
+    p.add_argument("--seated-db", default=None, help="getup: start from these seated states")
     p.add_argument("--out", required=True)
     a = p.parse_args(argv)
     print(render_policy(a.task, Path(a.out), a.trials, a.seed, a.seconds, columns=a.columns, model=a.model,
-                        window=tuple(a.window) if a.window else None))
+                        window=tuple(a.window) if a.window else None, front_start=a.front,
+                        seated_db=a.seated_db))
     return 0
 
 
