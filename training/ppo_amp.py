@@ -73,7 +73,7 @@ class AmpPpoConfig:
     bc_weight: float = 0.0
     obs_clip: float = 5.0
     # Autocast the discriminator to bf16 where the CPU has AMX (elsewhere bf16 is
-    # emulated: the update took 37 s instead of 3 on an AMD EPYC without it). Never
+    # emulated: on an AMD EPYC without it the update took 37 s instead of 8). Never
     # the actor: bf16's 8-bit mantissa turns the PPO ratio of a 28-D Gaussian with
     # std 0.055 into noise.
     disc_bf16: bool = True

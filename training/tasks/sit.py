@@ -532,8 +532,8 @@ class GetUpTask(SitTask):
     def build_models(self, num_envs: int):
         models = super().build_models(num_envs)
         if self.seated_db:
-            # States the sit policy produced (training/seated_poses.py) replace the
-            # aligned reference frames for every object the database covers.
+            # States the sit policy produced (training/seated_poses.py) start
+            # `seated_db_share` of the episodes on every object the database covers.
             from training.seated_poses import load_database
 
             self._db_states = {obj: states for obj, states in load_database(Path(self.seated_db)).items()
