@@ -64,7 +64,9 @@ def table(results: dict) -> str:
     rows = ["| IET | env-steps (start -> end) | 1-5 m: success | time s | error mm | falls "
             "| in front: success | time s | error mm | falls |",
             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
-    for arm, r in results["arms"].items():
+    arms = ([("start (the common checkpoint)", results["start"])] if "start" in results else []) + \
+        list(results["arms"].items())
+    for arm, r in arms:
         f, n = r["far"], r["front"]
         rows.append(f"| {arm} | {results['start_env_steps'] / 1e6:.1f}M -> {r['env_steps'] / 1e6:.1f}M "
                     f"| {f['success_rate']:.3f} | {f['exec_time_s']} | {f['error_mm']} | {f['fall_rate']:.3f} "
@@ -100,6 +102,11 @@ def main(argv=None) -> int:
             raise SystemExit(f"arm {arm} failed: see {out / arm / 'stdout.log'}")
     results = {"source": str(source), "start_env_steps": ckpt["env_steps"], "iterations": iterations,
                "trials": args.trials, "seed": args.seed, "train_args": train_args, "arms": {}}
+    start_dir = out / "start"  # the common checkpoint itself, for the row every arm moves from
+    start_dir.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(source, start_dir / "checkpoint.pt")
+    results["start"] = evaluate_arm(start_dir, args.trials, args.seed)
+    shutil.rmtree(start_dir)
     for arm in args.arms:
         results["arms"][arm] = evaluate_arm(out / arm, args.trials, args.seed)
         print(arm, json.dumps(results["arms"][arm]), flush=True)
