@@ -462,7 +462,9 @@ def test_getup_eval_starts_from_a_seated_database(tmp_path):
     save_database(db, tmp_path / "test_seated.npz")
     task = interaction_task("getup", 1.0, seated_db=str(tmp_path / "test_seated.npz"))
     task.build_models(1)
-    assert all(len(q) == 2 for q, _ in task._init_states)
+    # every test object starts from the database (the eval's share is 1)
+    assert task.seated_db_share == 1.0 and len(task._db_states) == len(task.objects)
+    assert all(len(q) == 2 for q, _ in task._db_states.values())
 
     def hold(obs):
         return np.tile(hold_action(), (len(obs), 1)).astype(np.float64)
