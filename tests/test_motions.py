@@ -267,3 +267,27 @@ def test_seated_frames_hold_on_their_seats_without_a_policy():
             qpos, _ = align_to_seat(clips_for_seat(clips, f.seat)[0], f.seat)
             drifts.append(seated_hold_drift(qpos[0], furniture_geoms_xml(f)))
     assert max(drifts) < 0.15, np.round(drifts, 2)
+
+
+@pytest.mark.parametrize("name", ["sit_down_h042_around_left", "sit_down_h044_around_right"])
+def test_around_sit_downs_start_behind_the_object_and_walk_round_it(name):
+    m = Motion.load(CLIP_DIR / f"{name}.npz")
+    assert not check_clip(m)
+    seat = m.meta["seat"]
+    yaw = math.radians(seat["facing_yaw_deg"])
+    fwd = np.array([math.cos(yaw), math.sin(yaw)])
+    left = np.array([-fwd[1], fwd[0]])
+    rel = m.qpos[:, :2] - np.asarray(seat["center"][:2])
+    x, y = rel @ fwd, rel @ left
+    lo, hi = np.asarray(F.build_furniture(m.meta["object"]["kind"],
+                                          F.FurnitureDims(**m.meta["object"]["dims"])).bounds())
+    assert x[0] < lo[0] - 0.5  # starts behind the back
+    # The walk never passes over the object's footprint (pelvis 0.3 m clear of it)
+    # until it is in front of the seat.
+    walking = np.arange(m.num_frames) < m.meta["phases"]["seated_from"] - 90
+    over = (x > lo[0] - 0.3) & (x < hi[0] + 0.3) & (np.abs(y) < hi[1] + 0.3)
+    assert not (over & walking & (x < hi[0])).any()
+    # It comes round one side only, then ends seated facing the seat's way.
+    side = np.sign(y[np.abs(y) > hi[1]])
+    assert len(set(side.tolist())) == 1
+    assert abs(x[-1]) < 0.15 and abs(y[-1]) < 0.1

@@ -225,6 +225,9 @@ def generated_motions() -> list[Motion]:
         out.append(G.sit_down(h, turn=1, lengths=NEAR_APPROACH, side=True, name=f"sit_down_{tag}_side_left"))
         out.append(G.sit_down(h, turn=-1, lengths=NEAR_APPROACH, side=True, name=f"sit_down_{tag}_side_right"))
         out.append(G.sit_down(h, turn=-1 if k % 2 == 0 else 1, side=True, name=f"sit_down_{tag}_side_far"))
+        # From behind the object: round it, either way, to the same quarter turn.
+        out.append(G.sit_down(h, turn=1, around=True, name=f"sit_down_{tag}_around_left"))
+        out.append(G.sit_down(h, turn=-1, around=True, name=f"sit_down_{tag}_around_right"))
         out.append(G.seated_idle(h, seconds=5.0))
         out.append(G.get_up(h))
     out.append(G.get_up(0.42, step_away=False))
@@ -260,6 +263,8 @@ PREVIEWS = {
                  dict(azimuth=90)),
     "sit_down_side": (("sit_down_h035_side_left", "sit_down_h046_side_right", "sit_down_h060_side_far"),
                       dict(azimuth=130, columns=8, seat=True)),
+    "sit_down_around": (("sit_down_h042_around_left", "sit_down_h035_around_right"),
+                        dict(azimuth=200, columns=8, seat=True, distance=4.5, elevation=-45)),
     "seated_idle": (("seated_idle_h035", "seated_idle_h060"), dict(azimuth=35, seat=True)),
     "get_up": (("get_up_h035", "get_up_h060"), dict(azimuth=60, columns=8)),
 }
@@ -267,7 +272,7 @@ LEGACY_PREVIEWS = ("walk", "turn_left0", "walk_slow", "idle_stand")
 
 
 def preview_sheet(motions: list[Motion], columns: int = 6, size: int = 240, azimuth: float = 90,
-                  seat: bool = False) -> np.ndarray:
+                  seat: bool = False, distance: float = 2.8, elevation: float = -12) -> np.ndarray:
     """Rows of evenly spaced frames, one row per clip, with the clip's furniture."""
     from services.render import contact_sheet, render_frames
 
@@ -280,8 +285,8 @@ def preview_sheet(motions: list[Motion], columns: int = 6, size: int = 240, azim
         if seat and m.meta.get("seat"):
             c = m.meta["seat"]["center"]
             look = np.array([c[0], c[1], 0.65])
-        rows += render_frames(model, m.qpos[idx], size, size, azimuth=azimuth, distance=2.8,
-                              elevation=-12, lookat=look)
+        rows += render_frames(model, m.qpos[idx], size, size, azimuth=azimuth, distance=distance,
+                              elevation=elevation, lookat=look)
     return contact_sheet(rows, columns)
 
 

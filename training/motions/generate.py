@@ -610,6 +610,106 @@ def walk_steps(start: dict[str, Placement], t0: float, lengths: list[float], fir
     return steps
 
 
+def filleted_path(points, radius: float, spacing: float = 0.01) -> tuple[np.ndarray, np.ndarray]:
+    """A polyline through `points` (N, 2) with each corner rounded by a circular arc
+    of `radius` (smaller where a segment is too short for it), sampled every
+    `spacing` m: (positions (M, 2), tangent yaw (M,))."""
+    pts = np.asarray(points, float)
+    pieces = [pts[:1]]
+    for i in range(1, len(pts) - 1):
+        a, b, c = pts[i - 1], pts[i], pts[i + 1]
+        u, v = (b - a) / np.linalg.norm(b - a), (c - b) / np.linalg.norm(c - b)
+        turn = math.atan2(u[0] * v[1] - u[1] * v[0], float(np.dot(u, v)))
+        if abs(turn) < 1e-6:
+            pieces.append(b[None])
+            continue
+        cut = min(radius * math.tan(abs(turn) / 2), 0.45 * np.linalg.norm(b - a), 0.45 * np.linalg.norm(c - b))
+        r = cut / math.tan(abs(turn) / 2)
+        p0 = b - cut * u
+        normal = np.array([-u[1], u[0]]) * math.copysign(1.0, turn)  # towards the arc's centre
+        centre = p0 + r * normal
+        a0 = math.atan2(p0[1] - centre[1], p0[0] - centre[0])
+        ang = a0 + np.linspace(0.0, turn, max(3, int(abs(turn) * r / spacing)))
+        pieces.append(centre + r * np.stack([np.cos(ang), np.sin(ang)], 1))
+    pieces.append(pts[-1:])
+    poly = np.concatenate(pieces)
+    seg = np.linalg.norm(np.diff(poly, axis=0), axis=1)
+    poly = poly[np.concatenate([[True], seg > 1e-9])]
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(poly, axis=0), axis=1))])
+    s = np.linspace(0.0, arc[-1], max(2, int(arc[-1] / spacing) + 1))
+    xy = np.stack([np.interp(s, arc, poly[:, 0]), np.interp(s, arc, poly[:, 1])], 1)
+    d = np.gradient(xy, axis=0)
+    return xy, np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
+
+
+def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
+    ab = b - a
+    u = float(np.clip(np.dot(p - a, ab) / max(float(np.dot(ab, ab)), 1e-12), 0.0, 1.0))
+    return float(np.linalg.norm(p - (a + u * ab)))
+
+
+def path_steps(path_xy: np.ndarray, path_yaw: np.ndarray, t0: float, stride: float = 0.5,
+               first: str = "right", swing: float = 0.42, double: float = 0.13,
+               slow_start: float = 0.08, max_turn: float = math.radians(30.0),
+               ankle_gap: float = 0.15) -> tuple[dict[str, Placement], list[Step]]:
+    """Walking steps along a sampled path (filleted_path): standing at its start,
+    facing along it, the feet HALF_WIDTH either side of the path and pointing along
+    it, each step landing up to `stride` ahead of the other foot (a short first
+    one). In a bend the step shortens until the path turns at most `max_turn` past
+    the stance foot and the swinging ankle passes it `ankle_gap` clear (the outer
+    foot would otherwise cut the corner through the inner leg); a last step brings
+    the feet side by side at the path's end. Returns (standing placements, steps)."""
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path_xy, axis=0), axis=1))])
+    total = float(arc[-1])
+
+    def at(s: float, side: str) -> Placement:
+        x, y = np.interp(s, arc, path_xy[:, 0]), np.interp(s, arc, path_xy[:, 1])
+        yaw = float(np.interp(s, arc, path_yaw))
+        sign = -1.0 if side == "right" else 1.0
+        p = np.array([x, y]) + _rot2(yaw) @ np.array([0.0, sign * HALF_WIDTH])
+        return float(p[0]), float(p[1]), yaw
+
+    start = {side: at(0.0, side) for side in ik.SIDES}
+    placed = dict(start)
+    along = {side: 0.0 for side in ik.SIDES}
+    steps, t, side, k = [], t0, first, 0
+    while True:
+        other = "left" if side == "right" else "right"
+        remaining = total - along[other]
+        closing = remaining < 1e-6
+        if closing:
+            length = 0.0
+        elif remaining <= 0.55:
+            length = remaining
+        elif remaining < 1.0:
+            length = 0.5 * remaining
+        else:
+            length = 0.3 if k == 0 else stride
+        stance = np.array(placed[other][:2])
+        while length > 0.15:
+            new = at(along[other] + length, side)
+            turned = abs(new[2] - np.interp(along[other], arc, path_yaw))
+            gap = _segment_distance(stance, np.array(placed[side][:2]), np.array(new[:2]))
+            if turned <= max_turn and gap >= ankle_gap:
+                break
+            length *= 0.85
+        new_along = min(total, along[other] + length)
+        x, y, yaw = at(new_along, side)
+        travel = float(np.hypot(x - placed[side][0], y - placed[side][1]))
+        ramp = 1.0 + slow_start * max(0, 2 - k)
+        steps.append(Step(side, t, t + swing * (1.1 if closing else ramp), x, y, yaw,
+                          clearance=0.045 if closing else 0.035,
+                          heel_off=0.8 * min(1.0, max(0.0, travel - 0.3) / 0.8) * (0.4 if closing else 1.0),
+                          heel_off_time=0.25,
+                          heel_strike=0.0 if closing else 0.22 * min(1.0, travel / 1.1), strike_time=0.12))
+        placed[side] = (x, y, yaw)
+        along[side] = new_along
+        t += (swing + double) * ramp
+        side, k = other, k + 1
+        if closing:
+            return start, steps
+
+
 def walk_start_stop(lengths=(0.3, 0.5, 0.6, 0.6, 0.6, 0.6, 0.45), swing: float = 0.4,
                     double: float = 0.12, name: str = "walk_start_stop") -> Motion:
     """Stand, start walking (a short first step, then full strides), slow down and
@@ -979,19 +1079,47 @@ def sit_scene(height: float, lengths=APPROACH, facing: float = math.pi) -> SeatL
     return lay
 
 
+AROUND_CLEARANCE = 0.45  # m between a walk round a seat and the object's sides and back
+AROUND_RADIUS = 0.45  # m, the walk's corners
+
+
+def around_path(lay: SeatLayout) -> tuple[np.ndarray, np.ndarray]:
+    """The walk of an `around` sit-down in the clip's world: from behind the object
+    (1.1 m behind its back, on its midline) to behind its corner, along its side,
+    round the front corner and along the front to where the quarter turn begins
+    (the side sit-down's turn point, which `lay` puts at (sum(lengths), 0) heading
+    +x). The side the walk passes follows `lay.facing` (+pi/2: the object's left)."""
+    from services.furniture import FurnitureDims, build_furniture
+
+    lo, hi = np.asarray(build_furniture(lay.kind, FurnitureDims(**lay.dims)).bounds())[:, :2]
+    side = math.copysign(1.0, lay.facing)
+    ys = side * (max(hi[1], -lo[1]) + AROUND_CLEARANCE)
+    xf = lay.foot_x + TURN_CLEARANCE
+    xb = lo[0] - AROUND_CLEARANCE
+    seat_pts = np.array([[lo[0] - 1.1, 0.0], [xb, ys], [xf, ys], [xf, 0.0]])
+    xy, yaw = filleted_path(lay.to_world(seat_pts), AROUND_RADIUS)
+    return xy, yaw - 2 * math.pi * round(yaw[-1] / (2 * math.pi))  # ends heading exactly +x
+
+
 def sit_down(height: float, turn: int = 1, name: str | None = None,
-             lengths=APPROACH, seconds_seated: float = 1.2, side: bool = False) -> Motion:
+             lengths=APPROACH, seconds_seated: float = 1.2, side: bool = False,
+             around: bool = False) -> Motion:
     """Walk up to a seat (straight ahead along +x), turn around in front of it
     (`turn` +1: to the left), lower onto it and stay seated for a moment. With
     `side` the seat stands beside the end of the walk (on the right for `turn` +1)
-    and the turn is a quarter: arriving along the seat's front rather than at it."""
-    lay = sit_scene(height, lengths, facing=turn * math.pi / 2 if side else math.pi)
-    start = standing_feet()
-    steps = walk_steps(start, 0.7, list(lengths), swing=0.42, double=0.13)
+    and the turn is a quarter: arriving along the seat's front rather than at it.
+    With `around` (a side sit-down) the walk starts behind the object and goes
+    round it (around_path) to that quarter turn."""
+    lay = sit_scene(height, lengths, facing=turn * math.pi / 2 if side or around else math.pi)
+    if around:
+        start, steps = path_steps(*around_path(lay), 0.7, first="left" if turn > 0 else "right")
+    else:
+        start = standing_feet()
+        steps = walk_steps(start, 0.7, list(lengths), swing=0.42, double=0.13)
     t_turn = steps[-1].t_on + 0.12
     c_start = lay.to_world([lay.foot_x + TURN_CLEARANCE, 0.0, 0.0])[:2]
     c_end = lay.to_world([lay.foot_x, 0.0, 0.0])[:2]
-    tsteps = turn_steps(turn * math.pi / (2 if side else 1), t_turn, centre=c_start, yaw0=0.0,
+    tsteps = turn_steps(turn * math.pi / (2 if side or around else 1), t_turn, centre=c_start, yaw0=0.0,
                         half_width=SEAT_FOOT_HALF_WIDTH, swing=0.42, double=0.14,
                         centre_end=c_end, max_spread=math.radians(50))
     if steps[-2].side != tsteps[0].side:
