@@ -510,3 +510,21 @@ def test_seated_checks_keep_a_seated_frame_and_reject_lying_back():
     head_minus_pelvis = data.xpos[H.BODY_NAMES.index("head") + 1][2] - data.xpos[1][2]
     assert head_minus_pelvis < 0.35
     assert not seated_checks(model, data, seat, obj_geoms)
+
+
+def test_fill_database_tops_up_only_the_objects_short_of_the_quota():
+    """`python -m training.seated_poses --fill`: objects already holding `per_object`
+    states keep exactly those; the others get trials of the shipped sit policy of
+    their own (front starts) and never more than the quota."""
+    from training.evaluate import OnnxPolicy, _model_path
+    from training.seated_poses import fill_database
+
+    task = SitTask(split="test", objects_per_kind=1)
+    task.build_models(1)
+    full = (task._init_states[0][0][:3], task._init_states[0][1][:3])
+    db = {0: full}
+    out = fill_database(db, OnnxPolicy(_model_path("sit", None)), per_object=3, num_objects=3, envs=16,
+                        split="test", objects_per_kind=1, front_start_share=1.0, max_rounds=1, seconds=6.0)
+    assert out[0][0] is full[0] and out[0][1] is full[1]
+    assert all(len(q) <= 3 and len(q) == len(v) for q, v in out.values())
+    assert set(out) - {0}, "no seated state on either short object in 16 front-start trials"

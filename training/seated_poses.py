@@ -1,7 +1,7 @@
 """Seated pose sampling: the trained sit policy makes the get-up policy's start states.
 
     python -m training.seated_poses [--per-object 300] [--out training/runs/getup/seated_poses.npz]
-                                    [--front-start-share S]
+                                    [--front-start-share S] [--fill]
 
 The sit policy (models/sit.onnx) runs on every training object from random 1-5 m
 starts (a share S of them just in front of the seat). Once the root has held within
@@ -58,19 +58,22 @@ def seated_checks(model, data, seat, obj_geoms: set[int]) -> bool:
 
 def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8, seconds: float = 10.0,
                         seed: int = 0, max_rounds: int = 20, front_start_share: float = 0.0,
-                        every: int = KEEP_EVERY, split: str = "train", objects_per_kind: int = 30
-                        ) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+                        every: int = KEEP_EVERY, split: str = "train", objects_per_kind: int = 30,
+                        only: list[int] | None = None) -> dict[int, tuple[np.ndarray, np.ndarray]]:
     """Up to `per_object` seated states per training object, from sit trials 1-5 m
     away (or, a `front_start_share` of them, just in front of the seat, where the
     service's walk hands over); a trial contributes one state every `every` steps
     once settled, so a database is many sit-downs, not a few held poses. `split`
     "test" (10 objects per kind, as `interscene eval getup` uses) makes the
-    held-out get-up starts."""
+    held-out get-up starts. `only`: just these objects (indices into the split's
+    objects, the database's keys), each with `envs_per_object` trials a round."""
     from training.env import BatchedEnv
     from training.motion_lib import MotionLibrary
 
     task = SitTask(iet_steps=None, clip_init_prob=0.0, episode_s=seconds, front_start_share=front_start_share,
                    split=split, objects_per_kind=objects_per_kind)
+    index = list(range(len(task.objects))) if only is None else list(only)
+    task.objects = [task.objects[i] for i in index]
     n_obj = len(task.objects)
     env = BatchedEnv(task, MotionLibrary.from_dir(tags=("idle", "locomotion")), n_obj * envs_per_object)
     rng = np.random.default_rng(seed)
@@ -105,7 +108,26 @@ def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8,
         if all(c >= per_object for c in counts):
             break
     env.close()
-    return {o: (np.array([q for q, _ in v]), np.array([v_ for _, v_ in v])) for o, v in kept.items() if v}
+    return {index[o]: (np.array([q for q, _ in v]), np.array([v_ for _, v_ in v])) for o, v in kept.items() if v}
+
+
+def fill_database(db: dict[int, tuple[np.ndarray, np.ndarray]], policy, per_object: int,
+                  num_objects: int, envs: int = 64, **kwargs) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+    """`db` topped up to `per_object` states on each of its `num_objects` objects: the
+    ones short of it get trials of their own (`envs` between them each round)."""
+    short = [o for o in range(num_objects) if len(db.get(o, ((),))[0]) < per_object]
+    if not short:
+        return db
+    need = max(per_object - len(db.get(o, ((),))[0]) for o in short)
+    extra = sample_seated_poses(policy, per_object=need, envs_per_object=max(8, envs // len(short)),
+                                only=short, **kwargs)
+    out = dict(db)
+    for o, (q, v) in extra.items():
+        if o in out:
+            keep = per_object - len(out[o][0])
+            q, v = np.concatenate([out[o][0], q[:keep]]), np.concatenate([out[o][1], v[:keep]])
+        out[o] = (q, v)
+    return out
 
 
 def save_database(db: dict[int, tuple[np.ndarray, np.ndarray]], path: Path) -> None:
@@ -136,11 +158,20 @@ def main() -> None:
     parser.add_argument("--max-rounds", type=int, default=20, help="rounds of 10 s trials at most")
     parser.add_argument("--split", choices=["train", "test"], default="train",
                         help="test: the held-out objects of `interscene eval getup --seated-db`")
+    parser.add_argument("--fill", action="store_true",
+                        help="keep the states already in --out and sample only the objects short of --per-object")
     args = parser.parse_args()
-    db = sample_seated_poses(OnnxPolicy(Path(args.model)), per_object=args.per_object,
-                             front_start_share=args.front_start_share, split=args.split,
-                             max_rounds=args.max_rounds,
-                             objects_per_kind=30 if args.split == "train" else 10)
+    policy = OnnxPolicy(Path(args.model))
+    per_kind = 30 if args.split == "train" else 10
+    options = dict(front_start_share=args.front_start_share, split=args.split, max_rounds=args.max_rounds,
+                   objects_per_kind=per_kind)
+    if args.fill:
+        from services.furniture import KINDS
+
+        db = fill_database(load_database(Path(args.out)), policy, args.per_object,
+                           num_objects=per_kind * len(KINDS), **options)
+    else:
+        db = sample_seated_poses(policy, per_object=args.per_object, **options)
     save_database(db, Path(args.out))
     counts = [len(q) for q, _ in db.values()]
     print(f"{len(db)} objects, {sum(counts)} seated states (min {min(counts) if counts else 0} per object)"
