@@ -119,6 +119,8 @@ def _train(args: argparse.Namespace) -> int:
         options["root_tracking"] = True
     if args.front_start_share is not None:
         options["front_start_share"] = args.front_start_share
+    if args.clip_init_prob is not None:
+        options["clip_init_prob"] = args.clip_init_prob
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
@@ -215,6 +217,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="sit/getup: the imitation reward of clip starts also tracks the aligned clip's root")
     p.add_argument("--front-start-share", type=float, default=None,
                    help="sit: share of standing starts just in front of the seat, any heading (default 0)")
+    p.add_argument("--clip-init-prob", type=float, default=None,
+                   help="sit/getup: share of resets from the reference clips aligned to the seat (sit default 0.7; "
+                        "the rest stand, 1-5 m away or in front of the seat)")
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")

@@ -291,3 +291,13 @@ def test_around_sit_downs_start_behind_the_object_and_walk_round_it(name):
     side = np.sign(y[np.abs(y) > hi[1]])
     assert len(set(side.tolist())) == 1
     assert abs(x[-1]) < 0.15 and abs(y[-1]) < 0.1
+
+
+def test_brisk_sit_downs_are_seated_sooner_and_pass_the_checks():
+    """The brisk tempo's side sit-down (same two approach steps and quarter turn as
+    the steady one) is on the seat at least 15 % sooner, and passes check_clip."""
+    for h in ("h042", "h060"):
+        brisk = Motion.load(CLIP_DIR / f"sit_down_{h}_side_brisk.npz")
+        steady = Motion.load(CLIP_DIR / f"sit_down_{h}_side_left.npz")
+        assert not check_clip(brisk)
+        assert brisk.meta["phases"]["seated_from"] < 0.85 * steady.meta["phases"]["seated_from"]

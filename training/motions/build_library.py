@@ -202,6 +202,7 @@ def seated_hold_drift(qpos: np.ndarray, worldbody_extra: str, seconds: float = 4
 
 HEIGHTS = (0.35, 0.42, 0.44, 0.46, 0.50, 0.55, 0.60)
 NEAR_APPROACH = (0.2, 0.3)  # steps of the sit-downs that start in front of the seat
+BRISK_APPROACH = (0.35, 0.6, 0.65, 0.65, 0.5)  # the brisk sit-downs' walk
 
 
 def generated_motions() -> list[Motion]:
@@ -228,6 +229,11 @@ def generated_motions() -> list[Motion]:
         # From behind the object: round it, either way, to the same quarter turn.
         out.append(G.sit_down(h, turn=1, around=True, name=f"sit_down_{tag}_around_left"))
         out.append(G.sit_down(h, turn=-1, around=True, name=f"sit_down_{tag}_around_right"))
+        # Brisk: longer strides, quicker steps, a quicker turn and descent.
+        out.append(G.sit_down(h, turn=-1 if k % 2 == 0 else 1, lengths=BRISK_APPROACH, tempo="brisk",
+                              name=f"sit_down_{tag}_brisk"))
+        out.append(G.sit_down(h, turn=1 if k % 2 == 0 else -1, lengths=NEAR_APPROACH, side=True,
+                              tempo="brisk", name=f"sit_down_{tag}_side_brisk"))
         out.append(G.seated_idle(h, seconds=5.0))
         out.append(G.get_up(h))
     out.append(G.get_up(0.42, step_away=False))
@@ -265,6 +271,8 @@ PREVIEWS = {
                       dict(azimuth=130, columns=8, seat=True)),
     "sit_down_around": (("sit_down_h042_around_left", "sit_down_h035_around_right"),
                         dict(azimuth=200, columns=8, seat=True, distance=4.5, elevation=-45)),
+    "sit_down_brisk": (("sit_down_h035_brisk", "sit_down_h060_brisk", "sit_down_h046_side_brisk"),
+                       dict(azimuth=90, columns=10)),
     "seated_idle": (("seated_idle_h035", "seated_idle_h060"), dict(azimuth=35, seat=True)),
     "get_up": (("get_up_h035", "get_up_h060"), dict(azimuth=60, columns=8)),
 }

@@ -1101,27 +1101,37 @@ def around_path(lay: SeatLayout) -> tuple[np.ndarray, np.ndarray]:
     return xy, yaw - 2 * math.pi * round(yaw[-1] / (2 * math.pi))  # ends heading exactly +x
 
 
+# Timing of a sit-down (seconds, and the turn's widest foot splay): the unhurried
+# one of the first clips and a brisk one, for the sit task's time-to-seat.
+SIT_TEMPO = {
+    "steady": dict(swing=0.42, double=0.13, turn_double=0.14, spread=50.0, pause=0.45, down=(2.0, 1.6)),
+    "brisk": dict(swing=0.36, double=0.10, turn_double=0.10, spread=65.0, pause=0.2, down=(1.35, 1.15)),
+}
+
+
 def sit_down(height: float, turn: int = 1, name: str | None = None,
              lengths=APPROACH, seconds_seated: float = 1.2, side: bool = False,
-             around: bool = False) -> Motion:
+             around: bool = False, tempo: str = "steady") -> Motion:
     """Walk up to a seat (straight ahead along +x), turn around in front of it
     (`turn` +1: to the left), lower onto it and stay seated for a moment. With
     `side` the seat stands beside the end of the walk (on the right for `turn` +1)
     and the turn is a quarter: arriving along the seat's front rather than at it.
     With `around` (a side sit-down) the walk starts behind the object and goes
-    round it (around_path) to that quarter turn."""
+    round it (around_path) to that quarter turn. `tempo`: a SIT_TEMPO key."""
+    pace = SIT_TEMPO[tempo]
     lay = sit_scene(height, lengths, facing=turn * math.pi / 2 if side or around else math.pi)
     if around:
-        start, steps = path_steps(*around_path(lay), 0.7, first="left" if turn > 0 else "right")
+        start, steps = path_steps(*around_path(lay), 0.7, first="left" if turn > 0 else "right",
+                                  swing=pace["swing"], double=pace["double"])
     else:
         start = standing_feet()
-        steps = walk_steps(start, 0.7, list(lengths), swing=0.42, double=0.13)
+        steps = walk_steps(start, 0.7, list(lengths), swing=pace["swing"], double=pace["double"])
     t_turn = steps[-1].t_on + 0.12
     c_start = lay.to_world([lay.foot_x + TURN_CLEARANCE, 0.0, 0.0])[:2]
     c_end = lay.to_world([lay.foot_x, 0.0, 0.0])[:2]
     tsteps = turn_steps(turn * math.pi / (2 if side or around else 1), t_turn, centre=c_start, yaw0=0.0,
-                        half_width=SEAT_FOOT_HALF_WIDTH, swing=0.42, double=0.14,
-                        centre_end=c_end, max_spread=math.radians(50))
+                        half_width=SEAT_FOOT_HALF_WIDTH, swing=pace["swing"], double=pace["turn_double"],
+                        centre_end=c_end, max_spread=math.radians(pace["spread"]))
     if steps[-2].side != tsteps[0].side:
         steps = steps[:-1]  # the foot that would close the walk starts the turn instead
     else:
@@ -1130,8 +1140,8 @@ def sit_down(height: float, turn: int = 1, name: str | None = None,
             st.t_on += 0.15
     steps = steps + tsteps
     _retime(steps)
-    t_down0 = steps[-1].t_on + 0.45
-    down = float(np.interp(height, [0.35, 0.6], [2.0, 1.6]))
+    t_down0 = steps[-1].t_on + pace["pause"]
+    down = float(np.interp(height, [0.35, 0.6], pace["down"]))
     # On a high seat the buttocks land on the front part (flat feet) and then slide
     # back onto the centre as the heels come up.
     settle = SLIDE_S if lay.slides else 0.0
