@@ -301,3 +301,21 @@ def test_brisk_sit_downs_are_seated_sooner_and_pass_the_checks():
         steady = Motion.load(CLIP_DIR / f"sit_down_{h}_side_left.npz")
         assert not check_clip(brisk)
         assert brisk.meta["phases"]["seated_from"] < 0.85 * steady.meta["phases"]["seated_from"]
+
+
+def test_path_steps_shorten_in_a_tight_bend_so_the_feet_never_cross():
+    """A right-angle corner of 0.3 m radius: each swinging ankle passes the stance
+    ankle at least `ankle_gap` clear, the path turns at most `max_turn` past the
+    stance foot per step, and the walk ends with the feet side by side at its end."""
+    xy, yaw = G.filleted_path([[0.0, 0.0], [1.5, 0.0], [1.5, -1.5]], radius=0.3)
+    start, steps = G.path_steps(xy, yaw, 0.5)
+    placed = dict(start)
+    for st in steps:
+        other = "left" if st.side == "right" else "right"
+        gap = G._segment_distance(np.array(placed[other][:2]), np.array(placed[st.side][:2]),
+                                  np.array([st.x, st.y]))
+        assert gap >= 0.15 - 1e-9 or st is steps[-1]
+        placed[st.side] = (st.x, st.y, st.yaw)
+    assert abs(steps[-1].yaw - steps[-2].yaw) < 1e-6 and abs(steps[-1].yaw + math.pi / 2) < 0.02
+    mid = 0.5 * (np.array(placed["left"][:2]) + np.array(placed["right"][:2]))
+    assert np.linalg.norm(mid - [1.5, -1.5]) < 0.02

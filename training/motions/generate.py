@@ -686,7 +686,7 @@ def path_steps(path_xy: np.ndarray, path_yaw: np.ndarray, t0: float, stride: flo
         else:
             length = 0.3 if k == 0 else stride
         stance = np.array(placed[other][:2])
-        while length > 0.15:
+        while length > 0.06:
             new = at(along[other] + length, side)
             turned = abs(new[2] - np.interp(along[other], arc, path_yaw))
             gap = _segment_distance(stance, np.array(placed[side][:2]), np.array(new[:2]))
