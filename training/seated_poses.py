@@ -115,10 +115,11 @@ def fill_database(db: dict[int, tuple[np.ndarray, np.ndarray]], policy, per_obje
                   num_objects: int, envs: int = 64, **kwargs) -> dict[int, tuple[np.ndarray, np.ndarray]]:
     """`db` topped up to `per_object` states on each of its `num_objects` objects: the
     ones short of it get trials of their own (`envs` between them each round)."""
-    short = [o for o in range(num_objects) if len(db.get(o, ((),))[0]) < per_object]
+    have = {o: len(db[o][0]) if o in db else 0 for o in range(num_objects)}
+    short = [o for o, n in have.items() if n < per_object]
     if not short:
         return db
-    need = max(per_object - len(db.get(o, ((),))[0]) for o in short)
+    need = max(per_object - have[o] for o in short)
     extra = sample_seated_poses(policy, per_object=need, envs_per_object=max(8, envs // len(short)),
                                 only=short, **kwargs)
     out = dict(db)

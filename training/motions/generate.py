@@ -568,6 +568,15 @@ def back_steps(count: int = 4, length: float = 0.28, name: str = "back_step") ->
     return _finish(name, q, ("locomotion", "back_step"))
 
 
+def stride_step(side: str, t_off: float, t_on: float, x: float, y: float, yaw: float,
+                travel: float) -> Step:
+    """A walking step that carries the foot `travel` m: a long one lands on the heel,
+    and the trailing foot's heel rolls up first."""
+    return Step(side, t_off, t_on, x, y, yaw, clearance=0.035,
+                heel_off=0.8 * min(1.0, max(0.0, travel - 0.3) / 0.8), heel_off_time=0.25,
+                heel_strike=0.22 * min(1.0, travel / 1.1), strike_time=0.12)
+
+
 def walk_steps(start: dict[str, Placement], t0: float, lengths: list[float], first: str = "right",
                swing: float = 0.4, double: float = 0.13, half_width: float = 0.09,
                close: bool = True, yaw: float = 0.0, slow_start: float = 0.08) -> list[Step]:
@@ -591,10 +600,7 @@ def walk_steps(start: dict[str, Placement], t0: float, lengths: list[float], fir
         p = base + new_along * h + sign * half_width * lat
         ramp = 1.0 + slow_start * max(0, 2 - k)
         sw = swing * ramp
-        # A long step lands on the heel, and the trailing foot's heel rolls up first.
-        steps.append(Step(s, t, t + sw, float(p[0]), float(p[1]), yaw, clearance=0.035,
-                          heel_off=0.8 * min(1.0, max(0.0, travel - 0.3) / 0.8), heel_off_time=0.25,
-                          heel_strike=0.22 * min(1.0, travel / 1.1), strike_time=0.12))
+        steps.append(stride_step(s, t, t + sw, float(p[0]), float(p[1]), yaw, travel))
         along[s] = new_along
         t += sw + double * ramp
     if close:
@@ -697,11 +703,11 @@ def path_steps(path_xy: np.ndarray, path_yaw: np.ndarray, t0: float, stride: flo
         x, y, yaw = at(new_along, side)
         travel = float(np.hypot(x - placed[side][0], y - placed[side][1]))
         ramp = 1.0 + slow_start * max(0, 2 - k)
-        steps.append(Step(side, t, t + swing * (1.1 if closing else ramp), x, y, yaw,
-                          clearance=0.045 if closing else 0.035,
-                          heel_off=0.8 * min(1.0, max(0.0, travel - 0.3) / 0.8) * (0.4 if closing else 1.0),
-                          heel_off_time=0.25,
-                          heel_strike=0.0 if closing else 0.22 * min(1.0, travel / 1.1), strike_time=0.12))
+        if closing:  # beside the other foot: a higher, flatter step
+            steps.append(Step(side, t, t + swing * 1.1, x, y, yaw, clearance=0.045, heel_off_time=0.25,
+                              heel_off=0.32 * min(1.0, max(0.0, travel - 0.3) / 0.8)))
+        else:
+            steps.append(stride_step(side, t, t + swing * ramp, x, y, yaw, travel))
         placed[side] = (x, y, yaw)
         along[side] = new_along
         t += (swing + double) * ramp
