@@ -121,6 +121,8 @@ def _train(args: argparse.Namespace) -> int:
         options["front_start_share"] = args.front_start_share
     if args.clip_init_prob is not None:
         options["clip_init_prob"] = args.clip_init_prob
+    if args.behind_start_share is not None:
+        options["behind_start_share"] = args.behind_start_share
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
@@ -220,6 +222,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--clip-init-prob", type=float, default=None,
                    help="sit/getup: share of resets from the reference clips aligned to the seat (sit default 0.7; "
                         "the rest stand, 1-5 m away or in front of the seat)")
+    p.add_argument("--behind-start-share", type=float, default=None,
+                   help="sit: share of the 1-5 m standing starts placed behind the seat, within 60 degrees "
+                        "of its back (default 0: uniform bearing)")
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")

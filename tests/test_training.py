@@ -401,6 +401,29 @@ def test_front_starts_stand_just_in_front_of_the_seat():
         assert task.front_start_m[0] - 1e-9 <= ahead <= task.front_start_m[1] + 1e-9 and abs(side) <= 0.15
 
 
+def test_behind_starts_stand_behind_the_seat_at_the_usual_distance():
+    """`behind_start_share=1`: every 1-5 m standing start lies within 60 degrees of
+    the seat's back direction; the default keeps a uniform bearing (some in front)."""
+    from training.motion_lib import MotionLibrary
+
+    lib = MotionLibrary.from_dir(tags=("idle",))
+    bearings = {}
+    for share in (1.0, 0.0):
+        task = SitTask(objects_per_kind=1, clip_init_prob=0.0, behind_start_share=share)
+        task.build_models(3)
+        qpos, _v, info = task.reset(np.random.default_rng(5), np.arange(3).repeat(20), lib)
+        out = []
+        for q, k in zip(qpos, info["obj_index"]):
+            obj = task.objects[k]
+            rel = q[:2] - obj.position[:2]
+            assert task.start_distance[0] - 1e-9 <= np.linalg.norm(rel) <= task.start_distance[1] + 1e-9
+            back = obj.yaw + np.radians(obj.furniture.seat.facing_yaw_deg) + np.pi
+            out.append(np.degrees(np.angle(np.exp(1j * (np.arctan2(rel[1], rel[0]) - back)))))
+        bearings[share] = np.abs(out)
+    assert (bearings[1.0] <= 60.0 + 1e-6).all()
+    assert (bearings[0.0] > 90.0).any()
+
+
 def test_clip_start_eval_bins_every_start():
     from training.clip_starts import BINS_S, clip_start_eval
     from training.evaluate import OnnxPolicy, _model_path

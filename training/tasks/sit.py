@@ -181,6 +181,10 @@ class SitTask:
     # between the clip starts in the turn and the eval's 1-5 m.
     front_start_share: float = 0.0
     front_start_m: tuple[float, float] = (0.25, 0.7)  # root ahead of the front edge: the feet clear it
+    # Share of the 1-5 m standing starts placed behind the seat (within 60 degrees of
+    # its back): the walk round the object is where the session-7 policy failed most
+    # (0.42 against 0.97 in front); the rest keep a uniform bearing.
+    behind_start_share: float = 0.0
     walk_demos: bool = True  # the discriminator's demos include the library's walks
     root_tracking: bool = False  # the imitation reward also tracks the aligned clip's root
     walk_demo_share: float = 0.3
@@ -342,6 +346,11 @@ class SitTask:
         qpos, qvel = motion_lib.sample_states(rng, n)
         dist = rng.uniform(*self.start_distance, n)
         bearing = rng.uniform(-np.pi, np.pi, n)
+        behind = rng.random(n) < self.behind_start_share
+        for i in np.flatnonzero(behind):
+            o = self.objects[obj_index[i]]
+            back = o.yaw + np.radians(o.furniture.seat.facing_yaw_deg) + np.pi
+            bearing[i] = back + rng.uniform(-np.pi / 3, np.pi / 3)
         obj_pos, *_ = self.object_arrays(obj_index)
         xy = obj_pos[:, :2] + dist[:, None] * np.stack([np.cos(bearing), np.sin(bearing)], 1)
         front = rng.random(n) < self.front_start_share
