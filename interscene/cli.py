@@ -123,6 +123,8 @@ def _train(args: argparse.Namespace) -> int:
         options["clip_init_prob"] = args.clip_init_prob
     if args.behind_start_share is not None:
         options["behind_start_share"] = args.behind_start_share
+    if args.around_share is not None:
+        options["around_share"] = args.around_share
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
@@ -225,6 +227,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--behind-start-share", type=float, default=None,
                    help="sit: share of the 1-5 m standing starts placed behind the seat, within 60 degrees "
                         "of its back (default 0: uniform bearing)")
+    p.add_argument("--around-share", type=float, default=None,
+                   help="sit: share of the clip starts outside the lowering drawn from the walk round the "
+                        "object of the around clips (default 0: uniform over the clips' frames)")
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")

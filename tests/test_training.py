@@ -424,6 +424,26 @@ def test_behind_starts_stand_behind_the_seat_at_the_usual_distance():
     assert (bearings[0.0] > 90.0).any()
 
 
+def test_around_starts_come_from_the_walk_round_the_object():
+    """`around_share=1`: clip starts outside the lowering are frames of the around
+    clips before their turn, and some of them stand behind the seat's front edge."""
+    from training.motion_lib import MotionLibrary
+    from training.tasks.sit import is_around_clip
+
+    task = SitTask(objects_per_kind=1, clip_init_prob=1.0, around_share=1.0)
+    task.build_models(3)
+    qpos, _v, info = task.reset(np.random.default_rng(7), np.arange(3).repeat(20),
+                                MotionLibrary.from_dir(tags=("idle",)))
+    clip_of = np.repeat(np.arange(len(task._ref_clips)), [m.num_frames for m in task._ref_clips])
+    behind = []
+    for q, k, ref in zip(qpos, info["obj_index"], info["ref_start"]):
+        assert ref >= 0 and is_around_clip(task._ref_clips[clip_of[ref]])
+        assert not task._ref_lowering[ref] and not task._ref_seated[ref]
+        seat = task.objects[k].furniture.seat
+        behind.append((q[:2] - np.asarray(seat.front_center)) @ np.asarray(seat.facing) < 0.0)
+    assert any(behind)
+
+
 def test_clip_start_eval_bins_every_start():
     from training.clip_starts import BINS_S, clip_start_eval
     from training.evaluate import OnnxPolicy, _model_path

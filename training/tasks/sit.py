@@ -88,6 +88,12 @@ def sit_clips(tag: str = "sit") -> list[Motion]:
     return [m for m in clips if tag in m.tags and (m.meta or {}).get("object")]
 
 
+def is_around_clip(motion: Motion) -> bool:
+    """A sit-down that walks round the object from behind its back
+    (`training/motions/generate.py:around_path`)."""
+    return "_around_" in motion.name
+
+
 def seated_frames(motion: Motion) -> np.ndarray:
     """Mask of the frames in which the clip's pelvis rests on its seat."""
     t = np.arange(motion.num_frames)
@@ -185,6 +191,11 @@ class SitTask:
     # its back): the walk round the object is where the session-7 policy failed most
     # (0.42 against 0.97 in front); the rest keep a uniform bearing.
     behind_start_share: float = 0.0
+    # Share of the other clip starts (not the lowering) drawn from the walk round the
+    # object of the around clips (before their turn): standing behind a sofa, the
+    # policy walks up to its back and stays there, a local optimum that starts part
+    # way round break.
+    around_share: float = 0.0
     walk_demos: bool = True  # the discriminator's demos include the library's walks
     root_tracking: bool = False  # the imitation reward also tracks the aligned clip's root
     walk_demo_share: float = 0.3
@@ -224,6 +235,8 @@ class SitTask:
         self._ref_lowering = np.concatenate([self._lowering_frames(m) for m in clips]) if clips \
             else np.zeros(0, dtype=bool)
         self._ref_seated = np.concatenate([seated_frames(m) for m in clips]) if clips \
+            else np.zeros(0, dtype=bool)
+        self._ref_around = np.concatenate([np.full(m.num_frames, is_around_clip(m)) for m in clips]) if clips \
             else np.zeros(0, dtype=bool)
         self._init_refs: list[np.ndarray] = []
         self._root_refs: np.ndarray | None = None  # (objects, reference frames, 4), per build
@@ -310,6 +323,10 @@ class SitTask:
         self._init_refs = [r for _, _, r in valid]
         self._init_lowering = [np.flatnonzero((r >= 0) & self._ref_lowering[np.maximum(r, 0)])
                                for r in self._init_refs]
+        self._init_around = [np.flatnonzero((r >= 0) & self._ref_around[np.maximum(r, 0)]
+                                            & ~self._ref_lowering[np.maximum(r, 0)]
+                                            & ~self._ref_seated[np.maximum(r, 0)])
+                             for r in self._init_refs]
         self.env_object = np.arange(num_envs) % len(models)
         if self.assignment_seed is not None:
             self.env_object = np.random.default_rng(self.assignment_seed).integers(0, len(models), num_envs)
@@ -372,8 +389,11 @@ class SitTask:
             frames_q, frames_v = self._init_states[obj_index[i]] if self._init_states else ((), ())
             if len(frames_q):
                 lowering = self._init_lowering[obj_index[i]]
+                around = self._init_around[obj_index[i]]
                 if len(lowering) and rng.random() < self.lowering_share:
                     f = lowering[rng.integers(len(lowering))]
+                elif len(around) and rng.random() < self.around_share:
+                    f = around[rng.integers(len(around))]
                 else:
                     f = rng.integers(len(frames_q))
                 qpos[i], qvel[i] = frames_q[f], frames_v[f]
