@@ -363,7 +363,8 @@ class SitTask:
         qpos, qvel = motion_lib.sample_states(rng, n)
         dist = rng.uniform(*self.start_distance, n)
         bearing = rng.uniform(-np.pi, np.pi, n)
-        behind = rng.random(n) < self.behind_start_share
+        # (no draw at share 0: the eval's trials stay those of earlier sessions)
+        behind = rng.random(n) < self.behind_start_share if self.behind_start_share > 0 else np.zeros(n, bool)
         for i in np.flatnonzero(behind):
             o = self.objects[obj_index[i]]
             back = o.yaw + np.radians(o.furniture.seat.facing_yaw_deg) + np.pi
@@ -392,7 +393,7 @@ class SitTask:
                 around = self._init_around[obj_index[i]]
                 if len(lowering) and rng.random() < self.lowering_share:
                     f = lowering[rng.integers(len(lowering))]
-                elif len(around) and rng.random() < self.around_share:
+                elif self.around_share > 0 and len(around) and rng.random() < self.around_share:
                     f = around[rng.integers(len(around))]
                 else:
                     f = rng.integers(len(frames_q))
