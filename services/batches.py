@@ -161,30 +161,30 @@ def _record(raw: dict, ids: list[str], statuses: list[str | None]) -> BatchRecor
 
 def get_batch(queue, batch_id: str) -> BatchRecord | None:
     bk = queue.batch_key(batch_id)
-    pipe = queue.r.pipeline(transaction=False)
+    ids = queue.r.lrange(bk + ":jobs", 0, -1)  # fixed at submit
+    # The batch's counters and its jobs' statuses in one transaction: read apart, a
+    # job that finishes in between is in neither (counts one short of the total).
+    pipe = queue.r.pipeline(transaction=True)
     pipe.hgetall(bk)
-    pipe.lrange(bk + ":jobs", 0, -1)
-    raw, ids = pipe.execute()
-    if not raw:
-        return None
-    pipe = queue.r.pipeline(transaction=False)
     for jid in ids:
         pipe.hget(queue.job_key(jid), "status")
-    return _record(raw, ids, pipe.execute() if ids else [])
+    raw, *statuses = pipe.execute()
+    if not raw:
+        return None
+    return _record(raw, ids, statuses)
 
 
 async def aget_batch(aqueue, batch_id: str) -> BatchRecord | None:
     bk = aqueue.batch_key(batch_id)
-    pipe = aqueue.r.pipeline(transaction=False)
+    ids = await aqueue.r.lrange(bk + ":jobs", 0, -1)
+    pipe = aqueue.r.pipeline(transaction=True)  # one snapshot, as in get_batch
     pipe.hgetall(bk)
-    pipe.lrange(bk + ":jobs", 0, -1)
-    raw, ids = await pipe.execute()
-    if not raw:
-        return None
-    pipe = aqueue.r.pipeline(transaction=False)
     for jid in ids:
         pipe.hget(aqueue.job_key(jid), "status")
-    return _record(raw, ids, await pipe.execute() if ids else [])
+    raw, *statuses = await pipe.execute()
+    if not raw:
+        return None
+    return _record(raw, ids, statuses)
 
 
 def _cancel_args(queue, batch_id: str):
