@@ -321,12 +321,12 @@ class SitTask:
         valid = [self._valid_frames(m, k) for k, m in enumerate(models)]
         self._init_states = [(q, v) for q, v, _ in valid]
         self._init_refs = [r for _, _, r in valid]
-        self._init_lowering = [np.flatnonzero((r >= 0) & self._ref_lowering[np.maximum(r, 0)])
-                               for r in self._init_refs]
-        self._init_around = [np.flatnonzero((r >= 0) & self._ref_around[np.maximum(r, 0)]
-                                            & ~self._ref_lowering[np.maximum(r, 0)]
-                                            & ~self._ref_seated[np.maximum(r, 0)])
-                             for r in self._init_refs]
+        self._init_lowering, self._init_around = [], []
+        for r in self._init_refs:  # start frames by their reference frame's phase
+            has, g = r >= 0, np.maximum(r, 0)
+            self._init_lowering.append(np.flatnonzero(has & self._ref_lowering[g]))
+            self._init_around.append(np.flatnonzero(has & self._ref_around[g] & ~self._ref_lowering[g]
+                                                    & ~self._ref_seated[g]))
         self.env_object = np.arange(num_envs) % len(models)
         if self.assignment_seed is not None:
             self.env_object = np.random.default_rng(self.assignment_seed).integers(0, len(models), num_envs)
