@@ -125,6 +125,8 @@ def _train(args: argparse.Namespace) -> int:
         options["behind_start_share"] = args.behind_start_share
     if args.around_share is not None:
         options["around_share"] = args.around_share
+    if args.route_reward:
+        options["route_reward"] = True
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
@@ -230,6 +232,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--around-share", type=float, default=None,
                    help="sit: share of the clip starts outside the lowering drawn from the walk round the "
                         "object of the around clips (default 0: uniform over the clips' frames)")
+    p.add_argument("--route-reward", action="store_true",
+                   help="sit: r_far and the near bonus follow the way round a chair's or sofa's back to "
+                        "its front, not the straight line to the seat")
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")

@@ -236,9 +236,14 @@ def test_interaction_eval_reports_the_issue_fields(name):
 
     r = eval_interaction(hold, name, trials=4, seed=0, seconds=1.0)
     assert set(r) == {"task", "trials", "success_rate", "exec_time_s", "error_mm", "fall_rate",
-                      "max_penetration_m"}
+                      "max_penetration_m", "breakdown"}
     assert r["task"] == name and r["trials"] == 4 and 0.0 <= r["success_rate"] <= 1.0
     assert r["max_penetration_m"] >= 0.0
+    parts = r["breakdown"]
+    assert sum(v["trials"] for v in parts["by_kind"].values()) == 4
+    assert set(parts["by_kind"]) <= {"chair", "stool", "sofa"}
+    # where the character started, seen from the seat: standing sit starts only
+    assert (sum(v["trials"] for v in parts["by_start"].values()) == 4) if name == "sit" else "by_start" not in parts
     if name == "sit":  # 1-5 m away, standing still: no success
         assert r["success_rate"] == 0.0 and r["exec_time_s"] is None
         f = eval_follow(hold, trials=4, seed=0, seconds=1.0)
@@ -442,6 +447,84 @@ def test_around_starts_come_from_the_walk_round_the_object():
         seat = task.objects[k].furniture.seat
         behind.append((q[:2] - np.asarray(seat.front_center)) @ np.asarray(seat.facing) < 0.0)
     assert any(behind)
+
+
+def test_approach_route_goes_round_the_back_of_a_sofa_and_straight_to_a_stool():
+    """approach_route: in front of a seat, straight to its centre; behind a sofa, by
+    a point beyond its back corner, then one in front of its front corner, and no leg
+    of that way crosses the footprint; a stool is reached straight from anywhere."""
+    from training.tasks.sit import approach_route, seat_frame_box
+
+    task = SitTask(objects_per_kind=1, clip_init_prob=0.0)
+    kinds = {o.furniture.kind: o for o in task.objects}
+    centre, facing, box = seat_frame_box(kinds["sofa"])
+    across = np.array([-facing[1], facing[0]])
+    at = lambda u, v: centre + u * facing + v * across  # noqa: E731
+    starts = np.array([at(3.0, 0.0), at(box[0] - 1.5, 0.2), at(0.0, box[3] + 1.0)])
+    n = len(starts)
+    tile = lambda a: np.tile(a, (n, 1))  # noqa: E731
+    way, length = approach_route(starts, tile(centre), tile(facing), tile(box), np.ones(n, bool))
+    assert np.allclose(way[0], centre) and np.isclose(length[0], 3.0)
+    straight = np.linalg.norm(starts - centre, axis=1)
+    assert (length[1:] > straight[1:] + 0.3).all()
+
+    def crosses_box(a, b):
+        t = np.linspace(0, 1, 200)[:, None]
+        rel = a + t * (b - a) - centre
+        u, v = rel @ facing, rel @ across
+        return ((u > box[0]) & (u < box[1]) & (v > box[2]) & (v < box[3])).any()
+
+    # from behind: follow the waypoints until the way runs straight to the seat
+    here, legs = starts[1], 0
+    while True:
+        nxt, _ = approach_route(here[None], centre[None], facing[None], box[None], np.ones(1, bool))
+        if np.allclose(nxt[0], centre):
+            break
+        assert not crosses_box(here, nxt[0])
+        here, legs = nxt[0], legs + 1
+    assert legs == 2
+    # the first waypoint from beside is out in front of the front edge
+    assert (way[2] - centre) @ facing > box[1]
+    stool_way, stool_length = approach_route(starts, tile(centre), tile(facing), tile(box), np.zeros(n, bool))
+    assert np.allclose(stool_way, centre) and np.allclose(stool_length, straight)
+
+
+def test_route_reward_takes_the_near_bonus_away_from_a_sofa_back():
+    """Standing still just behind a sofa's back is within sqrt(0.5) m of its seat: the
+    paper's reward pays the near bonus there, the route reward does not; walking
+    round the sofa pays more than walking into its back; in front of the seat and for
+    a stool the two rewards are the same."""
+    from services import observations as O
+    from training.tasks.common import PELVIS
+    from training.tasks.sit import seat_frame_box
+
+    plain = SitTask(objects_per_kind=1, clip_init_prob=0.0)
+    route = SitTask(objects_per_kind=1, clip_init_prob=0.0, route_reward=True)
+    plain.build_models(3)
+    route.build_models(3)
+    qpos, qvel, _ = plain.reset(np.random.default_rng(0), np.arange(3), MotionLibrary.from_dir(tags=("idle",)))
+    kinds = [o.furniture.kind for o in plain.objects]
+    sofa, stool = kinds.index("sofa"), kinds.index("stool")
+    centre, facing, box = seat_frame_box(plain.objects[sofa])
+    across = np.array([-facing[1], facing[0]])
+    cases = [  # (object, root xy, root velocity xy)
+        (sofa, centre + (box[0] - 0.2) * facing, np.zeros(2)),  # still, at the back
+        (sofa, centre + (box[0] - 1.0) * facing, 1.5 * facing),  # walking into the back
+        (sofa, centre + (box[0] - 1.0) * facing + 0.2 * across, 1.5 * across),  # walking round
+        (sofa, centre + 2.0 * facing, -1.5 * facing),  # in front, walking up
+        (stool, centre - 0.5 * facing, np.zeros(2)),
+    ]
+    bs = O.body_states(np.repeat(qpos[:1], len(cases), 0), np.repeat(qvel[:1], len(cases), 0))
+    for i, (_k, xy, vel) in enumerate(cases):
+        bs.pos[i, :, :2] += xy - bs.pos[i, PELVIS, :2]
+        bs.linvel[i, PELVIS, :2] = vel
+    info = {"obj_index": np.array([k for k, _, _ in cases])}
+    steps = np.zeros(len(cases), dtype=int)
+    r_plain, *_ = plain.evaluate(dict(info, near_steps=np.zeros(len(cases), int)), bs, steps)
+    r_route, *_ = route.evaluate(dict(info, near_steps=np.zeros(len(cases), int)), bs, steps)
+    assert r_plain[0] > 0.3 and r_route[0] < 0.05
+    assert r_route[2] > r_route[1] + 0.1 and r_plain[1] > r_plain[2]
+    assert np.allclose(r_plain[3:], r_route[3:])
 
 
 def test_clip_start_eval_bins_every_start():

@@ -142,6 +142,10 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
     task = interaction_task(task_name, seconds, start_distance, front_start, seated_db)
     task.assignment_seed = EVAL_SEED_OFFSET + seed  # each trial: a random test object
     env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
+    start_xy = state.qpos[:, :2].copy()
+    obj_index = state.task["obj_index"].copy()
+    start_target = (state.task["target"] if "target" in state.task else task.object_arrays(obj_index)[3]).copy()
+    final_root = np.full((trials, 3), np.nan)
     active = np.ones(trials, dtype=bool)
     fell = np.zeros(trials, dtype=bool)
     first_success = np.full(trials, np.nan)
@@ -161,6 +165,7 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
         hit = live & (err < SUCCESS_RADIUS) & np.isnan(first_success)
         first_success[hit] = (k + 1) * H.CONTROL_DT
         final_err[live] = err[live]
+        final_root[live] = state.qpos[live, :3]
         if k % penetration_every == 0:
             pen = _max_object_penetration(env, state)
             max_pen[live] = np.maximum(max_pen[live], pen[live])
@@ -178,7 +183,44 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
             "exec_time_s": round(float(np.nanmean(first_success[ok])), 3) if ok.any() else None,
             "error_mm": round(float(np.mean(final_err[ok]) * 1000), 1) if ok.any() else None,
             "fall_rate": round(float(fell.mean()), 4),
-            "max_penetration_m": round(float(max_pen.max()), 4)}
+            "max_penetration_m": round(float(max_pen.max()), 4),
+            "breakdown": _breakdown(task, obj_index, start_xy if task_name == "sit" and not front_start else None,
+                                    final_root - start_target, success, fell, max_pen)}
+
+
+def _rates(mask: np.ndarray, success: np.ndarray, fell: np.ndarray) -> dict:
+    return {"trials": int(mask.sum()), "success_rate": round(float(success[mask].mean()), 4),
+            "fall_rate": round(float(fell[mask].mean()), 4)}
+
+
+def _breakdown(task, obj_index, start_xy, final_offset, success, fell, max_pen) -> dict:
+    """Where the trials fail: by object kind, by where the character started seen
+    from the seat (`start_xy`, when given: within 45 degrees of its facing, front;
+    of its back, behind; else side), and the successful trials' final root offset
+    from the target split along the seat's facing (+: ahead), across it (absolute)
+    and up (+: above)."""
+    kinds = np.array([task.objects[k].furniture.kind for k in obj_index])
+    seats = [task.objects[k].furniture.seat.posed(task.objects[k].position, np.degrees(task.objects[k].yaw))
+             for k in obj_index]
+    facing = np.array([s.facing for s in seats])
+    centre = np.array([s.center[:2] for s in seats])
+    out = {"by_kind": {k: dict(_rates(kinds == k, success, fell),
+                               max_penetration_m=round(float(max_pen[kinds == k].max()), 4))
+                       for k in sorted(set(kinds))}}
+    if start_xy is not None:
+        rel = start_xy - centre
+        cos = np.sum(rel * facing, 1) / np.maximum(np.linalg.norm(rel, axis=1), 1e-9)
+        where = np.where(cos > np.cos(np.pi / 4), "front", np.where(cos < -np.cos(np.pi / 4), "behind", "side"))
+        out["by_start"] = {w: _rates(where == w, success, fell) for w in ("front", "side", "behind")
+                           if (where == w).any()}
+    if success.any():
+        err = final_offset[success]
+        across = np.stack([-facing[:, 1], facing[:, 0]], 1)[success]
+        out["error_parts_mm"] = {
+            "along_facing": round(float(np.mean(np.sum(err[:, :2] * facing[success], 1))) * 1000, 1),
+            "across_abs": round(float(np.mean(np.abs(np.sum(err[:, :2] * across, 1)))) * 1000, 1),
+            "up": round(float(np.mean(err[:, 2])) * 1000, 1)}
+    return out
 
 
 def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = False,

@@ -7,7 +7,9 @@ the character's heading frame). Reward (the paper's): 0.7 r_near + 0.3 r_far whi
 the root is farther than sqrt(0.5) m from the object, 0.7 r_near + 0.3 when nearer;
 r_far = exp(-2 (1.5 - d.v_root)_+^2), r_near = exp(-10 ||target - x_root||^2), the
 target 10 cm above the seat-top centre. Interaction early termination (IET) ends an
-episode once the root has spent `iet_steps` steps within 20 cm of the target.
+episode once the root has spent `iet_steps` steps within 20 cm of the target. With
+`route_reward`, d and the near/far distance follow the way round a chair's or sofa's
+back to its front (approach_route) instead of the straight line to the object.
 """
 from __future__ import annotations
 
@@ -24,6 +26,8 @@ from training.tasks.common import HEAD, PELVIS, place_states, pose_term, root_te
 
 SUCCESS_RADIUS = 0.2
 TARGET_SPEED = 1.5
+NEAR_DISTANCE = np.sqrt(0.5)  # r_far gives way to the near bonus within this (horizontal) distance
+ROUTE_CLEARANCE = 0.3  # metres the route round an object keeps from its footprint
 SLOTS = {"box": 14, "cylinder": 6}  # fixed geom slots: every env model has one size signature
 
 
@@ -86,6 +90,49 @@ def sit_clips(tag: str = "sit") -> list[Motion]:
 
     clips = [Motion.load(p) for p in sorted(CLIP_DIR.glob("*.npz"))]
     return [m for m in clips if tag in m.tags and (m.meta or {}).get("object")]
+
+
+def seat_frame_box(obj: SeatObject) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(seat-top centre xy, facing xy, footprint box) of `obj`: the box is (u_min,
+    u_max, v_min, v_max) of its bounding box in the seat's frame, u along the facing
+    and v to its left, both from the seat centre."""
+    seat = obj.furniture.seat.posed(obj.position, np.degrees(obj.yaw))
+    centre, facing = np.asarray(seat.center[:2]), np.asarray(seat.facing)
+    rel = obj.bbox_corners[:, :2] - centre
+    u, v = rel @ facing, rel @ np.array([-facing[1], facing[0]])
+    return centre, facing, np.array([u.min(), u.max(), v.min(), v.max()])
+
+
+def approach_route(root_xy: np.ndarray, centre: np.ndarray, facing: np.ndarray, box: np.ndarray,
+                   walled: np.ndarray, clearance: float = ROUTE_CLEARANCE) -> tuple[np.ndarray, np.ndarray]:
+    """(n, 2) where a walk to each seat heads next and (n,) how long it still is, in
+    the plane. A seat with a back (`walled`: chairs and sofas) is entered through
+    the front edge of its footprint (`box`, see seat_frame_box): a root whose
+    straight line to the seat centre leaves the box by a side or the back goes
+    first to a point `clearance` in front of the front corner on its side, and from
+    behind the back by way of a point `clearance` beyond the back corner. A stool
+    is reached straight from anywhere. `centre`, `facing`: (n, 2); `box`: (n, 4)."""
+    across = np.stack([-facing[:, 1], facing[:, 0]], 1)
+    rel = root_xy - centre
+    u, v = np.sum(rel * facing, 1), np.sum(rel * across, 1)
+    u_min, u_max, v_min, v_max = box.T
+    side = np.where(v >= 0, 1.0, -1.0)
+    v_side = np.where(v >= 0, v_max, v_min)
+    inside = (u >= u_min) & (u <= u_max) & (v >= v_min) & (v <= v_max)
+    # the line from the seat centre out to the root crosses the front edge (not a side)
+    through_front = (u > 0) & (u_max * np.abs(v) <= np.abs(v_side) * u)
+    direct = ~walled | inside | through_front
+    behind = ~direct & (u < u_min) & (v < v_max + clearance) & (v > v_min - clearance)
+    corner_front = np.stack([u_max + clearance, v_side], 1)
+    corner_back = np.stack([u_min - clearance, v_side + side * clearance], 1)
+    here = np.stack([u, v], 1)
+    to_seat = np.linalg.norm(corner_front, axis=1)
+    length = np.where(direct, np.linalg.norm(here, axis=1),
+                      np.where(behind, np.linalg.norm(here - corner_back, axis=1)
+                               + np.linalg.norm(corner_back - corner_front, axis=1),
+                               np.linalg.norm(here - corner_front, axis=1)) + to_seat)
+    way = np.where(direct[:, None], 0.0, np.where(behind[:, None], corner_back, corner_front))
+    return centre + way[:, :1] * facing + way[:, 1:] * across, length
 
 
 def is_around_clip(motion: Motion) -> bool:
@@ -196,6 +243,13 @@ class SitTask:
     # policy walks up to its back and stays there, a local optimum that starts part
     # way round break.
     around_share: float = 0.0
+    # r_far's direction and the near/far switch follow the way round a chair's or
+    # sofa's back to its front (approach_route) instead of the straight line to the
+    # seat: by that line, standing at a sofa's back is within sqrt(0.5) m of the
+    # seat and earns the near bonus (0.3 a step), a local optimum the session-8
+    # policy took from 88 % of the starts behind a sofa. In front of the seat the
+    # two are the same.
+    route_reward: bool = False
     walk_demos: bool = True  # the discriminator's demos include the library's walks
     root_tracking: bool = False  # the imitation reward also tracks the aligned clip's root
     walk_demo_share: float = 0.3
@@ -216,6 +270,10 @@ class SitTask:
         self.clips = sit_clips("sit")
         self._init_states: list[tuple[np.ndarray, np.ndarray]] = []
         self._set_reference_clips(self.clips)
+        frames = [seat_frame_box(o) for o in self.objects]
+        self._route = (np.array([c for c, _, _ in frames]), np.array([f for _, f, _ in frames]),
+                       np.array([b for _, _, b in frames]),
+                       np.array([o.furniture.kind != "stool" for o in self.objects]))
 
     def _set_reference_clips(self, clips: list[Motion], tracked=lambda m: True) -> None:
         """The clips whose frames start episodes; for each start frame the pose term
@@ -501,14 +559,19 @@ class SitTask:
     def evaluate(self, task, bs, steps, qpos=None):
         pos, _, _, target = self.object_arrays(task["obj_index"])
         root = bs.pos[:, PELVIS]
-        to_obj = pos[:, :2] - root[:, :2]
-        d_obj = np.linalg.norm(to_obj, axis=1)
-        direction = to_obj / np.maximum(d_obj, 1e-6)[:, None]
+        if self.route_reward:
+            k = task["obj_index"]
+            heading_to, d_obj = approach_route(root[:, :2], *(a[k] for a in self._route))
+        else:
+            heading_to = pos[:, :2]
+            d_obj = np.linalg.norm(heading_to - root[:, :2], axis=1)
+        to_next = heading_to - root[:, :2]
+        direction = to_next / np.maximum(np.linalg.norm(to_next, axis=1), 1e-6)[:, None]
         speed_toward = np.sum(direction * bs.linvel[:, PELVIS, :2], axis=1)
         r_far = np.exp(-2.0 * np.maximum(TARGET_SPEED - speed_toward, 0.0) ** 2)
         err = np.linalg.norm(target - root, axis=1)
         r_near = np.exp(-10.0 * err ** 2)
-        reward = np.where(d_obj ** 2 > 0.5, 0.7 * r_near + 0.3 * r_far, 0.7 * r_near + 0.3)
+        reward = np.where(d_obj > NEAR_DISTANCE, 0.7 * r_near + 0.3 * r_far, 0.7 * r_near + 0.3)
         reward = reward + self._imitation(task, steps, qpos)
         success = err < SUCCESS_RADIUS
         task["near_steps"] += success
