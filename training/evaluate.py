@@ -246,8 +246,12 @@ def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = Fals
         if seated_db and task == "getup":
             result["seated_db"] = str(seated_db)
     result["wall_s"] = round(time.time() - t0, 1)
+    # where the trials fail, on a line of its own: the last line keeps the flat fields
+    breakdown = result.pop("breakdown", None)
     if not as_json:
         for k, v in result.items():
             print(f"{k:>14}: {v}")
+    if breakdown:
+        print(f"breakdown {json.dumps(breakdown)}")
     print(json.dumps(result))
     return 0
