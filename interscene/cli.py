@@ -7,6 +7,8 @@ in torch and `interscene train` never pulls in FastAPI.
 from __future__ import annotations
 
 import argparse
+import json
+from pathlib import Path
 import sys
 
 
@@ -135,9 +137,32 @@ def _train(args: argparse.Namespace) -> int:
                      new_discriminator=args.new_discriminator)
 
 
+def _ship(args: argparse.Namespace) -> int:
+    from training.export import ship_checkpoint
+    from training.train import RUNS
+
+    checkpoint = Path(args.checkpoint) if args.checkpoint else RUNS / args.task / "checkpoint.pt"
+    if not checkpoint.exists():
+        raise SystemExit(f"checkpoint: no file {checkpoint}")
+    entry = ship_checkpoint(args.task, checkpoint)
+    print(json.dumps({k: entry[k] for k in ("file", "env_steps", "iteration", "train_hours", "sha256")
+                      if k in entry}))
+    return 0
+
+
 def _eval(args: argparse.Namespace) -> int:
     from training.evaluate import eval_cli
 
+    if args.checkpoint:  # a run's training state, exported for this eval only
+        import tempfile
+
+        from training.export import export_checkpoint
+
+        if args.model:
+            raise SystemExit("--model and --checkpoint: give one")
+        out = Path(tempfile.mkdtemp()) / f"{args.task}.onnx"
+        export_checkpoint(Path(args.checkpoint), out)
+        args.model = str(out)
     return eval_cli(task=args.task, trials=args.trials, seed=args.seed,
                     as_json=args.json, model=args.model, start_distance=args.start_distance,
                     front_start=args.front, seated_db=args.seated_db)
@@ -254,12 +279,19 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with --resume: start a fresh discriminator (the reference transitions changed)")
     p.set_defaults(func=_train)
 
+    p = sub.add_parser("ship", help="export a training checkpoint to models/ and register it in the manifest")
+    p.add_argument("task", choices=["follow", "sit", "getup"])
+    p.add_argument("--checkpoint", default=None, help="default: training/runs/TASK/checkpoint.pt")
+    p.set_defaults(func=_ship)
+
     p = sub.add_parser("eval", help="evaluate a policy over held-out trials")
     p.add_argument("task", choices=["follow", "sit", "getup"])
     p.add_argument("--trials", type=int, default=1024)
     p.add_argument("--seed", type=int, default=11)
     p.add_argument("--json", action="store_true")
     p.add_argument("--model", default=None, help="ONNX file (default: from models/manifest.json)")
+    p.add_argument("--checkpoint", default=None,
+                   help="a training checkpoint (e.g. training/runs/sit/checkpoint.pt) instead of an ONNX file")
     p.add_argument("--start-distance", type=float, nargs=2, default=None, metavar=("MIN", "MAX"),
                    help="sit: stand this far from the object instead of 1-5 m (a diagnostic)")
     p.add_argument("--front", action="store_true",

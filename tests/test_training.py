@@ -27,7 +27,7 @@ def _trainer(task, tags, run_dir):
 
 
 @pytest.mark.parametrize("name", ["follow", "sit", "getup"])
-def test_a_few_iterations_export_and_resume(tmp_path, name):
+def test_a_few_iterations_export_and_resume(tmp_path, name, capsys):
     task = {"follow": lambda: FollowTask(imitation_weight=0.5),
             "sit": lambda: SitTask(objects_per_kind=1),
             "getup": lambda: GetUpTask(objects_per_kind=1)}[name]()
@@ -43,6 +43,19 @@ def test_a_few_iterations_export_and_resume(tmp_path, name):
     assert entry["obs_dim"] == trainer.env.obs_dim
     manifest = json.loads((tmp_path / "models" / "manifest.json").read_text())
     assert manifest["policies"][name]["sha256"] == entry["sha256"]
+
+    from training.export import ship_checkpoint
+
+    shipped = ship_checkpoint(name, tmp_path / "run" / "checkpoint.pt", tmp_path / "shipped")
+    assert shipped["env_steps"] == trainer.env_steps and shipped["iteration"] == 2
+    assert shipped["obs_dim"] == entry["obs_dim"] and shipped["onnx_max_abs_diff"] < 1e-4
+    if name == "sit":  # `interscene eval --checkpoint`: the run's state, exported for the eval only
+        from interscene.cli import main
+
+        assert main(["eval", "sit", "--checkpoint", str(tmp_path / "run" / "checkpoint.pt"),
+                     "--trials", "2", "--json"]) == 0
+        last = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+        assert last["task"] == "sit" and last["trials"] == 2
 
     again = _trainer(task, ("locomotion", "idle"), tmp_path / "run")
     again.load()

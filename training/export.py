@@ -47,3 +47,23 @@ def export_actor(actor, obs_dim: int, path: Path, check_samples: int = 256) -> f
     tmp.replace(path)
     actor.train()
     return diff
+
+
+def export_checkpoint(checkpoint: Path, path: Path) -> dict:
+    """Write the actor of a run's checkpoint as ONNX at `path`; returns the manifest
+    info of that training state (iteration, env-steps, hours, export check)."""
+    from training.distill import load_teacher
+
+    actor = load_teacher(checkpoint)
+    diff = export_actor(actor, actor.net[0].weight.shape[1], path)
+    ckpt = torch.load(checkpoint, weights_only=False)
+    return {"iteration": ckpt["iteration"], "env_steps": ckpt["env_steps"],
+            "train_hours": round(ckpt["train_seconds"] / 3600, 3), "onnx_max_abs_diff": diff}
+
+
+def ship_checkpoint(task: str, checkpoint: Path, models_dir: Path = MODELS_DIR) -> dict:
+    """Export a checkpoint as `task`'s policy in `models_dir` and register it there."""
+    from worker.policy import register_policy
+
+    path = models_dir / f"{task}.onnx"
+    return register_policy(task, path, export_checkpoint(checkpoint, path))
