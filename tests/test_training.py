@@ -667,3 +667,16 @@ def test_fill_database_tops_up_only_the_objects_short_of_the_quota():
     assert out[0][0] is full[0] and out[0][1] is full[1]
     assert all(len(q) <= 3 and len(q) == len(v) for q, v in out.values())
     assert set(out) - {0}, "no seated state on either short object in 16 front-start trials"
+
+
+def test_clip_error_floor_is_the_aligned_clips_final_offset():
+    """training.error_floor: per kind, the reference clips' own final root error on
+    the seats; the seated pelvis rests below the 10 cm target (thighs on the seat),
+    never above it, and never more than 10 cm off."""
+    from training.error_floor import clip_error_floor
+
+    floor = clip_error_floor(objects_per_kind=1)
+    assert set(floor) == {"chair", "stool", "sofa", "all"} and floor["all"]["objects"] == 3
+    for row in floor.values():
+        assert 0.0 < row["error_mm"] < 100.0 and row["up_mm"] < 0.0
+        assert abs(row["up_mm"]) <= row["error_mm"] + 1e-6
