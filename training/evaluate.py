@@ -188,10 +188,12 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
                                     final_root - start_target, success, fell, first_success, max_pen)}
 
 
-def _rates(mask: np.ndarray, success: np.ndarray, fell: np.ndarray, first_success: np.ndarray) -> dict:
+def _rates(mask: np.ndarray, success: np.ndarray, fell: np.ndarray, first_success: np.ndarray,
+           final_offset: np.ndarray) -> dict:
     ok = mask & success
     return {"trials": int(mask.sum()), "success_rate": round(float(success[mask].mean()), 4),
             "exec_time_s": round(float(first_success[ok].mean()), 3) if ok.any() else None,
+            "error_mm": round(float(np.linalg.norm(final_offset[ok], axis=1).mean()) * 1000, 1) if ok.any() else None,
             "fall_rate": round(float(fell[mask].mean()), 4)}
 
 
@@ -206,15 +208,15 @@ def _breakdown(task, obj_index, start_xy, final_offset, success, fell, first_suc
              for k in obj_index]
     facing = np.array([s.facing for s in seats])
     centre = np.array([s.center[:2] for s in seats])
-    out = {"by_kind": {k: dict(_rates(kinds == k, success, fell, first_success),
+    out = {"by_kind": {k: dict(_rates(kinds == k, success, fell, first_success, final_offset),
                                max_penetration_m=round(float(max_pen[kinds == k].max()), 4))
                        for k in sorted(set(kinds))}}
     if start_xy is not None:
         rel = start_xy - centre
         cos = np.sum(rel * facing, 1) / np.maximum(np.linalg.norm(rel, axis=1), 1e-9)
         where = np.where(cos > np.cos(np.pi / 4), "front", np.where(cos < -np.cos(np.pi / 4), "behind", "side"))
-        out["by_start"] = {w: _rates(where == w, success, fell, first_success) for w in ("front", "side", "behind")
-                           if (where == w).any()}
+        out["by_start"] = {w: _rates(where == w, success, fell, first_success, final_offset)
+                           for w in ("front", "side", "behind") if (where == w).any()}
     if success.any():
         err = final_offset[success]
         across = np.stack([-facing[:, 1], facing[:, 0]], 1)[success]
