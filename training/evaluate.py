@@ -153,6 +153,7 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
     hand_over = int(round(HOLD_S / H.CONTROL_DT)) if task_name == "getup" else None
     final_err = np.full(trials, np.nan)
     max_pen = np.zeros(trials)
+    max_pen_at = np.full(trials, np.nan)  # when each trial's deepest contact happened (s)
     for k in range(steps):
         state, out = env.step(rng, state, policy(obs))
         obs = out.obs
@@ -168,7 +169,9 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
         final_root[live] = state.qpos[live, :3]
         if k % penetration_every == 0:
             pen = _max_object_penetration(env, state)
-            max_pen[live] = np.maximum(max_pen[live], pen[live])
+            deeper = live & (pen > max_pen)
+            max_pen[deeper] = pen[deeper]
+            max_pen_at[deeper] = (k + 1) * H.CONTROL_DT
         fell |= active & out.terminated
         active &= ~ended
         held = np.where(live & (err < SUCCESS_RADIUS), held + 1, 0)
@@ -185,7 +188,8 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
             "fall_rate": round(float(fell.mean()), 4),
             "max_penetration_m": round(float(max_pen.max()), 4),
             "breakdown": _breakdown(task, obj_index, start_xy if task_name == "sit" and not front_start else None,
-                                    final_root - start_target, success, fell, first_success, max_pen)}
+                                    final_root - start_target, success, fell, first_success,
+                                    (max_pen, max_pen_at))}
 
 
 def _rates(mask: np.ndarray, success: np.ndarray, fell: np.ndarray, first_success: np.ndarray,
@@ -197,12 +201,14 @@ def _rates(mask: np.ndarray, success: np.ndarray, fell: np.ndarray, first_succes
             "fall_rate": round(float(fell[mask].mean()), 4)}
 
 
-def _breakdown(task, obj_index, start_xy, final_offset, success, fell, first_success, max_pen) -> dict:
+def _breakdown(task, obj_index, start_xy, final_offset, success, fell, first_success, penetration) -> dict:
     """Where the trials fail: by object kind, by where the character started seen
     from the seat (`start_xy`, when given: within 45 degrees of its facing, front;
-    of its back, behind; else side), and the successful trials' final root offset
+    of its back, behind; else side), the successful trials' final root offset
     from the target split along the seat's facing (+: ahead), across it (absolute)
-    and up (+: above)."""
+    and up (+: above), and the trials whose deepest contact with the object
+    (`penetration`: depth and when) passed 3 cm."""
+    max_pen, max_pen_at = penetration
     kinds = np.array([task.objects[k].furniture.kind for k in obj_index])
     seats = [task.objects[k].furniture.seat.posed(task.objects[k].position, np.degrees(task.objects[k].yaw))
              for k in obj_index]
@@ -224,6 +230,13 @@ def _breakdown(task, obj_index, start_xy, final_offset, success, fell, first_suc
             "along_facing": round(float(np.mean(np.sum(err[:, :2] * facing[success], 1))) * 1000, 1),
             "across_abs": round(float(np.mean(np.abs(np.sum(err[:, :2] * across, 1)))) * 1000, 1),
             "up": round(float(np.mean(err[:, 2])) * 1000, 1)}
+    deep = np.flatnonzero(max_pen > 0.03)
+    out["over_3cm_penetration"] = [
+        {"trial": int(i), "kind": str(kinds[i]), "start": str(where[i]) if start_xy is not None else None,
+         "success": bool(success[i]), "fell": bool(fell[i]), "penetration_m": round(float(max_pen[i]), 4),
+         "at_s": round(float(max_pen_at[i]), 2), "time_to_success_s": None if np.isnan(first_success[i])
+         else round(float(first_success[i]), 2)}
+        for i in deep[np.argsort(-max_pen[deep])]]
     return out
 
 
