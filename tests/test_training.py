@@ -442,6 +442,32 @@ def test_behind_starts_stand_behind_the_seat_at_the_usual_distance():
     assert (bearings[0.0] > 90.0).any()
 
 
+def test_standing_starts_stand_clear_of_the_object():
+    """A 1 m start beside a wide sofa would stand in it: such starts move out along
+    their bearing until the root is STAND_CLEARANCE outside the footprint box; starts
+    already clear stay exactly where the drawn distance puts them."""
+    from training.tasks.sit import STAND_CLEARANCE, seat_frame_box
+
+    task = SitTask(objects_per_kind=1, clip_init_prob=0.0, start_distance=(1.0, 1.0))
+    task.build_models(3)
+    lib = MotionLibrary.from_dir(tags=("idle",))
+    qpos, _v, info = task.reset(np.random.default_rng(4), np.arange(3).repeat(40), lib)
+    moved = 0
+    for q, k in zip(qpos, info["obj_index"]):
+        obj = task.objects[k]
+        centre, facing, box = seat_frame_box(obj)
+        rel = q[:2] - centre
+        u, v = rel @ facing, rel @ np.array([-facing[1], facing[0]])
+        outside = max(box[0] - u, u - box[1], box[2] - v, v - box[3])
+        assert outside >= STAND_CLEARANCE - 1e-6
+        d = np.linalg.norm(q[:2] - obj.position[:2])
+        assert d >= 1.0 - 1e-6
+        if d > 1.0 + 1e-6:
+            moved += 1
+            assert abs(outside - STAND_CLEARANCE) < 1e-6  # moved just far enough
+    assert moved > 0  # a sofa's sides are more than 0.7 m from its centre
+
+
 def test_around_starts_come_from_the_walk_round_the_object():
     """`around_share=1`: clip starts outside the lowering are frames of the around
     clips before their turn, and some of them stand behind the seat's front edge."""

@@ -28,6 +28,7 @@ SUCCESS_RADIUS = 0.2
 TARGET_SPEED = 1.5
 NEAR_DISTANCE = np.sqrt(0.5)  # r_far gives way to the near bonus within this (horizontal) distance
 ROUTE_CLEARANCE = 0.3  # metres the route round an object keeps from its footprint
+STAND_CLEARANCE = 0.3  # metres a standing start's root keeps outside the object's footprint box
 SLOTS = {"box": 14, "cylinder": 6}  # fixed geom slots: every env model has one size signature
 
 
@@ -428,7 +429,7 @@ class SitTask:
             back = o.yaw + np.radians(o.furniture.seat.facing_yaw_deg) + np.pi
             bearing[i] = back + rng.uniform(-np.pi / 3, np.pi / 3)
         obj_pos, *_ = self.object_arrays(obj_index)
-        xy = obj_pos[:, :2] + dist[:, None] * np.stack([np.cos(bearing), np.sin(bearing)], 1)
+        xy = self._clear_starts(obj_index, obj_pos[:, :2], bearing, dist)
         front = rng.random(n) < self.front_start_share
         for i in np.flatnonzero(front):
             o = self.objects[obj_index[i]]
@@ -461,6 +462,24 @@ class SitTask:
             else np.zeros(n, dtype=bool)
         return qpos, qvel, {"obj_index": obj_index, "near_steps": np.zeros(n, dtype=np.int64),
                             "ref_start": ref_start, "iet_exempt": seated_start & self.hold_seated_starts}
+
+    def _clear_starts(self, obj_index, origin, bearing, dist) -> np.ndarray:
+        """Standing start points `dist` from each object's `origin` along `bearing`,
+        pushed out along the bearing where they would stand within STAND_CLEARANCE
+        of its footprint box: a wide sofa's arm reaches past 1 m from its centre,
+        and a start in it is a fall from the first step. Nothing is drawn, so every
+        other start stays where it was."""
+        centre, facing, box = (a[obj_index] for a in self._route[:3])
+        across = np.stack([-facing[:, 1], facing[:, 0]], 1)
+        ray = np.stack([np.cos(bearing), np.sin(bearing)], 1)
+        o = origin - centre
+        ends = []  # per axis of the seat frame: where the ray leaves the grown box
+        for axis, lo, hi in ((facing, box[:, 0], box[:, 1]), (across, box[:, 2], box[:, 3])):
+            start, step = np.sum(o * axis, 1), np.sum(ray * axis, 1)
+            bound = np.where(step > 0, hi + STAND_CLEARANCE, lo - STAND_CLEARANCE)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                ends.append(np.where(np.abs(step) > 1e-9, (bound - start) / step, np.inf))
+        return origin + np.maximum(dist, np.minimum(*ends))[:, None] * ray
 
     def goal(self, task, bs, steps):
         pos, yaw, corners, target = self.object_arrays(task["obj_index"])
