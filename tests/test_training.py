@@ -128,6 +128,10 @@ def test_render_policy_writes_a_contact_sheet(tmp_path):
                         model=str(models / "follow.onnx"))
     data = out.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 1000
+    # sit trials picked by object kind and start side (as the eval's breakdown names them)
+    out = render_policy("sit", tmp_path / "behind_sofa.png", trials=1, seconds=0.1, columns=2,
+                        kind="sofa", start="behind")  # the shipped sit policy
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_teacher_path_goes_around_the_seat_and_stops_in_front():

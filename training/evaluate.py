@@ -201,6 +201,20 @@ def _rates(mask: np.ndarray, success: np.ndarray, fell: np.ndarray, first_succes
             "fall_rate": round(float(fell[mask].mean()), 4)}
 
 
+def _posed_seat(task, k: int):
+    obj = task.objects[k]
+    return obj.furniture.seat.posed(obj.position, np.degrees(obj.yaw))
+
+
+def start_sides(task, obj_index: np.ndarray, start_xy: np.ndarray) -> np.ndarray:
+    """Where each standing start is, seen from its seat: "front" within 45 degrees
+    of the seat's facing, "behind" within 45 degrees of its back, else "side"."""
+    seats = [_posed_seat(task, k) for k in obj_index]
+    rel = start_xy - np.array([s.center[:2] for s in seats])
+    cos = np.sum(rel * np.array([s.facing for s in seats]), 1) / np.maximum(np.linalg.norm(rel, axis=1), 1e-9)
+    return np.where(cos > np.cos(np.pi / 4), "front", np.where(cos < -np.cos(np.pi / 4), "behind", "side"))
+
+
 def _breakdown(task, obj_index, start_xy, final_offset, success, fell, first_success, penetration) -> dict:
     """Where the trials fail: by object kind, by where the character started seen
     from the seat (`start_xy`, when given: within 45 degrees of its facing, front;
@@ -210,17 +224,12 @@ def _breakdown(task, obj_index, start_xy, final_offset, success, fell, first_suc
     (`penetration`: depth and when) passed 3 cm."""
     max_pen, max_pen_at = penetration
     kinds = np.array([task.objects[k].furniture.kind for k in obj_index])
-    seats = [task.objects[k].furniture.seat.posed(task.objects[k].position, np.degrees(task.objects[k].yaw))
-             for k in obj_index]
-    facing = np.array([s.facing for s in seats])
-    centre = np.array([s.center[:2] for s in seats])
+    facing = np.array([_posed_seat(task, k).facing for k in obj_index])
     out = {"by_kind": {k: dict(_rates(kinds == k, success, fell, first_success, final_offset),
                                max_penetration_m=round(float(max_pen[kinds == k].max()), 4))
                        for k in sorted(set(kinds))}}
     if start_xy is not None:
-        rel = start_xy - centre
-        cos = np.sum(rel * facing, 1) / np.maximum(np.linalg.norm(rel, axis=1), 1e-9)
-        where = np.where(cos > np.cos(np.pi / 4), "front", np.where(cos < -np.cos(np.pi / 4), "behind", "side"))
+        where = start_sides(task, obj_index, start_xy)
         out["by_start"] = {w: _rates(where == w, success, fell, first_success, final_offset)
                            for w in ("front", "side", "behind") if (where == w).any()}
     if success.any():

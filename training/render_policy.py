@@ -41,14 +41,33 @@ def rollout_qpos(task_name: str, policy, trials: int, seed: int, seconds: float,
 
 def render_policy(task_name: str, out: Path, trials: int = 2, seed: int = 11, seconds: float | None = None,
                   columns: int = 8, model: str | None = None, window: tuple[float, float] | None = None,
-                  front_start: bool = False, seated_db: str | None = None) -> Path:
+                  front_start: bool = False, seated_db: str | None = None, kind: str | None = None,
+                  start: str | None = None) -> Path:
     """`window` (start, span) in seconds: frames from that stretch only (e.g. a
-    gait cycle at 15 frames a second) instead of the whole episode."""
+    gait cycle at 15 frames a second) instead of the whole episode. `kind`
+    (chair, stool, sofa) and `start` (sit: front, side, behind, as the eval's
+    breakdown names them): only trials of that object kind and start side, picked
+    from 16 times as many held-out trials."""
     seconds = seconds or (12.0 if task_name == "follow" else 6.0)
     policy = OnnxPolicy(_model_path(task_name, model))
-    env, qpos, end = rollout_qpos(task_name, policy, trials, seed, seconds, front_start, seated_db)
+    picky = task_name != "follow" and (kind or start)
+    env, qpos, end = rollout_qpos(task_name, policy, trials * 16 if picky else trials, seed, seconds,
+                                  front_start, seated_db)
+    chosen = np.arange(trials)
+    if picky:
+        from training.evaluate import start_sides
+
+        objects = env.task.env_object
+        ok = np.ones(len(objects), dtype=bool)
+        if kind:
+            ok &= np.array([env.task.objects[k].furniture.kind == kind for k in objects])
+        if start:
+            ok &= start_sides(env.task, objects, qpos[0, :, :2]) == start
+        chosen = np.flatnonzero(ok)[:trials]
+        if not len(chosen):
+            raise SystemExit(f"no held-out trial of {trials * 16} has kind={kind} start={start}")
     images = []
-    for i in range(trials):
+    for i in chosen:
         last = max(1, int(end[i]) - 1)  # the frame before any reset
         lo, hi = 0, last
         if window is not None:
@@ -83,11 +102,15 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--columns", type=int, default=8)
     p.add_argument("--front", action="store_true", help="sit: start just in front of the seat")
     p.add_argument("--seated-db", default=None, help="getup: start from these seated states")
+    p.add_argument("--kind", choices=["chair", "stool", "sofa"], default=None,
+                   help="sit/getup: only trials on this kind of object")
+    p.add_argument("--start", choices=["front", "side", "behind"], default=None,
+                   help="sit: only trials that start on this side of the seat")
     p.add_argument("--out", required=True)
     a = p.parse_args(argv)
     print(render_policy(a.task, Path(a.out), a.trials, a.seed, a.seconds, columns=a.columns, model=a.model,
                         window=tuple(a.window) if a.window else None, front_start=a.front,
-                        seated_db=a.seated_db))
+                        seated_db=a.seated_db, kind=a.kind, start=a.start))
     return 0
 
 
