@@ -528,6 +528,13 @@ def test_approach_route_goes_round_the_back_of_a_sofa_and_straight_to_a_stool():
     assert legs == 2
     # the first waypoint from beside is out in front of the front edge
     assert (way[2] - centre) @ facing > box[1]
+    # a deep narrow seat (front corner outside the 45 degree wedge): the corner
+    # waypoint still sees the seat centre through the front edge
+    deep = np.array([-0.3, 0.4, -0.2, 0.2])
+    nxt, _ = approach_route(np.array([[0.0, 1.0]]), np.zeros((1, 2)), np.array([[1.0, 0.0]]), deep[None],
+                            np.ones(1, bool))
+    again, _ = approach_route(nxt, np.zeros((1, 2)), np.array([[1.0, 0.0]]), deep[None], np.ones(1, bool))
+    assert nxt[0, 0] > deep[1] and nxt[0, 1] >= deep[3] and np.allclose(again, 0.0)
     stool_way, stool_length = approach_route(starts, tile(centre), tile(facing), tile(box), np.zeros(n, bool))
     assert np.allclose(stool_way, centre) and np.allclose(stool_length, straight)
 

@@ -110,9 +110,11 @@ def approach_route(root_xy: np.ndarray, centre: np.ndarray, facing: np.ndarray, 
     the plane. A seat with a back (`walled`: chairs and sofas) is entered through
     the front edge of its footprint (`box`, see seat_frame_box): a root whose
     straight line to the seat centre leaves the box by a side or the back goes
-    first to a point `clearance` in front of the front corner on its side, and from
-    behind the back by way of a point `clearance` beyond the back corner. A stool
-    is reached straight from anywhere. `centre`, `facing`: (n, 2); `box`: (n, 4)."""
+    first to a point `clearance` ahead of the front corner on its side and as far
+    out as that point can be while the seat centre still lies straight through the
+    front edge from it (up to `clearance` out), and from behind the back by way of a point
+    `clearance` beyond the back corner, both ways. A stool is reached straight from
+    anywhere. `centre`, `facing`: (n, 2); `box`: (n, 4)."""
     across = np.stack([-facing[:, 1], facing[:, 0]], 1)
     rel = root_xy - centre
     u, v = np.sum(rel * facing, 1), np.sum(rel * across, 1)
@@ -121,10 +123,13 @@ def approach_route(root_xy: np.ndarray, centre: np.ndarray, facing: np.ndarray, 
     v_side = np.where(v >= 0, v_max, v_min)
     inside = (u >= u_min) & (u <= u_max) & (v >= v_min) & (v <= v_max)
     # the line from the seat centre out to the root crosses the front edge (not a side)
-    through_front = (u > 0) & (u_max * np.abs(v) <= np.abs(v_side) * u)
+    through_front = (u > 0) & (u_max * np.abs(v) <= np.abs(v_side) * u + 1e-6)
     direct = ~walled | inside | through_front
     behind = ~direct & (u < u_min) & (v < v_max + clearance) & (v > v_min - clearance)
-    corner_front = np.stack([u_max + clearance, v_side], 1)
+    # out from the front corner by `clearance` (a body walking round keeps off the
+    # arm), but no farther than the line from the seat centre through the corner
+    out_front = np.minimum(clearance, np.abs(v_side) * clearance / np.maximum(u_max, 1e-6))
+    corner_front = np.stack([u_max + clearance, v_side + side * out_front], 1)
     corner_back = np.stack([u_min - clearance, v_side + side * clearance], 1)
     here = np.stack([u, v], 1)
     to_seat = np.linalg.norm(corner_front, axis=1)
