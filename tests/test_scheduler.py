@@ -160,7 +160,8 @@ def test_sit_settles_holds_and_hands_over_to_the_next_step(world):
     assert run.phase is S.Phase.SETTLING
     sched.update(2, at(far))  # left the threshold before the hold time
     assert run.phase is S.Phase.ACTIVE
-    hold = sched.hold_k
+    hold = sched.sit_settle_k  # a sit holds longer than the other steps (SIT_SETTLE_S)
+    assert hold > sched.hold_k
     for k in range(3, 3 + hold):
         sched.update(k, at(target))
         assert run.phase is S.Phase.SETTLING and sched.index == 0

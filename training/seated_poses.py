@@ -21,8 +21,11 @@ import numpy as np
 
 from services import humanoid as H
 from training.tasks.sit import SUCCESS_RADIUS, SitTask
+from worker.scheduler import SIT_SETTLE_S
 
-SETTLE_STEPS = 30  # steps within the target radius before states count as seated
+# control steps within the target radius before states count as seated: as long
+# as the service's sit holds before a get-up starts
+SETTLE_STEPS = int(round(SIT_SETTLE_S / H.CONTROL_DT))
 MAX_PENETRATION = 0.01
 SEAT_CONTACT_BODIES = ("pelvis", "right_thigh", "left_thigh")
 KEEP_EVERY = 10  # control steps between the states one trial contributes

@@ -36,7 +36,7 @@ explicit `TRANSITIONS` table:
     any unfinished   --abort-->    ABORTED   (time limit, NaN, cancel)
 
 Thresholds: sit / get-up end when the root stays within 0.2 m of the target for
-0.5 s (timeouts 10 s / 6 s); walks and follows when, after the trajectory's time has
+1.0 s / 0.5 s (timeouts 10 s / 6 s); walks and follows when, after the trajectory's time has
 elapsed, the root stays within 0.3 m of its end point for 0.5 s (timeout: duration
 + 5 s); idles end after their seconds. Falls: while standing, training's test (head
 below 0.9 m or pelvis below 0.5 m); while sitting or getting up, head below 0.6 m;
@@ -65,6 +65,11 @@ WALK_SPEED = 1.0  # m/s, the planner's default
 OBJECT_RADIUS = 0.2  # sit / get-up: root within this of the target
 FOLLOW_END_RADIUS = 0.3  # walks: root within this of the end point
 HOLD_S = 0.5  # ... for this long
+# A sit hands over to what follows only after the root has held inside the radius
+# this long: the get-up policy learnt from seated states settled so long
+# (training.seated_poses), and started 0.5 s after the root entered it met a body
+# still sinking onto a sofa and did not stand up in 6 s (examples/living_room).
+SIT_SETTLE_S = 1.0
 SIT_TIMEOUT_S = 10.0
 GETUP_TIMEOUT_S = 6.0
 FOLLOW_EXTRA_S = 5.0  # walk timeout = trajectory duration + this
@@ -492,11 +497,12 @@ class Scheduler:
     `policy` and `goal(bs)`; `state` tells when it is over and `failure` why."""
 
     def __init__(self, steps: Sequence[Step], scene_model, planner: PathPlanner | None = None, *,
-                 hold_s: float = HOLD_S):
+                 hold_s: float = HOLD_S, sit_settle_s: float = SIT_SETTLE_S):
         self.steps = list(steps)
         self.scene_model = scene_model
         self.planner = planner
         self.hold_k = int(round(hold_s / DT))
+        self.sit_settle_k = int(round(sit_settle_s / DT))
         self.runs = [StepRun(s) for s in self.steps]
         self.index = -1
         self.state = JobState.READY
@@ -724,7 +730,8 @@ class Scheduler:
             run.k_settle = k
         elif run.phase is Phase.SETTLING and not inside:
             self.fire(run, Trigger.LEAVE, k)
-        if run.phase is Phase.SETTLING and k - run.k_settle >= self.hold_k:
+        hold_k = self.sit_settle_k if s.kind == "sit" else self.hold_k
+        if run.phase is Phase.SETTLING and k - run.k_settle >= hold_k:
             self.fire(run, Trigger.HOLD, k)
             self._finish_step(k, bs)
             return self.state
