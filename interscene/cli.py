@@ -153,19 +153,23 @@ def _ship(args: argparse.Namespace) -> int:
 def _eval(args: argparse.Namespace) -> int:
     from training.evaluate import eval_cli
 
-    if args.checkpoint:  # a run's training state, exported for this eval only
-        import tempfile
+    def run(model: str | None) -> int:
+        return eval_cli(task=args.task, trials=args.trials, seed=args.seed,
+                        as_json=args.json, model=model, start_distance=args.start_distance,
+                        front_start=args.front, seated_db=args.seated_db)
 
-        from training.export import export_checkpoint
+    if not args.checkpoint:
+        return run(args.model)
+    if args.model:
+        raise SystemExit("--model and --checkpoint: give one")
+    import tempfile
 
-        if args.model:
-            raise SystemExit("--model and --checkpoint: give one")
-        out = Path(tempfile.mkdtemp()) / f"{args.task}.onnx"
+    from training.export import export_checkpoint
+
+    with tempfile.TemporaryDirectory() as tmp:  # the run's training state, exported for this eval only
+        out = Path(tmp) / f"{args.task}.onnx"
         export_checkpoint(Path(args.checkpoint), out)
-        args.model = str(out)
-    return eval_cli(task=args.task, trials=args.trials, seed=args.seed,
-                    as_json=args.json, model=args.model, start_distance=args.start_distance,
-                    front_start=args.front, seated_db=args.seated_db)
+        return run(str(out))
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -110,10 +110,10 @@ def approach_route(root_xy: np.ndarray, centre: np.ndarray, facing: np.ndarray, 
     the plane. A seat with a back (`walled`: chairs and sofas) is entered through
     the front edge of its footprint (`box`, see seat_frame_box): a root whose
     straight line to the seat centre leaves the box by a side or the back goes
-    first to a point `clearance` ahead of the front corner on its side and as far
-    out as that point can be while the seat centre still lies straight through the
-    front edge from it (up to `clearance` out), and from behind the back by way of a point
-    `clearance` beyond the back corner, both ways. A stool is reached straight from
+    first to a point `clearance` ahead of the front corner on its side (and up to
+    `clearance` out from it, while the seat centre stays in view through the front
+    edge from there); from behind the back, before that, to a point `clearance`
+    behind and out from the back corner. A stool is reached straight from
     anywhere. `centre`, `facing`: (n, 2); `box`: (n, 4)."""
     across = np.stack([-facing[:, 1], facing[:, 0]], 1)
     rel = root_xy - centre
