@@ -129,6 +129,8 @@ def _train(args: argparse.Namespace) -> int:
         options["around_share"] = args.around_share
     if args.route_reward:
         options["route_reward"] = True
+    if args.precision_reward is not None:
+        options["precision_reward"] = args.precision_reward
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
@@ -264,6 +266,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--route-reward", action="store_true",
                    help="sit: r_far and the near bonus follow the way round a chair's or sofa's back to "
                         "its front, not the straight line to the seat")
+    p.add_argument("--precision-reward", type=float, default=None,
+                   help="sit: weight of a horizontal precision term, exp(-200 |target_xy - root_xy|^2), "
+                        "added within sqrt(0.5) m of the seat (default 0: the paper's reward)")
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")

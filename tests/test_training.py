@@ -577,6 +577,31 @@ def test_route_reward_takes_the_near_bonus_away_from_a_sofa_back():
     assert np.allclose(r_plain[3:], r_route[3:])
 
 
+def test_precision_reward_pays_for_the_last_centimetres_near_the_seat_only():
+    """With `precision_reward` a root 1 cm from the seat target horizontally earns
+    clearly more than one 6 cm off (the paper's r_near hardly tells them apart);
+    farther than the near distance the reward is the paper's."""
+    from services import observations as O
+    from training.tasks.common import PELVIS
+
+    plain = SitTask(objects_per_kind=1, clip_init_prob=0.0)
+    precise = SitTask(objects_per_kind=1, clip_init_prob=0.0, precision_reward=0.3)
+    plain.build_models(3)
+    precise.build_models(3)
+    qpos, qvel, _ = plain.reset(np.random.default_rng(0), np.arange(3), MotionLibrary.from_dir(tags=("idle",)))
+    target = plain.object_arrays(np.zeros(1, int))[3][0]
+    bs = O.body_states(np.repeat(qpos[:1], 3, 0), np.repeat(qvel[:1], 3, 0))
+    for i, off in enumerate((0.01, 0.06, 2.0)):
+        bs.pos[i, :, :2] += target[:2] + np.array([off, 0.0]) - bs.pos[i, PELVIS, :2]
+        bs.pos[i, :, 2] += target[2] - bs.pos[i, PELVIS, 2]
+    info = {"obj_index": np.zeros(3, int)}
+    r_plain, *_ = plain.evaluate(dict(info, near_steps=np.zeros(3, int)), bs, np.zeros(3, int))
+    r_precise, *_ = precise.evaluate(dict(info, near_steps=np.zeros(3, int)), bs, np.zeros(3, int))
+    assert r_plain[0] - r_plain[1] < 0.03
+    assert (r_precise[0] - r_precise[1]) - (r_plain[0] - r_plain[1]) > 0.1
+    assert np.isclose(r_precise[2], r_plain[2])
+
+
 def test_clip_start_eval_bins_every_start():
     from training.clip_starts import BINS_S, clip_start_eval
     from training.evaluate import OnnxPolicy, _model_path
@@ -717,3 +742,16 @@ def test_clip_error_floor_is_the_aligned_clips_final_offset():
     for row in floor.values():
         assert 0.0 < row["error_mm"] < 100.0 and row["up_mm"] < 0.0
         assert abs(row["up_mm"]) <= row["error_mm"] + 1e-6
+
+
+def test_handover_eval_runs_sit_get_up_and_walk_away_through_the_pipeline():
+    """Each trial is one pipeline job on a test-split seat; the report says which
+    step failed and agrees with the trials it lists."""
+    from training.handover_eval import handover_eval, trial_job
+
+    scene, instruction, kind = trial_job(1, 11)
+    assert kind == "stool" and [a.do for a in instruction.actions] == ["sit", "walk_to"]
+    out = handover_eval(3, 11)
+    assert out["trials"] == 3 and 0.0 <= out["success_rate"] <= 1.0
+    assert sum(out["failed_at"].values()) == len(out["failures"]) == round(3 * (1 - out["success_rate"]))
+    assert set(out["failed_at"]) <= {"walk_to_seat", "sit", "getup", "stand", "walk_away", "other"}

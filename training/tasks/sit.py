@@ -27,6 +27,7 @@ from training.tasks.common import HEAD, PELVIS, place_states, pose_term, root_te
 SUCCESS_RADIUS = 0.2
 TARGET_SPEED = 1.5
 NEAR_DISTANCE = np.sqrt(0.5)  # r_far gives way to the near bonus within this (horizontal) distance
+PRECISION_SCALE = 200.0  # 1/m^2 of the precision term: 0.92 at 2 cm, 0.49 at 6 cm, ~0 at NEAR_DISTANCE
 ROUTE_CLEARANCE = 0.3  # metres the route round an object keeps from its footprint
 STAND_CLEARANCE = 0.3  # metres a standing start's root keeps outside the object's footprint box
 SLOTS = {"box": 14, "cylinder": 6}  # fixed geom slots: every env model has one size signature
@@ -256,6 +257,12 @@ class SitTask:
     # policy took from 88 % of the starts behind a sofa. In front of the seat the
     # two are the same.
     route_reward: bool = False
+    # Weight of a horizontal precision term added within the near distance,
+    # exp(-PRECISION_SCALE ||target_xy - root_xy||^2): r_near's kernel barely tells
+    # 2 cm from 6 cm (0.996 against 0.965), and the session-9 policy sat 45 mm off
+    # the seat centre horizontally where the reference clips sit 20 mm off. 0: the
+    # paper's reward.
+    precision_reward: float = 0.0
     walk_demos: bool = True  # the discriminator's demos include the library's walks
     root_tracking: bool = False  # the imitation reward also tracks the aligned clip's root
     walk_demo_share: float = 0.3
@@ -596,6 +603,10 @@ class SitTask:
         err = np.linalg.norm(target - root, axis=1)
         r_near = np.exp(-10.0 * err ** 2)
         reward = np.where(d_obj > NEAR_DISTANCE, 0.7 * r_near + 0.3 * r_far, 0.7 * r_near + 0.3)
+        if self.precision_reward > 0.0:
+            err_xy = np.linalg.norm(target[:, :2] - root[:, :2], axis=1)
+            precise = np.exp(-PRECISION_SCALE * err_xy ** 2)
+            reward = reward + np.where(d_obj > NEAR_DISTANCE, 0.0, self.precision_reward * precise)
         reward = reward + self._imitation(task, steps, qpos)
         success = err < SUCCESS_RADIUS
         task["near_steps"] += success
