@@ -372,7 +372,7 @@ def test_sit_runs_the_object_goal_path_with_stand_in_policies(stand_in_policies)
     res = PL.run_job(sc, instruction({"do": "sit", "object": "chair_1"}, {"do": "get_up"}), JobOptions(), None,
                      None, policies=stand_in_policies)
     m = res.metrics
-    assert [s["kind"] for s in m["steps"]] == ["sit", "getup"]
+    assert [s["kind"] for s in m["steps"]] == ["sit", "getup", "idle"]
     assert m["steps"][0]["policy"] == "sit" and m["steps"][0]["status"] in ("fell", "timed_out", "done")
     clip = Clip.from_npz_bytes(res.files["npz"])
     assert clip.num_frames == m["frames"] and (clip.step_index[1:] >= 0).all()

@@ -54,10 +54,12 @@ def kinds(steps):
 
 def test_two_sits_get_the_walks_and_the_get_up_in_between(world):
     steps = expand(world, {"do": "sit", "object": "chair_1"}, {"do": "sit", "object": "sofa"})
-    assert kinds(steps) == [("walk", 0, True), ("sit", 0, False), ("getup", 1, True), ("walk", 1, True),
-                            ("sit", 1, False)]
-    assert [s.policy for s in steps] == ["follow", "sit", "getup", "follow", "sit"]
-    assert [s.index for s in steps] == list(range(5))
+    assert kinds(steps) == [("walk", 0, True), ("sit", 0, False), ("getup", 1, True), ("idle", 1, True),
+                            ("walk", 1, True), ("sit", 1, False)]
+    assert [s.policy for s in steps] == ["follow", "sit", "getup", "follow", "follow", "sit"]
+    assert [s.index for s in steps] == list(range(6))
+    # after the get-up the character stands still before it walks
+    assert not steps[3].seated and steps[3].seconds == S.STAND_SETTLE_S
     _, sm, _ = world
     chair = sm.objects["chair_1"].seat
     # The walk ends in front of the chair (it faces -x), on the facing side of its front edge.
@@ -65,16 +67,16 @@ def test_two_sits_get_the_walks_and_the_get_up_in_between(world):
     ahead = (end - chair.front_center) @ chair.facing
     assert 0.3 < ahead < 1.0 and abs((end - chair.front_center) @ np.array([-chair.facing[1], chair.facing[0]])) < 0.4
     # The second walk starts where the get-up is expected to leave the character.
-    np.testing.assert_allclose(steps[3].plan_start, S.predicted_standing_spot(chair))
-    assert steps[3].leg.trajectory.shape[1] == 2 and steps[3].timeout_s == pytest.approx(
-        steps[3].leg.duration + S.FOLLOW_EXTRA_S)
+    np.testing.assert_allclose(steps[4].plan_start, S.predicted_standing_spot(chair))
+    assert steps[4].leg.trajectory.shape[1] == 2 and steps[4].timeout_s == pytest.approx(
+        steps[4].leg.duration + S.FOLLOW_EXTRA_S)
     assert steps[1].timeout_s == S.SIT_TIMEOUT_S and steps[2].timeout_s == S.GETUP_TIMEOUT_S
 
 
 def test_no_ops_get_up_while_standing_and_sitting_where_one_sits(world):
     steps = expand(world, {"do": "get_up"}, {"do": "sit", "object": "chair_1"}, {"do": "sit", "object": "chair_1"},
                    {"do": "get_up"})
-    assert kinds(steps) == [("walk", 1, True), ("sit", 1, False), ("getup", 3, False)]
+    assert kinds(steps) == [("walk", 1, True), ("sit", 1, False), ("getup", 3, False), ("idle", 3, True)]
     assert steps[2].label == "get up from chair_1"
 
 
@@ -103,7 +105,7 @@ def test_idle_while_seated_uses_the_sit_policy(world):
     steps = expand(world, {"do": "sit", "object": "sofa"}, {"do": "idle", "seconds": 1.5},
                    {"do": "walk_to", "position": [0.0, -1.0]})
     assert kinds(steps) == [("walk", 0, True), ("sit", 0, False), ("idle", 1, False), ("getup", 2, True),
-                            ("walk", 2, False)]
+                            ("idle", 2, True), ("walk", 2, False)]
     assert steps[2].seated and steps[2].policy == "sit" and steps[2].object_id == "sofa"
     assert S.required_policies(steps) == {"follow": 0, "sit": 0, "getup": 2}
 
@@ -261,6 +263,23 @@ def test_walk_on_track_succeeds_after_duration_and_hold(world):
     assert sched.replans == 0 and [p["kind"] for p in sched.paths] == ["planned"]
     m = sched.step_metrics()[0]
     assert m["success"] and m["final_root_target_distance_m"] < 1e-6
+
+
+def test_a_walk_that_sets_off_behind_the_character_starts_with_a_side_step(world):
+    """Facing +x with the goal behind: the walk first steps out at TURN_STEP_DEG to
+    one side, then goes on to the same goal; facing the goal, the plan is kept."""
+    sched, steps = walk_sched(world, {"do": "walk_to", "position": [-2.5, 0.3]})
+    sched.begin(0, standing_bs(0, 0, yaw=0.0))
+    assert [p["kind"] for p in sched.paths] == ["planned", "replanned"]
+    assert sched.paths[-1]["reason"] == "turn at the start"
+    traj = sched.current.traj[0]
+    first = traj[np.argmax(np.linalg.norm(traj, axis=1) > 0.3)]
+    assert abs(math.degrees(math.atan2(first[1], first[0]))) <= S.TURN_STEP_DEG + 10
+    np.testing.assert_allclose(traj[-1], [-2.5, 0.3], atol=1e-6)
+    assert sched.current.deadline_k >= int(sched.current.traj_duration / H.CONTROL_DT)
+    facing, _ = walk_sched(world, {"do": "walk_to", "position": [-2.5, 0.3]})
+    facing.begin(0, standing_bs(0, 0, yaw=math.pi))
+    assert [p["kind"] for p in facing.paths] == ["planned"]
 
 
 def test_off_track_triggers_a_replan_from_the_current_position(world):

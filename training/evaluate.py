@@ -137,7 +137,7 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
     holds the seated pose); a get-up trial ends, as the service hands over to the
     walker, once the root has stayed within the radius for the scheduler's hold time."""
     from training.tasks.sit import SUCCESS_RADIUS
-    from worker.scheduler import HOLD_S
+    from worker import scheduler
 
     task = interaction_task(task_name, seconds, start_distance, front_start, seated_db)
     task.assignment_seed = EVAL_SEED_OFFSET + seed  # each trial: a random test object
@@ -150,7 +150,7 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
     fell = np.zeros(trials, dtype=bool)
     first_success = np.full(trials, np.nan)
     held = np.zeros(trials, dtype=np.int64)
-    hand_over = int(round(HOLD_S / H.CONTROL_DT)) if task_name == "getup" else None
+    hand_over = int(round(scheduler.GETUP_SETTLE_S / H.CONTROL_DT)) if task_name == "getup" else None
     final_err = np.full(trials, np.nan)
     max_pen = np.zeros(trials)
     max_pen_at = np.full(trials, np.nan)  # when each trial's deepest contact happened (s)

@@ -9,7 +9,8 @@ point, or seated on an object) and inserts what the user left out:
   above the seat-top centre). Sitting on the seat one already sits on is a no-op.
 - `get_up`: the get-up policy towards services.observations.getup_target (fixed
   when the step starts: standing root height just ahead of the feet along the
-  seat's facing); a no-op when standing.
+  seat's facing); a no-op when standing. Every get-up is followed by a 1 s stand
+  (STAND_SETTLE_S) before what comes next.
 - `walk_to object`: get up if seated; walk to the object's standing spot (seats) or
   the nearest reachable free point beside it. `walk_to position`: walk there.
 - `follow path`: get up if seated; walk to the path's start if it is more than
@@ -20,7 +21,9 @@ point, or seated on an object) and inserts what the user left out:
 
 Every walk is planned at expansion time from the predicted start, so planning
 failures surface as InputError at the action before any simulation; a walk is
-planned again at its start if the character is not where expansion predicted.
+planned again at its start if the character is not where expansion predicted, and
+one that sets off more than 100 degrees from the character's heading starts with a
+side step (TURN_START_DEG).
 
 Running (`Scheduler`): each step has a `Phase`; `update(k, bs)` is called once per
 control step with the character's body states and fires the triggers of the
@@ -70,14 +73,31 @@ HOLD_S = 0.5  # ... for this long
 # (training.seated_poses), and started 0.5 s after the root entered it met a body
 # still sinking onto a sofa and did not stand up in 6 s (examples/living_room).
 SIT_SETTLE_S = 1.0
+# A get-up hands over to the walker after the root has held inside the radius this
+# long (training.handover_eval measures the walk that follows).
+GETUP_SETTLE_S = 0.5
 SIT_TIMEOUT_S = 10.0
 GETUP_TIMEOUT_S = 6.0
+# After a get-up the character stands this long under the follow policy, target
+# fixed, before anything else: the follow policy took over a body just stood up
+# badly (training.handover_eval, seed 11, 150 trials of sit -> get up -> walk away:
+# 0.71 of the chains succeeded with no stand, 0.81 / 0.91 / 0.93 with 0.5 / 1.0 / 1.5 s).
+STAND_SETTLE_S = 1.0
 FOLLOW_EXTRA_S = 5.0  # walk timeout = trajectory duration + this
 REPLAN_DEVIATION = 0.5  # m from where the trajectory says the root should be
 REPLAN_MIN_INTERVAL_S = 1.0
 MAX_REPLANS_PER_STEP = 8
 BLOCK_CHECK_EVERY = 10  # control steps between checks of the path ahead
 BLOCK_LOOKAHEAD_S = 1.5
+# A walk whose path sets off more than TURN_START_DEG from the way the character
+# faces first steps TURN_STEP_M out at TURN_STEP_DEG to that side, then goes on
+# along a path planned from there: the follow policy was trained on paths that
+# start along the character's heading, and from standing it fell on 29 of the 49
+# walks (training.handover_eval, seed 11) that set off 120-180 degrees from it and
+# on 1 of the 101 that set off within 120.
+TURN_START_DEG = 100.0
+TURN_STEP_DEG = 75.0
+TURN_STEP_M = 0.6
 START_REPLAN_DISTANCE = 0.3  # replan a walk at its start when the root is this far from the planned start
 FOLLOW_JOIN_DISTANCE = 0.5  # walk to a follow path's first point when farther than this
 MIN_WALK = 0.05  # a walk shorter than this is skipped
@@ -289,15 +309,18 @@ def expand_actions(actions: Sequence[Any], scene_model, planner: PathPlanner, st
                 timeout_s=leg.duration + FOLLOW_EXTRA_S, loc=list(loc_prefix) + ["actions", j])
         pos = leg.goal.copy()
 
-    def stand_up(j: int) -> None:
+    def stand_up(j: int) -> Step | None:
         nonlocal pos, seated_on
         if seated_on is None:
-            return
+            return None
         seat = scene_model.objects[seated_on].seat
-        add("getup", j, f"get up from {seated_on}", inserted=True, object_id=seated_on, timeout_s=GETUP_TIMEOUT_S,
-            loc=list(loc_prefix) + ["actions", j])
+        getup = add("getup", j, f"get up from {seated_on}", inserted=True, object_id=seated_on,
+                    timeout_s=GETUP_TIMEOUT_S, loc=list(loc_prefix) + ["actions", j])
         pos = predicted_standing_spot(seat)
+        add("idle", j, f"stand {STAND_SETTLE_S:g} s", inserted=True, seconds=STAND_SETTLE_S, plan_start=pos.copy(),
+            timeout_s=STAND_SETTLE_S, loc=list(loc_prefix) + ["actions", j])
         seated_on = None
+        return getup
 
     for j, act in enumerate(actions):
         do = act.do
@@ -314,10 +337,8 @@ def expand_actions(actions: Sequence[Any], scene_model, planner: PathPlanner, st
         elif do == "get_up":
             if seated_on is None:
                 continue
-            obj = seated_on
-            stand_up(j)
-            steps[-1].inserted = False
-            steps[-1].label = f"get up from {obj}"
+            getup = stand_up(j)
+            getup.inserted = False  # the user's own action
         elif do == "walk_to":
             stand_up(j)
             if act.object is not None:
@@ -497,12 +518,15 @@ class Scheduler:
     `policy` and `goal(bs)`; `state` tells when it is over and `failure` why."""
 
     def __init__(self, steps: Sequence[Step], scene_model, planner: PathPlanner | None = None, *,
-                 hold_s: float = HOLD_S, sit_settle_s: float = SIT_SETTLE_S):
+                 hold_s: float = HOLD_S, sit_settle_s: float = SIT_SETTLE_S,
+                 getup_settle_s: float | None = None):
         self.steps = list(steps)
         self.scene_model = scene_model
         self.planner = planner
         self.hold_k = int(round(hold_s / DT))
         self.sit_settle_k = int(round(sit_settle_s / DT))
+        # read at construction, so an experiment can set the module's value
+        self.getup_settle_k = int(round((GETUP_SETTLE_S if getup_settle_s is None else getup_settle_s) / DT))
         self.runs = [StepRun(s) for s in self.steps]
         self.index = -1
         self.state = JobState.READY
@@ -580,6 +604,11 @@ class Scheduler:
                     leg = new
                     run.start_replans += 1
                     self._record_path(s, "replanned", "start", leg, k)
+            if s.kind == "walk" and self.planner is not None:
+                turned = self._turn_start(leg, root[:2], float(O.heading_yaw(bs.rot[:1, 0])[0]))
+                if turned is not None:
+                    leg = turned
+                    self._record_path(s, "replanned", "turn at the start", leg, k)
             self._set_traj(run, leg, k)
             run.deadline_k = k + int(math.ceil((leg.duration + FOLLOW_EXTRA_S) / DT))
             run.hard_deadline_k = k + int(math.ceil(3 * (leg.duration + FOLLOW_EXTRA_S) / DT))
@@ -605,6 +634,28 @@ class Scheduler:
                 run.deadline_k = k + int(round(secs / DT))
         self.fire(run, Trigger.START, k)
         self._event("start", step=i, label=s.label)
+
+    def _turn_start(self, leg: Leg, root_xy: np.ndarray, heading: float) -> Leg | None:
+        """The walk `leg` from `root_xy` set off first at most TURN_STEP_DEG from
+        `heading` when its path turns away more than TURN_START_DEG; None when it
+        need not, or the side step is blocked or cannot be planned on from."""
+        traj = np.asarray(leg.trajectory, float).reshape(-1, 2)
+        far = np.linalg.norm(traj - root_xy, axis=1) > 0.5
+        if not far.any():
+            return None
+        ahead = traj[int(np.argmax(far))] - root_xy
+        turn = math.remainder(math.atan2(ahead[1], ahead[0]) - heading, 2 * math.pi)
+        if abs(turn) <= math.radians(TURN_START_DEG):
+            return None
+        side = heading + math.copysign(math.radians(TURN_STEP_DEG), turn)
+        step = root_xy + TURN_STEP_M * np.array([math.cos(side), math.sin(side)])
+        if not self.planner.path_free(np.stack([root_xy, step])):
+            return None
+        try:
+            on = self.planner.to_point(step, leg.goal)
+        except planning_error_types() + (InputError, ValueError):
+            return None
+        return self.planner.along(np.concatenate([root_xy[None], on.waypoints]))
 
     def _set_traj(self, run: StepRun, leg: Leg, k: int) -> None:
         run.traj = np.asarray(leg.trajectory, float).reshape(1, -1, 2)
@@ -730,7 +781,7 @@ class Scheduler:
             run.k_settle = k
         elif run.phase is Phase.SETTLING and not inside:
             self.fire(run, Trigger.LEAVE, k)
-        hold_k = self.sit_settle_k if s.kind == "sit" else self.hold_k
+        hold_k = {"sit": self.sit_settle_k, "getup": self.getup_settle_k}.get(s.kind, self.hold_k)
         if run.phase is Phase.SETTLING and k - run.k_settle >= hold_k:
             self.fire(run, Trigger.HOLD, k)
             self._finish_step(k, bs)
