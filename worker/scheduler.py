@@ -22,7 +22,7 @@ point, or seated on an object) and inserts what the user left out:
 Every walk is planned at expansion time from the predicted start, so planning
 failures surface as InputError at the action before any simulation; a walk is
 planned again at its start if the character is not where expansion predicted, and
-one that sets off more than 100 degrees from the character's heading starts with a
+one that sets off more than 80 degrees from the character's heading starts with a
 side step (TURN_START_DEG).
 
 Running (`Scheduler`): each step has a `Phase`; `update(k, bs)` is called once per
@@ -92,10 +92,12 @@ BLOCK_LOOKAHEAD_S = 1.5
 # A walk whose path sets off more than TURN_START_DEG from the way the character
 # faces first steps TURN_STEP_M out at TURN_STEP_DEG to that side, then goes on
 # along a path planned from there: the follow policy was trained on paths that
-# start along the character's heading, and from standing it fell on 29 of the 49
-# walks (training.handover_eval, seed 11) that set off 120-180 degrees from it and
-# on 1 of the 101 that set off within 120.
-TURN_START_DEG = 100.0
+# start along the character's heading. training.handover_eval (seed 11, 150 chains
+# of sit, get up, walk away) without the side step: the walk to the seat from
+# standing fell on 29 of the 49 paths that set off 120-180 degrees from the heading,
+# on 1 of 101 within 120; the walk away after the get-up and stand fell on 3 of 9 at
+# 90-120 degrees. With it the chains succeed 0.913 (threshold 100), 0.933 (80).
+TURN_START_DEG = 80.0
 TURN_STEP_DEG = 75.0
 TURN_STEP_M = 0.6
 START_REPLAN_DISTANCE = 0.3  # replan a walk at its start when the root is this far from the planned start
