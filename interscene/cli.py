@@ -131,6 +131,8 @@ def _train(args: argparse.Namespace) -> int:
         options["route_reward"] = True
     if args.precision_reward is not None:
         options["precision_reward"] = args.precision_reward
+    if args.precision_vertical:
+        options["precision_vertical"] = True
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
@@ -269,6 +271,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--precision-reward", type=float, default=None,
                    help="sit: weight of a horizontal precision term, exp(-200 |target_xy - root_xy|^2), "
                         "added within sqrt(0.5) m of the seat (default 0: the paper's reward)")
+    p.add_argument("--precision-vertical", action="store_true",
+                   help="sit: the precision term measures the 3D error to the target, not the horizontal")
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")

@@ -600,6 +600,13 @@ def test_precision_reward_pays_for_the_last_centimetres_near_the_seat_only():
     assert r_plain[0] - r_plain[1] < 0.03
     assert (r_precise[0] - r_precise[1]) - (r_plain[0] - r_plain[1]) > 0.1
     assert np.isclose(r_precise[2], r_plain[2])
+    # with precision_vertical a root 4 cm below the target earns less than at it
+    vertical = SitTask(objects_per_kind=1, clip_init_prob=0.0, precision_reward=0.3, precision_vertical=True)
+    vertical.build_models(3)
+    bs.pos[1, :, :] += np.array([-0.06, 0.0, -0.04])  # horizontally on the target, 4 cm low
+    r_h, *_ = precise.evaluate(dict(info, near_steps=np.zeros(3, int)), bs, np.zeros(3, int))
+    r_v, *_ = vertical.evaluate(dict(info, near_steps=np.zeros(3, int)), bs, np.zeros(3, int))
+    assert np.isclose(r_v[0], r_h[0]) and r_h[1] - r_v[1] > 0.05
 
 
 def test_clip_start_eval_bins_every_start():

@@ -263,6 +263,10 @@ class SitTask:
     # the seat centre horizontally where the reference clips sit 20 mm off. 0: the
     # paper's reward.
     precision_reward: float = 0.0
+    # The precision term measures the 3D error instead: on chairs and stools the
+    # 140.7M policy sat 12-19 mm lower than the reference clips (which on high seats
+    # rest on the thighs over the front edge), and that is most of the error left.
+    precision_vertical: bool = False
     walk_demos: bool = True  # the discriminator's demos include the library's walks
     root_tracking: bool = False  # the imitation reward also tracks the aligned clip's root
     walk_demo_share: float = 0.3
@@ -604,8 +608,9 @@ class SitTask:
         r_near = np.exp(-10.0 * err ** 2)
         reward = np.where(d_obj > NEAR_DISTANCE, 0.7 * r_near + 0.3 * r_far, 0.7 * r_near + 0.3)
         if self.precision_reward > 0.0:
-            err_xy = np.linalg.norm(target[:, :2] - root[:, :2], axis=1)
-            precise = np.exp(-PRECISION_SCALE * err_xy ** 2)
+            dims = 3 if self.precision_vertical else 2
+            err_p = np.linalg.norm(target[:, :dims] - root[:, :dims], axis=1)
+            precise = np.exp(-PRECISION_SCALE * err_p ** 2)
             reward = reward + np.where(d_obj > NEAR_DISTANCE, 0.0, self.precision_reward * precise)
         reward = reward + self._imitation(task, steps, qpos)
         success = err < SUCCESS_RADIUS
