@@ -41,10 +41,9 @@ def trial_job(i: int, seed: int) -> tuple[Scene, Instruction, str]:
     start = centre + start_dist * np.array([math.cos(start_bearing), math.sin(start_bearing)])
     away_bearing = rng.uniform(-math.pi, math.pi)
     away = centre + 2.5 * np.array([math.cos(away_bearing), math.sin(away_bearing)])
-    dims = {k: v for k, v in sample.dims.to_dict().items() if k in F.DIM_FIELDS or k == "round_seat"}
     scene = Scene.model_validate({
         "objects": [{"id": "seat", "kind": kind, "pose": {"position": [*centre, 0.0], "yaw_deg": yaw},
-                     "dims": dims}],
+                     "dims": sample.dims.to_dict()}],
         "character": {"position": [float(start[0]), float(start[1])],
                       "yaw_deg": float(rng.uniform(-180.0, 180.0))},
         "bounds": {"min": [0.0, 0.0], "max": [ROOM, ROOM]}})

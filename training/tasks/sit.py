@@ -608,8 +608,7 @@ class SitTask:
         r_near = np.exp(-10.0 * err ** 2)
         reward = np.where(d_obj > NEAR_DISTANCE, 0.7 * r_near + 0.3 * r_far, 0.7 * r_near + 0.3)
         if self.precision_reward > 0.0:
-            dims = 3 if self.precision_vertical else 2
-            err_p = np.linalg.norm(target[:, :dims] - root[:, :dims], axis=1)
+            err_p = err if self.precision_vertical else np.linalg.norm(target[:, :2] - root[:, :2], axis=1)
             precise = np.exp(-PRECISION_SCALE * err_p ** 2)
             reward = reward + np.where(d_obj > NEAR_DISTANCE, 0.0, self.precision_reward * precise)
         reward = reward + self._imitation(task, steps, qpos)
