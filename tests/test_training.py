@@ -762,3 +762,29 @@ def test_handover_eval_runs_sit_get_up_and_walk_away_through_the_pipeline():
     assert out["trials"] == 3 and 0.0 <= out["success_rate"] <= 1.0
     assert sum(out["failed_at"].values()) == len(out["failures"]) == round(3 * (1 - out["success_rate"]))
     assert set(out["failed_at"]) <= {"walk_to_seat", "sit", "getup", "stand", "walk_away", "other"}
+
+
+def test_iet_settle_speed_counts_only_the_settled_steps_within_the_radius():
+    """With `iet_settle_speed` a root on the target that still moves faster than the
+    threshold does not advance the IET count; a still one does, and ends the episode
+    at `iet_steps`, as the plain count does for both."""
+    from services import observations as O
+    from training.tasks.common import PELVIS
+
+    plain = SitTask(objects_per_kind=1, clip_init_prob=0.0, iet_steps=3)
+    settled = SitTask(objects_per_kind=1, clip_init_prob=0.0, iet_steps=3, iet_settle_speed=0.1)
+    for t in (plain, settled):
+        t.build_models(2)
+    qpos, qvel, _ = plain.reset(np.random.default_rng(0), np.arange(2), MotionLibrary.from_dir(tags=("idle",)))
+    target = plain.object_arrays(np.zeros(1, int))[3][0]
+    bs = O.body_states(np.repeat(qpos[:1], 2, 0), np.repeat(qvel[:1], 2, 0))
+    bs.pos[:, :, :] += target - bs.pos[:, PELVIS:PELVIS + 1, :]
+    bs.linvel[:, PELVIS] = 0.0
+    bs.linvel[1, PELVIS, 2] = -0.3  # still coming down onto the seat
+    info = {"obj_index": np.zeros(2, int)}
+    for task, expect_steps in ((plain, [3, 3]), (settled, [3, 2])):
+        state = dict(info, near_steps=np.full(2, 2))
+        _, success, _, trunc = task.evaluate(state, bs, np.zeros(2, int))
+        assert success.all()
+        assert list(state["near_steps"]) == expect_steps
+        assert list(trunc) == [s >= 3 for s in expect_steps]

@@ -267,6 +267,12 @@ class SitTask:
     # 140.7M policy sat 12-19 mm lower than the reference clips (which on high seats
     # rest on the thighs over the front edge), and that is most of the error left.
     precision_vertical: bool = False
+    # IET counts only the steps within the radius where the root has slowed below
+    # this speed (m/s): with the plain count, episodes end 1 s after the root enters
+    # the radius while it is still coming down (at +0.5 s it is ~20 mm above where
+    # it settles), so the settled pose's precision is trained only by the seated
+    # starts. None: the paper's count.
+    iet_settle_speed: float | None = None
     walk_demos: bool = True  # the discriminator's demos include the library's walks
     root_tracking: bool = False  # the imitation reward also tracks the aligned clip's root
     walk_demo_share: float = 0.3
@@ -613,7 +619,9 @@ class SitTask:
             reward = reward + np.where(d_obj > NEAR_DISTANCE, 0.0, self.precision_reward * precise)
         reward = reward + self._imitation(task, steps, qpos)
         success = err < SUCCESS_RADIUS
-        task["near_steps"] += success
+        counted = success if self.iet_settle_speed is None else \
+            success & (np.linalg.norm(bs.linvel[:, PELVIS], axis=1) < self.iet_settle_speed)
+        task["near_steps"] += counted
         trunc = (task["near_steps"] >= self.iet_steps) if self.iet_steps else np.zeros_like(success)
         if "iet_exempt" in task:
             trunc = trunc & ~task["iet_exempt"]
