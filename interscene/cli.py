@@ -135,6 +135,8 @@ def _train(args: argparse.Namespace) -> int:
         options["precision_vertical"] = True
     if args.iet_settle_speed is not None:
         options["iet_settle_speed"] = args.iet_settle_speed
+    if args.penetration_penalty is not None:
+        options["penetration_penalty"] = args.penetration_penalty
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
@@ -278,6 +280,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--iet-settle-speed", type=float, default=None,
                    help="sit: IET counts only steps within the radius where the root moves slower than "
                         "this (m/s), so training episodes reach the settled seat (default: the paper's count)")
+    p.add_argument("--penetration-penalty", type=float, default=None,
+                   help="sit: weight of a penalty on contact with the object deeper than 1 cm, full at 3 cm "
+                        "(default 0: the paper's reward)")
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")

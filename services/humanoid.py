@@ -222,8 +222,9 @@ def _body_xml(index: int, depth: int) -> str:
 
 
 def humanoid_mjcf(worldbody_extra: str = "", asset_extra: str = "", floor: bool = True,
-                  model_name: str = "interscene_humanoid") -> str:
-    """The MJCF text of the character on a floor, with optional extra world geometry."""
+                  model_name: str = "interscene_humanoid", sensor_extra: str = "") -> str:
+    """The MJCF text of the character on a floor, with optional extra world geometry
+    (and sensors: they read the simulation, they do not change it)."""
     actuators = "\n".join(
         f'    <position name="{j.name}" joint="{j.name}" kp="{j.kp:g}" kv="{j.kd:g}" '
         f'forcelimited="true" forcerange="{-j.gear:g} {j.gear:g}" ctrllimited="false"/>'
@@ -261,6 +262,9 @@ def humanoid_mjcf(worldbody_extra: str = "", asset_extra: str = "", floor: bool 
   <actuator>
 {actuators}
   </actuator>
+  <sensor>
+{sensor_extra}
+  </sensor>
 </mujoco>
 """
 

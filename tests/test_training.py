@@ -788,3 +788,40 @@ def test_iet_settle_speed_counts_only_the_settled_steps_within_the_radius():
         assert success.all()
         assert list(state["near_steps"]) == expect_steps
         assert list(trunc) == [s >= 3 for s in expect_steps]
+
+
+def test_penetration_penalty_reads_the_object_contact_depth_from_sensors():
+    """With `penetration_penalty` the training models carry one contact sensor per
+    object geom; their reading matches the deepest character-object contact found
+    by walking the contact list (as the eval measures it), and a root sunk 5 cm into
+    the seat earns the full penalty less than the same pose without it."""
+    import mujoco
+
+    from services import humanoid as H
+    from services import observations as O
+    from training.tasks.sit import object_penetration
+
+    task = SitTask(objects_per_kind=1, clip_init_prob=0.0, penetration_penalty=0.5)
+    plain = SitTask(objects_per_kind=1, clip_init_prob=0.0)
+    model = task.build_models(1)[0]
+    plain.build_models(1)
+    assert model.nsensordata == 2 * sum(1 for i in range(model.ngeom) if model.geom(i).name.startswith("obj:"))
+    data = mujoco.MjData(model)
+    target = task.object_arrays(np.zeros(1, int))[3][0]
+    depths = []
+    for sink in (0.0, 0.05):
+        data.qpos[:] = H.standing_qpos()
+        data.qpos[:3] = target - np.array([0.0, 0.0, 0.55 + sink])  # standing in the seat, feet below it
+        mujoco.mj_forward(model, data)
+        obj = {i for i in range(model.ngeom) if model.geom(i).name.startswith("obj:")}
+        walked = max([-c.dist for c in data.contact[:data.ncon] if c.geom1 in obj or c.geom2 in obj], default=0.0)
+        read = object_penetration(data.sensordata.reshape(1, 1, -1))[0]
+        assert np.isclose(read, max(walked, 0.0), atol=1e-9)
+        depths.append(read)
+    assert depths[1] > 0.03
+    bs = O.body_states(data.qpos[None].copy(), data.qvel[None].copy())
+    info = {"obj_index": np.zeros(1, int)}
+    sens = np.repeat(data.sensordata.reshape(1, 1, -1), H.SUBSTEPS, axis=1)
+    r_pen, *_ = task.evaluate(dict(info, near_steps=np.zeros(1, int)), bs, np.zeros(1, int), sensordata=sens)
+    r_plain, *_ = plain.evaluate(dict(info, near_steps=np.zeros(1, int)), bs, np.zeros(1, int))
+    assert np.isclose(r_plain[0] - r_pen[0], 0.5)

@@ -121,7 +121,8 @@ class BatchedEnv:
         if self.amp_condition is not None:
             amp_obs = np.concatenate([amp_obs, self.amp_condition(state.task, bs)], axis=1)
         state.amp_prev = amp_now
-        reward, success, task_fail, task_trunc = self.task.evaluate(state.task, bs, state.steps, qpos)
+        reward, success, task_fail, task_trunc = self.task.evaluate(state.task, bs, state.steps, qpos,
+                                                                    sensordata=self._sensors)
         fell = self.task.fallen(bs) | bad
         terminated = fell | task_fail
         truncated = ~terminated & (task_trunc | (state.steps >= self.task.episode_steps))

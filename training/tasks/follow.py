@@ -138,7 +138,7 @@ class FollowTask:
     def target_now(self, task, steps):
         return trajectory_at(task["traj"], (steps * H.CONTROL_DT)[:, None])[:, 0]
 
-    def evaluate(self, task, bs, steps, qpos=None):
+    def evaluate(self, task, bs, steps, qpos=None, sensordata=None):
         err = np.linalg.norm(bs.pos[:, 0, :2] - self.target_now(task, steps), axis=1)
         reward = np.exp(-2.0 * err ** 2)
         if self.imitation_weight > 0.0 and "ref_joints" in task and qpos is not None:

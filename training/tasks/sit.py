@@ -26,6 +26,11 @@ from training.tasks.common import HEAD, PELVIS, place_states, pose_term, root_te
 
 SUCCESS_RADIUS = 0.2
 TARGET_SPEED = 1.5
+# Contact depth into the object that costs nothing (a seated character rests a few
+# millimetres into the seat's soft contact), and the depth at which the
+# penetration penalty reaches its full weight.
+PENETRATION_FREE_M = 0.01
+PENETRATION_FULL_M = 0.03
 NEAR_DISTANCE = np.sqrt(0.5)  # r_far gives way to the near bonus within this (horizontal) distance
 PRECISION_SCALE = 200.0  # 1/m^2 of the precision term: 0.92 at 2 cm, 0.49 at 6 cm, ~0 at NEAR_DISTANCE
 ROUTE_CLEARANCE = 0.3  # metres the route round an object keeps from its footprint
@@ -54,6 +59,25 @@ def furniture_geoms_xml(furniture: F.Furniture, prefix: str = "obj:seat") -> str
             lines.append(f'<geom name="{prefix}:pad_{kind}{i}" type="{kind}" size="{size}" '
                          f'pos="0 0 -5" contype="0" conaffinity="0" rgba="0 0 0 0"/>')
     return "\n    ".join(lines)
+
+
+def object_contact_sensors_xml(geoms_xml: str) -> str:
+    """One contact sensor per geom of `furniture_geoms_xml`'s text (its pads never
+    touch anything, so every object's model has the same sensor count), reading
+    whether the character touches that geom and its deepest contact's distance."""
+    import re
+
+    names = re.findall(r'<geom name="([^"]+)"', geoms_xml)
+    return "\n".join(f'    <contact geom2="{n}" subtree1="pelvis" data="found dist" reduce="mindist" num="1"/>'
+                     for n in names)
+
+
+def object_penetration(sensordata: np.ndarray) -> np.ndarray:
+    """The deepest contact of the character with the object over a control step's
+    substeps, from `object_contact_sensors_xml`'s readings (envs, substeps, 2 x geoms)."""
+    found, dist = sensordata[..., 0::2], sensordata[..., 1::2]
+    depth = np.where(found > 0, -dist, 0.0)
+    return np.maximum(depth.max(axis=(1, 2)), 0.0)
 
 
 @dataclass(frozen=True)
@@ -273,6 +297,11 @@ class SitTask:
     # it settles), so the settled pose's precision is trained only by the seated
     # starts. None: the paper's count.
     iet_settle_speed: float | None = None
+    # Weight of a penalty on the character's deepest contact with the object past
+    # PENETRATION_FREE_M, full at PENETRATION_FULL_M (read from contact sensors the
+    # training models then carry): the paper has none, and one start in ~1000
+    # behind a sofa leaned over its back 5 cm into it. 0: no penalty, no sensors.
+    penetration_penalty: float = 0.0
     walk_demos: bool = True  # the discriminator's demos include the library's walks
     root_tracking: bool = False  # the imitation reward also tracks the aligned clip's root
     walk_demo_share: float = 0.3
@@ -397,8 +426,12 @@ class SitTask:
     def build_models(self, num_envs: int):
         import mujoco
 
-        models = [mujoco.MjModel.from_xml_string(H.humanoid_mjcf(furniture_geoms_xml(o.furniture)))
-                  for o in self.objects]
+        def model_xml(o: SeatObject) -> str:
+            geoms = furniture_geoms_xml(o.furniture)
+            sensors = object_contact_sensors_xml(geoms) if self.penetration_penalty > 0 else ""
+            return H.humanoid_mjcf(geoms, sensor_extra=sensors)
+
+        models = [mujoco.MjModel.from_xml_string(model_xml(o)) for o in self.objects]
         valid = [self._valid_frames(m, k) for k, m in enumerate(models)]
         self._init_states = [(q, v) for q, v, _ in valid]
         self._init_refs = [r for _, _, r in valid]
@@ -597,7 +630,7 @@ class SitTask:
         """The discriminator also sees the object (features without the target)."""
         return self.goal(task, bs, None)[:, :O.OBJECT_FEATURE_DIM]
 
-    def evaluate(self, task, bs, steps, qpos=None):
+    def evaluate(self, task, bs, steps, qpos=None, sensordata=None):
         pos, _, _, target = self.object_arrays(task["obj_index"])
         root = bs.pos[:, PELVIS]
         if self.route_reward:
@@ -617,6 +650,9 @@ class SitTask:
             err_p = err if self.precision_vertical else np.linalg.norm(target[:, :2] - root[:, :2], axis=1)
             precise = np.exp(-PRECISION_SCALE * err_p ** 2)
             reward = reward + np.where(d_obj > NEAR_DISTANCE, 0.0, self.precision_reward * precise)
+        if self.penetration_penalty > 0.0:
+            over = (object_penetration(sensordata) - PENETRATION_FREE_M) / (PENETRATION_FULL_M - PENETRATION_FREE_M)
+            reward = reward - self.penetration_penalty * np.clip(over, 0.0, 1.0)
         reward = reward + self._imitation(task, steps, qpos)
         success = err < SUCCESS_RADIUS
         counted = success if self.iet_settle_speed is None else \
@@ -706,7 +742,7 @@ class GetUpTask(SitTask):
         pos, yaw, corners, _ = self.object_arrays(task["obj_index"])
         return O.object_goal(bs, pos, yaw, corners, task["target"])
 
-    def evaluate(self, task, bs, steps, qpos=None):
+    def evaluate(self, task, bs, steps, qpos=None, sensordata=None):
         err = np.linalg.norm(task["target"] - bs.pos[:, PELVIS], axis=1)
         reward = np.exp(-10.0 * err ** 2) + self._imitation(task, steps, qpos)
         success = err < SUCCESS_RADIUS
