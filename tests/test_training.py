@@ -749,6 +749,11 @@ def test_clip_error_floor_is_the_aligned_clips_final_offset():
     for row in floor.values():
         assert 0.0 < row["error_mm"] < 100.0 and row["up_mm"] < 0.0
         assert abs(row["up_mm"]) <= row["error_mm"] + 1e-6
+    # held in physics by their PD targets the seated poses stay seated (within the
+    # success radius) and settle no higher than drawn
+    held = clip_error_floor(objects_per_kind=1, physical=True)
+    for kind, row in held.items():
+        assert 0.0 < row["error_mm"] < 200.0 and row["up_mm"] <= floor[kind]["up_mm"] + 5.0
 
 
 def test_handover_eval_runs_sit_get_up_and_walk_away_through_the_pipeline():

@@ -8,6 +8,11 @@ a seated pelvis 4.5-8.7 cm above the seat top, lower on low seats, where they ri
 towards the knees; a shallow clip aligned to a deep seat also leaves the pelvis
 ahead of its centre. So part of `interscene eval sit`'s error_mm is in the
 reference poses themselves, whatever the policy does.
+
+`--physical`: the same final seated frames held for 3 s by their own PD targets in
+MuJoCo (with the object, no policy), measured where the root comes to rest: what
+those poses give in physics, not as drawn, and so the floor a policy that copies
+them meets.
 """
 from __future__ import annotations
 
@@ -17,17 +22,39 @@ import json
 import numpy as np
 
 
-def clip_error_floor(objects_per_kind: int = 10, split: str = "test") -> dict:
+HOLD_S = 3.0  # --physical: how long each final seated frame is held by its PD targets
+
+
+def held_root(obj, qpos: np.ndarray, seconds: float = HOLD_S) -> np.ndarray:
+    """Where the root of pose `qpos` comes to rest on `obj` when the pose is held,
+    from rest, by its own joint angles as PD targets."""
+    import mujoco
+
+    from services import humanoid as H
+    from training.tasks.sit import furniture_geoms_xml
+
+    model = mujoco.MjModel.from_xml_string(H.humanoid_mjcf(furniture_geoms_xml(obj.furniture)))
+    data = mujoco.MjData(model)
+    data.qpos[:] = qpos
+    data.ctrl[:] = qpos[7:]  # position actuators: the targets are the joint angles
+    for _ in range(int(round(seconds / H.PHYSICS_DT))):
+        mujoco.mj_step(model, data)
+    return data.qpos[:3].copy()
+
+
+def clip_error_floor(objects_per_kind: int = 10, split: str = "test", physical: bool = False) -> dict:
     """{kind: {error_mm, along_facing_mm, up_mm}} and "all" (mean over objects,
-    each object the mean of its fitting clips; along +: ahead of the target)."""
+    each object the mean of its fitting clips; along +: ahead of the target).
+    `physical`: the final frames' roots after `held_root`, not as drawn."""
     from training.tasks.sit import SitTask, aligned_clips, seated_frames
 
     task = SitTask(split=split, objects_per_kind=objects_per_kind, clip_init_prob=0.0)
     rows: dict[str, list[tuple[float, float, float]]] = {}
     for obj in task.objects:
         facing = np.asarray(obj.furniture.seat.facing)
-        ends = [q[seated_frames(m)][-1, :3] - obj.target
-                for m, q, _v in aligned_clips(task.clips, obj.furniture.seat) if seated_frames(m).any()]
+        finals = [q[seated_frames(m)][-1]
+                  for m, q, _v in aligned_clips(task.clips, obj.furniture.seat) if seated_frames(m).any()]
+        ends = [(held_root(obj, q) if physical else q[:3]) - obj.target for q in finals]
         off = np.array(ends)
         rows.setdefault(obj.furniture.kind, []).append(
             (float(np.linalg.norm(off, axis=1).mean()), float((off[:, :2] @ facing).mean()),
@@ -43,8 +70,10 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--objects-per-kind", type=int, default=10, help="the eval's test objects: 10")
     p.add_argument("--split", default="test")
+    p.add_argument("--physical", action="store_true",
+                   help=f"hold each final seated frame by its PD targets for {HOLD_S:g} s in MuJoCo first")
     args = p.parse_args(argv)
-    print(json.dumps(clip_error_floor(args.objects_per_kind, args.split)))
+    print(json.dumps(clip_error_floor(args.objects_per_kind, args.split, args.physical)))
     return 0
 
 
