@@ -26,9 +26,9 @@ from training.tasks.common import HEAD, PELVIS, place_states, pose_term, root_te
 
 SUCCESS_RADIUS = 0.2
 TARGET_SPEED = 1.5
-# Contact depth into the object that costs nothing (a seated character rests a few
-# millimetres into the seat's soft contact), and the depth at which the
-# penetration penalty reaches its full weight.
+# Contact depth into the object that costs nothing (landing on a seat reaches 1-2 cm
+# in the evals' normal trials), and the depth at which the penetration penalty
+# reaches its full weight (the issue's bar).
 PENETRATION_FREE_M = 0.01
 PENETRATION_FULL_M = 0.03
 NEAR_DISTANCE = np.sqrt(0.5)  # r_far gives way to the near bonus within this (horizontal) distance
