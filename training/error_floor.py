@@ -25,15 +25,23 @@ import numpy as np
 HOLD_S = 3.0  # --physical: how long each final seated frame is held by its PD targets
 
 
-def held_root(obj, qpos: np.ndarray, seconds: float = HOLD_S) -> np.ndarray:
-    """Where the root of pose `qpos` comes to rest on `obj` when the pose is held,
-    from rest, by its own joint angles as PD targets."""
+def object_model(obj):
+    """The character with `obj`'s furniture, as the sit task builds it."""
     import mujoco
 
     from services import humanoid as H
     from training.tasks.sit import furniture_geoms_xml
 
-    model = mujoco.MjModel.from_xml_string(H.humanoid_mjcf(furniture_geoms_xml(obj.furniture)))
+    return mujoco.MjModel.from_xml_string(H.humanoid_mjcf(furniture_geoms_xml(obj.furniture)))
+
+
+def held_root(model, qpos: np.ndarray, seconds: float = HOLD_S) -> np.ndarray:
+    """Where the root of pose `qpos` comes to rest on `model`'s object (`object_model`)
+    when the pose is held, from rest, by its own joint angles as PD targets."""
+    import mujoco
+
+    from services import humanoid as H
+
     data = mujoco.MjData(model)
     data.qpos[:] = qpos
     data.ctrl[:] = qpos[7:]  # position actuators: the targets are the joint angles
@@ -54,7 +62,8 @@ def clip_error_floor(objects_per_kind: int = 10, split: str = "test", physical: 
         facing = np.asarray(obj.furniture.seat.facing)
         finals = [q[seated_frames(m)][-1]
                   for m, q, _v in aligned_clips(task.clips, obj.furniture.seat) if seated_frames(m).any()]
-        ends = [(held_root(obj, q) if physical else q[:3]) - obj.target for q in finals]
+        model = object_model(obj) if physical else None
+        ends = [(held_root(model, q) if physical else q[:3]) - obj.target for q in finals]
         off = np.array(ends)
         rows.setdefault(obj.furniture.kind, []).append(
             (float(np.linalg.norm(off, axis=1).mean()), float((off[:, :2] @ facing).mean()),
