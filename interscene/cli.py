@@ -133,6 +133,8 @@ def _train(args: argparse.Namespace) -> int:
         options["precision_reward"] = args.precision_reward
     if args.precision_vertical:
         options["precision_vertical"] = True
+    if args.centring_reward is not None:
+        options["centring_reward"] = args.centring_reward
     if args.iet_settle_speed is not None:
         options["iet_settle_speed"] = args.iet_settle_speed
     if args.penetration_penalty is not None:
@@ -277,6 +279,9 @@ def build_parser() -> argparse.ArgumentParser:
                         "added within sqrt(0.5) m of the seat (default 0: the paper's reward)")
     p.add_argument("--precision-vertical", action="store_true",
                    help="sit: the precision term measures the 3D error to the target, not the horizontal")
+    p.add_argument("--centring-reward", type=float, default=None,
+                   help="sit: weight of a sharp horizontal term, exp(-2000 |target_xy - root_xy|^2), added "
+                        "within sqrt(0.5) m of the seat (default 0)")
     p.add_argument("--iet-settle-speed", type=float, default=None,
                    help="sit: IET counts only steps within the radius where the root moves slower than "
                         "this (m/s), so training episodes reach the settled seat (default: the paper's count)")

@@ -609,6 +609,32 @@ def test_precision_reward_pays_for_the_last_centimetres_near_the_seat_only():
     assert np.isclose(r_v[0], r_h[0]) and r_h[1] - r_v[1] > 0.05
 
 
+
+def test_centring_reward_tells_one_centimetre_from_three_near_the_seat_only():
+    """`centring_reward` pays clearly more 1 cm from the target horizontally than
+    3 cm (where the 3D precision term hardly changes), and nothing past the near
+    distance."""
+    from services import observations as O
+    from training.tasks.common import PELVIS
+
+    precise = SitTask(objects_per_kind=1, clip_init_prob=0.0, precision_reward=1.0, precision_vertical=True)
+    centring = SitTask(objects_per_kind=1, clip_init_prob=0.0, precision_reward=1.0, precision_vertical=True,
+                       centring_reward=1.0)
+    precise.build_models(3)
+    centring.build_models(3)
+    qpos, qvel, _ = precise.reset(np.random.default_rng(0), np.arange(3), MotionLibrary.from_dir(tags=("idle",)))
+    target = precise.object_arrays(np.zeros(1, int))[3][0]
+    bs = O.body_states(np.repeat(qpos[:1], 3, 0), np.repeat(qvel[:1], 3, 0))
+    for i, off in enumerate((0.01, 0.03, 2.0)):
+        bs.pos[i, :, :2] += target[:2] + np.array([0.0, off]) - bs.pos[i, PELVIS, :2]
+        bs.pos[i, :, 2] += target[2] - 0.045 - bs.pos[i, PELVIS, 2]  # seated, 45 mm below the target
+    info = {"obj_index": np.zeros(3, int)}
+    r_p, *_ = precise.evaluate(dict(info, near_steps=np.zeros(3, int)), bs, np.zeros(3, int))
+    r_c, *_ = centring.evaluate(dict(info, near_steps=np.zeros(3, int)), bs, np.zeros(3, int))
+    assert r_p[0] - r_p[1] < 0.15
+    assert (r_c[0] - r_c[1]) - (r_p[0] - r_p[1]) > 0.5
+    assert np.isclose(r_c[2], r_p[2])
+
 def test_clip_start_eval_bins_every_start():
     from training.clip_starts import BINS_S, clip_start_eval
     from training.evaluate import OnnxPolicy, _model_path

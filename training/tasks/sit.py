@@ -33,6 +33,7 @@ PENETRATION_FREE_M = 0.01
 PENETRATION_FULL_M = 0.03
 NEAR_DISTANCE = np.sqrt(0.5)  # r_far gives way to the near bonus within this (horizontal) distance
 PRECISION_SCALE = 200.0  # 1/m^2 of the precision term: 0.92 at 2 cm, 0.49 at 6 cm, ~0 at NEAR_DISTANCE
+CENTRING_SCALE = 2000.0  # 1/m^2 of the centring term: 0.82 at 1 cm, 0.45 at 2 cm, 0.17 at 3 cm
 ROUTE_CLEARANCE = 0.3  # metres the route round an object keeps from its footprint
 STAND_CLEARANCE = 0.3  # metres a standing start's root keeps outside the object's footprint box
 SLOTS = {"box": 14, "cylinder": 6}  # fixed geom slots: every env model has one size signature
@@ -291,6 +292,13 @@ class SitTask:
     # 140.7M policy sat 12-19 mm lower than the reference clips (which on high seats
     # rest on the thighs over the front edge), and that is most of the error left.
     precision_vertical: bool = False
+    # Weight of a sharper horizontal term, exp(-CENTRING_SCALE ||target_xy - root_xy||^2),
+    # within the near distance: the root cannot get nearer than ~45 mm below the
+    # target on a chair or sofa (thighs of radius 0.055 m through the hip joints), so
+    # the error bar is met only with the horizontal part near zero, and at the
+    # 184.1M policy's 30 mm mean (per-seat biases of up to 40 mm along the facing on
+    # the high seats) the 3D precision term's slope there is a sixth of this one's.
+    centring_reward: float = 0.0
     # IET counts only the steps within the radius where the root has slowed below
     # this speed (m/s): with the plain count, episodes end 1 s after the root enters
     # the radius while it is still coming down (at +0.5 s it is ~20 mm above where
@@ -650,6 +658,9 @@ class SitTask:
             err_p = err if self.precision_vertical else np.linalg.norm(target[:, :2] - root[:, :2], axis=1)
             precise = np.exp(-PRECISION_SCALE * err_p ** 2)
             reward = reward + np.where(d_obj > NEAR_DISTANCE, 0.0, self.precision_reward * precise)
+        if self.centring_reward > 0.0:
+            centred = np.exp(-CENTRING_SCALE * np.sum((target[:, :2] - root[:, :2]) ** 2, axis=1))
+            reward = reward + np.where(d_obj > NEAR_DISTANCE, 0.0, self.centring_reward * centred)
         if self.penetration_penalty > 0.0:
             over = (object_penetration(sensordata) - PENETRATION_FREE_M) / (PENETRATION_FULL_M - PENETRATION_FREE_M)
             reward = reward - self.penetration_penalty * np.clip(over, 0.0, 1.0)
