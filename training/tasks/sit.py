@@ -295,9 +295,9 @@ class SitTask:
     # Weight of a sharper horizontal term, exp(-CENTRING_SCALE ||target_xy - root_xy||^2),
     # within the near distance: the root cannot get nearer than ~45 mm below the
     # target on a chair or sofa (thighs of radius 0.055 m through the hip joints), so
-    # the error bar is met only with the horizontal part near zero, and at the
-    # 184.1M policy's 30 mm mean (per-seat biases of up to 40 mm along the facing on
-    # the high seats) the 3D precision term's slope there is a sixth of this one's.
+    # the error bar is met only with the horizontal part small, and at the
+    # 184.1M policy's 30 mm mean (per-seat biases of up to 41 mm along the facing) the
+    # 3D precision term's slope is a third of this one's (a seventh at 20 mm).
     centring_reward: float = 0.0
     # IET counts only the steps within the radius where the root has slowed below
     # this speed (m/s): with the plain count, episodes end 1 s after the root enters
