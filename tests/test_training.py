@@ -577,63 +577,51 @@ def test_route_reward_takes_the_near_bonus_away_from_a_sofa_back():
     assert np.allclose(r_plain[3:], r_route[3:])
 
 
+def _rewards_at_offsets(tasks, offsets):
+    """Each sit task's reward with the standing character moved so that its root is
+    at the seat target plus each of `offsets` (m, world frame), one env per offset."""
+    from services import observations as O
+    from training.tasks.common import PELVIS
+
+    n = len(offsets)
+    for task in tasks:
+        task.build_models(n)
+    qpos, qvel, _ = tasks[0].reset(np.random.default_rng(0), np.arange(n), MotionLibrary.from_dir(tags=("idle",)))
+    target = tasks[0].object_arrays(np.zeros(1, int))[3][0]
+    bs = O.body_states(np.repeat(qpos[:1], n, 0), np.repeat(qvel[:1], n, 0))
+    bs.pos += (target + np.asarray(offsets) - bs.pos[:, PELVIS])[:, None, :]
+    info = {"obj_index": np.zeros(n, int)}
+    return [task.evaluate(dict(info, near_steps=np.zeros(n, int)), bs, np.zeros(n, int))[0] for task in tasks]
+
+
 def test_precision_reward_pays_for_the_last_centimetres_near_the_seat_only():
     """With `precision_reward` a root 1 cm from the seat target horizontally earns
     clearly more than one 6 cm off (the paper's r_near hardly tells them apart);
     farther than the near distance the reward is the paper's."""
-    from services import observations as O
-    from training.tasks.common import PELVIS
-
     plain = SitTask(objects_per_kind=1, clip_init_prob=0.0)
     precise = SitTask(objects_per_kind=1, clip_init_prob=0.0, precision_reward=0.3)
-    plain.build_models(3)
-    precise.build_models(3)
-    qpos, qvel, _ = plain.reset(np.random.default_rng(0), np.arange(3), MotionLibrary.from_dir(tags=("idle",)))
-    target = plain.object_arrays(np.zeros(1, int))[3][0]
-    bs = O.body_states(np.repeat(qpos[:1], 3, 0), np.repeat(qvel[:1], 3, 0))
-    for i, off in enumerate((0.01, 0.06, 2.0)):
-        bs.pos[i, :, :2] += target[:2] + np.array([off, 0.0]) - bs.pos[i, PELVIS, :2]
-        bs.pos[i, :, 2] += target[2] - bs.pos[i, PELVIS, 2]
-    info = {"obj_index": np.zeros(3, int)}
-    r_plain, *_ = plain.evaluate(dict(info, near_steps=np.zeros(3, int)), bs, np.zeros(3, int))
-    r_precise, *_ = precise.evaluate(dict(info, near_steps=np.zeros(3, int)), bs, np.zeros(3, int))
+    r_plain, r_precise = _rewards_at_offsets([plain, precise], [(0.01, 0, 0), (0.06, 0, 0), (2.0, 0, 0)])
     assert r_plain[0] - r_plain[1] < 0.03
     assert (r_precise[0] - r_precise[1]) - (r_plain[0] - r_plain[1]) > 0.1
     assert np.isclose(r_precise[2], r_plain[2])
     # with precision_vertical a root 4 cm below the target earns less than at it
     vertical = SitTask(objects_per_kind=1, clip_init_prob=0.0, precision_reward=0.3, precision_vertical=True)
-    vertical.build_models(3)
-    bs.pos[1, :, :] += np.array([-0.06, 0.0, -0.04])  # horizontally on the target, 4 cm low
-    r_h, *_ = precise.evaluate(dict(info, near_steps=np.zeros(3, int)), bs, np.zeros(3, int))
-    r_v, *_ = vertical.evaluate(dict(info, near_steps=np.zeros(3, int)), bs, np.zeros(3, int))
+    r_h, r_v = _rewards_at_offsets([precise, vertical], [(0.01, 0, 0), (0, 0, -0.04), (2.0, 0, 0)])
     assert np.isclose(r_v[0], r_h[0]) and r_h[1] - r_v[1] > 0.05
-
 
 
 def test_centring_reward_tells_one_centimetre_from_three_near_the_seat_only():
     """`centring_reward` pays clearly more 1 cm from the target horizontally than
     3 cm (where the 3D precision term hardly changes), and nothing past the near
-    distance."""
-    from services import observations as O
-    from training.tasks.common import PELVIS
-
+    distance; the root 45 mm below the target, where it rests on a chair."""
     precise = SitTask(objects_per_kind=1, clip_init_prob=0.0, precision_reward=1.0, precision_vertical=True)
     centring = SitTask(objects_per_kind=1, clip_init_prob=0.0, precision_reward=1.0, precision_vertical=True,
                        centring_reward=1.0)
-    precise.build_models(3)
-    centring.build_models(3)
-    qpos, qvel, _ = precise.reset(np.random.default_rng(0), np.arange(3), MotionLibrary.from_dir(tags=("idle",)))
-    target = precise.object_arrays(np.zeros(1, int))[3][0]
-    bs = O.body_states(np.repeat(qpos[:1], 3, 0), np.repeat(qvel[:1], 3, 0))
-    for i, off in enumerate((0.01, 0.03, 2.0)):
-        bs.pos[i, :, :2] += target[:2] + np.array([0.0, off]) - bs.pos[i, PELVIS, :2]
-        bs.pos[i, :, 2] += target[2] - 0.045 - bs.pos[i, PELVIS, 2]  # seated, 45 mm below the target
-    info = {"obj_index": np.zeros(3, int)}
-    r_p, *_ = precise.evaluate(dict(info, near_steps=np.zeros(3, int)), bs, np.zeros(3, int))
-    r_c, *_ = centring.evaluate(dict(info, near_steps=np.zeros(3, int)), bs, np.zeros(3, int))
+    r_p, r_c = _rewards_at_offsets([precise, centring], [(0, 0.01, -0.045), (0, 0.03, -0.045), (0, 2.0, -0.045)])
     assert r_p[0] - r_p[1] < 0.15
     assert (r_c[0] - r_c[1]) - (r_p[0] - r_p[1]) > 0.5
     assert np.isclose(r_c[2], r_p[2])
+
 
 def test_clip_start_eval_bins_every_start():
     from training.clip_starts import BINS_S, clip_start_eval
