@@ -355,6 +355,10 @@ local group, entry = ARGV[1], ARGV[2]
 local st = redis.call('HGET', job, 'status')
 if not st or (st ~= 'queued' and st ~= 'running') then
   redis.call('XACK', stream, group, entry)
+  -- The same attempt finishing again (its first reply was lost): it won then.
+  if st and ARGV[7] ~= '' and redis.call('HGET', job, 'result_prefix') == ARGV[7] then
+    return {1, st}
+  end
   return {0, st or ''}
 end
 local outcome = ARGV[3]
@@ -680,7 +684,9 @@ class JobQueue(_Keys):
                result_prefix: str = "") -> tuple[bool, str]:
         """Store the outcome if the job is not finished yet. Returns (won, final
         status); won False means another completion came first (drop your files).
-        A 'succeeded' outcome becomes 'canceled' when a cancel was requested."""
+        A 'succeeded' outcome becomes 'canceled' when a cancel was requested.
+        Repeating the call with the same result_prefix returns what the first one
+        did (won True), so a retry after a lost reply cannot disown its files."""
         if outcome not in FINISHED:
             raise ValueError(f"bad outcome {outcome!r}")
         simulated = 0.0

@@ -228,12 +228,14 @@ def run_fault(tmp: Path, models: Path, n_jobs: int, deadline_s: float, kill_ever
             storage = LocalStorage(st.env["INTERSCENE_STORAGE_DIR"])
             statuses = {j: recs.get(j, {}).get("status") for j in ids}
             lost = [j for j, s in statuses.items() if s != "succeeded"]
-            dup_results = []
+            dup_results, missing_results = [], []
             for j in ids:
                 files = storage.list(j)
                 prefixes = {f.split("/")[0] for f in files}
-                if len(prefixes) != 1:
+                if len(prefixes) > 1:
                     dup_results.append((j, files))
+                elif not prefixes and statuses[j] == "succeeded":
+                    missing_results.append(j)
             by_path: dict[str, int] = {}
             for h in recv.hits:
                 by_path[h.path] = by_path.get(h.path, 0) + 1
@@ -267,6 +269,7 @@ def run_fault(tmp: Path, models: Path, n_jobs: int, deadline_s: float, kill_ever
                 "submitted": len(ids), "distinct_ids": len(set(ids)), "elapsed_s": round(elapsed, 1),
                 "lost": len(lost) + (n_jobs - len(ids)), "not_succeeded": {j: statuses[j] for j in lost},
                 "duplicate_results": len(dup_results), "duplicate_detail": dup_results[:5],
+                "missing_results": len(missing_results), "missing_results_detail": missing_results[:5],
                 "webhook_duplicates": len(wh_dupes), "webhook_reposts": sum(n - 1 for n in wh_dupes.values()),
                 "webhook_duplicates_after_inbox": user_dupes, "webhook_jobs_after_inbox": len(set(seen_jobs)),
                 "webhook_dup_detail": {
@@ -297,6 +300,7 @@ def _check(res: dict, n: int) -> None:
     assert res["submitted"] == n and res["distinct_ids"] == n, msg
     assert res["lost"] == 0, msg
     assert res["duplicate_results"] == 0, msg
+    assert res["missing_results"] == 0, msg  # succeeded, but its files were deleted
     # Webhooks are at-least-once by design (services/webhooks.py): a worker SIGKILLed
     # after its POST but before recording it (a window the Redis outage widens: the
     # outcome waits for Redis) leads to a repost when the lease runs out. Such a

@@ -11,6 +11,7 @@ import threading
 import time
 
 import pytest
+import redis
 
 from services.config import get_settings
 from services.errors import InputError, JobCanceled
@@ -326,6 +327,69 @@ def test_first_completion_wins(service_env, tmp_path):
     assert q.get_raw(job_id)["result_prefix"] == first["result_prefix"]
     assert storage.list(job_id) == sorted(result_name(first["result_prefix"], f) for f in ("json", "npz"))
     assert q.stats()["counters"]["finished:succeeded"] == 1
+
+
+def test_a_finish_whose_reply_was_lost_keeps_its_result(service_env, tmp_path):
+    """Redis ran the finish but the reply never came back (Redis killed right
+    after, the connection cut): the retry must be told it won, not that another
+    completion came first, or the worker deletes the only stored result."""
+    settings, q, storage = make(service_env, tmp_path)
+    job_id, _ = q.submit(request())
+    real_finish, answers = q.finish, []
+
+    def reply_lost_once(*args, **kwargs):
+        answers.append(real_finish(*args, **kwargs))
+        if len(answers) == 1:
+            raise redis.ConnectionError("connection reset after the script ran")
+        return answers[-1]
+
+    q.finish = reply_lost_once
+    w = Worker(queue=q, storage=storage, run_job=FakePipeline(), name="w", settings=settings)
+    assert w.process(q.fetch("w", 50)) == "succeeded"
+    assert answers == [(True, "succeeded"), (True, "succeeded")]
+    raw = q.get_raw(job_id)
+    assert raw["status"] == "succeeded"
+    assert storage.list(job_id) == sorted(result_name(raw["result_prefix"], f) for f in ("json", "npz"))
+    assert q.stats()["counters"]["finished:succeeded"] == 1
+
+
+def test_repeated_finish_is_answered_by_prefix(service_env, tmp_path):
+    settings, q, storage = make(service_env, tmp_path)
+    q.submit(request())
+    d = q.fetch("w", 50)
+    assert q.start(d, "w")[0] == "run"
+    assert q.finish(d, "succeeded", formats=["npz"], result_prefix="1-aaaa") == (True, "succeeded")
+    assert q.finish(d, "succeeded", formats=["npz"], result_prefix="1-aaaa") == (True, "succeeded")
+    assert q.finish(d, "succeeded", formats=["npz"], result_prefix="2-bbbb") == (False, "succeeded")
+    assert q.finish(d, "failed", error="x") == (False, "succeeded")
+
+
+def test_finish_with_redis_away_keeps_files_for_the_next_attempt(service_env, tmp_path, monkeypatch):
+    """The outcome could not be stored at all: the files stay (the finish may have
+    landed), the entry is reclaimed, and the attempt that wins deletes them."""
+    import worker.main as worker_main
+
+    monkeypatch.setattr(worker_main, "FINISH_RETRY_S", 0.3)
+    settings, q, storage = make(service_env, tmp_path, claim_min_idle_ms=100)
+    job_id, _ = q.submit(request())
+    cut_off = JobQueue(settings=settings)
+
+    def unreachable(*args, **kwargs):
+        raise redis.ConnectionError("Error 111 connecting: Connection refused")
+
+    cut_off.finish = unreachable
+    first = Worker(queue=cut_off, storage=storage, run_job=FakePipeline(), name="first", settings=settings)
+    with pytest.raises(redis.ConnectionError):
+        first.process(cut_off.fetch("first", 50))
+    left = storage.list(job_id)
+    assert len(left) == 2 and q.get_raw(job_id)["status"] == "running"
+    time.sleep(0.15)
+    second = Worker(queue=q, storage=storage, run_job=FakePipeline(), name="second", settings=settings)
+    d = q.fetch("second", 50)
+    assert d is not None and d.reclaimed and second.process(d) == "succeeded"
+    raw = q.get_raw(job_id)
+    assert raw["result_prefix"].startswith("2-")
+    assert storage.list(job_id) == sorted(result_name(raw["result_prefix"], f) for f in ("json", "npz"))
 
 
 def test_lost_lease_stops_the_zombie(service_env, tmp_path):

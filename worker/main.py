@@ -64,6 +64,7 @@ TICK_S = 0.5  # progress/cancel poll period of the heartbeat thread
 DEFER_WAIT_S = 0.25  # pause after a job was deferred (its caller is at its running-jobs limit)
 WEBHOOK_DRAIN_S = 3.0  # on exit, time to deliver webhooks that are due
 SWEEP_EVERY_S = 3600.0  # housekeeping of expired results, when idle
+FINISH_RETRY_S = 30.0  # how long a finished attempt keeps offering its result while Redis is away
 
 
 def load_pipeline(spec: str) -> Callable[..., Any]:
@@ -315,6 +316,10 @@ class Worker:
                 # result is offered: the first completion wins, the other is dropped.
                 try:
                     return self._complete(d, token, result)
+                except redis.RedisError:
+                    # Whether the finish landed is unknown: keep the files. If it did
+                    # not, the entry is reclaimed and the next winner deletes them.
+                    raise
                 except Exception as exc:
                     self._delete_attempt(d.job_id, token)
                     return self._retry_or_fail(d, ctl, attempt, exc)
@@ -363,14 +368,30 @@ class Worker:
         outcome = "failed" if error else "succeeded"
         if outcome == "succeeded" and not stored:
             outcome, error = "failed", "the pipeline produced no result files"
-        won, final = self.queue.finish(d, outcome, error=str(error) if error else None,
-                                       metrics=dict(metrics) if metrics else {},
-                                       formats=stored, result_prefix=token)
+        won, final = self._finish_with_retry(d, outcome, error=str(error) if error else None,
+                                             metrics=dict(metrics) if metrics else {},
+                                             formats=stored, result_prefix=token)
         if not won or final == "canceled":
             self._delete_attempt(d.job_id, token)
         else:
             self._delete_others(d.job_id, token)  # leftovers of attempts that died
         return final if won else "dropped"
+
+    def _finish_with_retry(self, d: Delivery, outcome: str, **kw) -> tuple[bool, str]:
+        """queue.finish, repeated while Redis is unreachable (a restart, a failover).
+        Safe to repeat: a finish that landed but whose reply was lost answers the
+        same on the next try (same result_prefix)."""
+        deadline = time.monotonic() + FINISH_RETRY_S
+        backoff = 0.25
+        while True:
+            try:
+                return self.queue.finish(d, outcome, **kw)
+            except redis.RedisError as exc:
+                if time.monotonic() + backoff > deadline:
+                    raise
+                log.warning("job %s: could not store the outcome (%s); retrying in %.2f s", d.job_id, exc, backoff)
+                time.sleep(backoff)
+                backoff = min(backoff * 2, 4.0)
 
     def _delete_attempt(self, job_id: str, token: str) -> None:
         for name in self.storage.list(job_id):
