@@ -139,6 +139,10 @@ def _train(args: argparse.Namespace) -> int:
         options["iet_settle_speed"] = args.iet_settle_speed
     if args.penetration_penalty is not None:
         options["penetration_penalty"] = args.penetration_penalty
+    if args.handover_db:
+        options["handover_db"] = args.handover_db
+    if args.handover_share is not None:
+        options["handover_share"] = args.handover_share
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
@@ -288,6 +292,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--penetration-penalty", type=float, default=None,
                    help="sit: weight of a penalty on contact with the object deeper than 1 cm, full at 3 cm "
                         "(default 0: the paper's reward)")
+    p.add_argument("--handover-db", default=None,
+                   help="follow: get-up hand-over states from training/handover_states.py")
+    p.add_argument("--handover-share", type=float, default=None,
+                   help="follow: share of episodes that start from --handover-db, stand, and walk away "
+                        "as the service does after a get-up (default 0)")
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")

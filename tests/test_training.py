@@ -844,3 +844,62 @@ def test_penetration_penalty_reads_the_object_contact_depth_from_sensors():
     r_pen, *_ = task.evaluate(dict(info, near_steps=np.zeros(1, int)), bs, np.zeros(1, int), sensordata=sens)
     r_plain, *_ = plain.evaluate(dict(info, near_steps=np.zeros(1, int)), bs, np.zeros(1, int))
     assert np.isclose(r_plain[0] - r_pen[0], 0.5)
+
+
+def test_walk_away_paths_stand_then_leave_as_the_scheduler_plans():
+    from services.observations import TRAJ_DT
+    from training.tasks.follow import walk_away_paths
+    from worker.scheduler import TURN_START_DEG, TURN_STEP_DEG
+
+    rng = np.random.default_rng(3)
+    n = 400
+    start = rng.uniform(-2, 2, (n, 2))
+    heading = rng.uniform(-np.pi, np.pi, n)
+    paths = walk_away_paths(rng, start, heading, 11.5)
+    assert paths.shape == (n, int(np.ceil(11.5 / TRAJ_DT)) + 1, 2)
+    np.testing.assert_allclose(paths[:, :5], np.repeat(start[:, None], 5, 1))  # at least 0.5 s of standing
+    steps = np.linalg.norm(np.diff(paths, axis=1), axis=2)
+    assert steps.max() <= 1.5 * TRAJ_DT + 1e-9  # no faster than the walker's top speed
+    moved = np.linalg.norm(paths - start[:, None], axis=2)
+    assert 0.3 < (moved[:, 10] < 1e-9).mean() < 0.7 and (moved[:, 16] > 0).all()  # stands 0.5-1.5 s
+    # Where it sets off (0.3 m out) against where it is going (1.5 m out).
+    first = paths[np.arange(n), np.argmax(moved > 0.3, axis=1)] - start
+    later = paths[np.arange(n), np.argmax(moved > 1.5, axis=1)] - start
+    set_off = np.degrees(np.abs(np.angle(np.exp(1j * (np.arctan2(first[:, 1], first[:, 0]) - heading)))))
+    going = np.degrees(np.abs(np.angle(np.exp(1j * (np.arctan2(later[:, 1], later[:, 0]) - heading)))))
+    sharp = going > TURN_START_DEG + 10
+    assert sharp.sum() > 100 and np.allclose(set_off[sharp], TURN_STEP_DEG, atol=1.0)  # the side step
+    mild = going < TURN_START_DEG - 10
+    assert mild.sum() > 100 and np.all(np.abs(set_off[mild] - going[mild]) < 10)  # straight there
+
+
+def test_follow_starts_from_handover_states(tmp_path):
+    lib = MotionLibrary.from_dir(tags=("idle",))
+    q, v = lib.states(*lib.sample_frames(np.random.default_rng(0), 8))
+    q[:, 7:] += 0.01  # told apart from any clip frame by their joints
+    np.savez(tmp_path / "handover.npz", qpos=q, qvel=v, kind=np.array(["chair"] * 8))
+
+    def starts(share, **kw):
+        task = FollowTask(handover_db=str(tmp_path / "handover.npz"), handover_share=share, **kw)
+        qpos, _, info = task.reset(np.random.default_rng(1), np.arange(60), lib)
+        hits = np.array([np.isclose(row[7:], q[:, 7:], atol=1e-9).all(axis=1).any() for row in qpos])
+        np.testing.assert_allclose(info["traj"][:, 0], qpos[:, 0:2], atol=1e-9)  # paths start at the root
+        return hits, qpos, info
+
+    hits, qpos, _ = starts(1.0)
+    assert hits.all() and np.allclose(qpos[:, 0:2], 0.0)
+    assert not starts(0.0)[0].any()
+    hits, _, info = starts(0.5, imitation_weight=0.5)
+    assert 0.25 < hits.mean() < 0.75
+    assert np.isnan(info["ref_joints"][hits]).all()  # nothing to imitate from a hand-over state
+
+
+def test_handover_states_are_standing_after_the_shipped_getup():
+    from services.observations import body_states
+    from training.evaluate import OnnxPolicy, _model_path
+    from training.handover_states import DEFAULT_SEATED_DB, collect_handover_states
+    from training.tasks.common import fallen_standing
+
+    got = collect_handover_states(OnnxPolicy(_model_path("getup", None)), DEFAULT_SEATED_DB, trials=6, seed=0)
+    assert 4 <= len(got["qpos"]) <= 6 and got["qvel"].shape == (len(got["qpos"]), 34)
+    assert not fallen_standing(body_states(got["qpos"], got["qvel"])).any()

@@ -7,6 +7,7 @@ strays beyond `fail_distance` from where it should be.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -59,6 +60,36 @@ def generate_trajectories(rng: np.random.Generator, start_xy: np.ndarray, start_
     return pos
 
 
+def walk_away_paths(rng: np.random.Generator, start_xy: np.ndarray, heading: np.ndarray,
+                    seconds: float) -> np.ndarray:
+    """(n, K, 2) paths at 0.1 s spacing the way the service walks away from a seat
+    after a get-up: stand still about as long as the scheduler's stand, then walk
+    1.5-3.5 m at any bearing from rest to rest at the planner's speed and
+    acceleration, with the scheduler's side step first when the bearing is more than
+    TURN_START_DEG off the heading; then a procedural path from rest."""
+    from planner.trajectory import timed_trajectory
+    from worker.scheduler import TURN_START_DEG, TURN_STEP_DEG, TURN_STEP_M
+
+    n = start_xy.shape[0]
+    k_total = int(np.ceil(seconds / TRAJ_DT)) + 1
+    stand_steps = np.round(rng.uniform(0.5, 1.5, n) / TRAJ_DT).astype(int)
+    turn = rng.uniform(-np.pi, np.pi, n)
+    bearing = heading + turn
+    goal = start_xy + rng.uniform(1.5, 3.5, n)[:, None] * np.stack([np.cos(bearing), np.sin(bearing)], 1)
+    tails = generate_trajectories(rng, goal, bearing, np.zeros(n), seconds)
+    out = np.empty((n, k_total, 2))
+    for i in range(n):
+        way = [start_xy[i]]
+        if abs(turn[i]) > np.radians(TURN_START_DEG):
+            side = heading[i] + np.copysign(np.radians(TURN_STEP_DEG), turn[i])
+            way.append(start_xy[i] + TURN_STEP_M * np.array([np.cos(side), np.sin(side)]))
+        way.append(goal[i])
+        walk = timed_trajectory(np.array(way), dt=TRAJ_DT).positions
+        still = np.repeat(start_xy[i][None], stand_steps[i], axis=0)
+        out[i] = np.concatenate([still, walk, tails[i, 1:]])[:k_total]
+    return out
+
+
 def _clip_paths(motion_lib, clip: np.ndarray, frames: np.ndarray, start_xy: np.ndarray,
                 turn: np.ndarray, steps: int):
     """The reference clips' own futures from each start frame, placed like the start
@@ -92,6 +123,11 @@ class FollowTask:
     # while a DeepMimic-style pose term (weighted by `imitation_weight`, annealed to 0
     # by the trainer) rewards the clip's joint angles; a procedural path continues it.
     imitation_weight: float = 0.0
+    # States where the get-up policy hands over (training/handover_states.py): a share
+    # `handover_share` of the episodes start there, stand, and walk away as the
+    # service plans it, since that walk is where the service's chains fall.
+    handover_db: str | None = None
+    handover_share: float = 0.0
 
     @property
     def episode_steps(self) -> int:
@@ -101,6 +137,28 @@ class FollowTask:
         return H.build_model()
 
     def reset(self, rng, env_ids, motion_lib):
+        qpos, qvel, task = self._clip_starts(rng, env_ids, motion_lib)
+        if self.handover_share > 0.0 and self.handover_db:
+            pick = np.flatnonzero(rng.random(len(qpos)) < self.handover_share)
+            if len(pick):
+                db_q, db_v = self._handover_states()
+                f = rng.integers(len(db_q), size=len(pick))
+                q, v = place_states(db_q[f], db_v[f], np.zeros((len(pick), 2)), rng.uniform(-np.pi, np.pi, len(pick)))
+                qpos[pick], qvel[pick] = q, v
+                heading = O.heading_yaw(O.body_states(q, v).rot[:, 0])
+                task["traj"][pick] = walk_away_paths(rng, q[:, 0:2], heading, self.episode_s + 1.5)
+                if "ref_joints" in task:
+                    task["ref_joints"][pick] = np.nan  # no clip to imitate from here
+        return qpos, qvel, task
+
+    def _handover_states(self) -> tuple[np.ndarray, np.ndarray]:
+        if getattr(self, "_handover_cache", None) is None:
+            from training.handover_states import load_handover_states
+
+            self._handover_cache = load_handover_states(Path(self.handover_db))
+        return self._handover_cache
+
+    def _clip_starts(self, rng, env_ids, motion_lib):
         n = len(env_ids)
         clip, frames = motion_lib.sample_frames(rng, n)
         qpos, qvel = motion_lib.states(clip, frames)
