@@ -199,6 +199,9 @@ if KEYS[4] ~= '' then
   if existing then return {0, existing} end
 end
 local njobs = (#ARGV - 15) / 5
+-- Job ids are new for every call, so a first job that exists already means this
+-- call was sent again (the client's retry after a lost reply): it is done.
+if redis.call('EXISTS', prefix .. ':job:' .. ARGV[16]) == 1 then return {1, ARGV[16]} end
 local client = ARGV[6]
 local qk, uk
 if client ~= '' then
@@ -266,13 +269,13 @@ return {1, first}
 """
 
 # KEYS: job, req, stream, stats
-# ARGV: group, entry, worker, now, max_attempts, ttl, prefix
+# ARGV: group, entry, worker, now, max_attempts, ttl, prefix, start nonce
 # Returns {action, attempts}; action in run | missing | finished | stale | canceled | exhausted
 # | deferred (the caller is at its running-jobs limit: the job went to the back of the queue)
 _LUA_START = _LUA_END + """
 local job, req, stream, stats = KEYS[1], KEYS[2], KEYS[3], KEYS[4]
 local group, entry, worker, now = ARGV[1], ARGV[2], ARGV[3], ARGV[4]
-local max_attempts, ttl, prefix = tonumber(ARGV[5]), tonumber(ARGV[6]), ARGV[7]
+local max_attempts, ttl, prefix, nonce = tonumber(ARGV[5]), tonumber(ARGV[6]), ARGV[7], ARGV[8]
 local st = redis.call('HGET', job, 'status')
 local function drop()
   redis.call('XACK', stream, group, entry)
@@ -282,6 +285,10 @@ if not st then drop() return {'missing', 0} end
 if st ~= 'queued' and st ~= 'running' then drop() return {'finished', 0} end
 local cur = redis.call('HGET', job, 'entry')
 if cur and cur ~= entry then drop() return {'stale', 0} end
+-- The same call again (the client's retry after a lost reply): the same attempt.
+if st == 'running' and nonce ~= '' and redis.call('HGET', job, 'start_nonce') == nonce then
+  return {'run', tonumber(redis.call('HGET', job, 'attempts'))}
+end
 if redis.call('HGET', job, 'cancel') == '1' then
   end_job(job, req, stream, stats, group, 'canceled', now, ttl, prefix, 0)
   return {'canceled', 0}
@@ -318,7 +325,7 @@ if rk then
   redis.call('SREM', prefix .. ':client:' .. client .. ':queued', redis.call('HGET', job, 'id'))
   redis.call('SADD', rk, redis.call('HGET', job, 'id'))
 end
-redis.call('HSET', job, 'status', 'running', 'worker', worker, 'progress', '0')
+redis.call('HSET', job, 'status', 'running', 'worker', worker, 'progress', '0', 'start_nonce', nonce)
 if not redis.call('HGET', job, 'started_at') then redis.call('HSET', job, 'started_at', now) end
 return {'run', attempts}
 """
@@ -661,11 +668,12 @@ class JobQueue(_Keys):
     def start(self, d: Delivery, consumer: str) -> tuple[str, int]:
         """Mark the job running for this consumer. Returns (action, attempt number);
         only action 'run' means the caller should run it (the entry is already
-        acknowledged for every other action)."""
+        acknowledged for every other action). A call the client re-sends after a
+        lost reply (same nonce) is the same attempt, not a reclaim."""
         action, attempts = self._start(
             keys=[self.job_key(d.job_id), self.req_key(d.job_id), self.stream, self.stats_key],
             args=[GROUP, d.entry_id, consumer, repr(time.time()), self.settings.max_attempts,
-                  self.settings.finished_ttl_s, self._p])
+                  self.settings.finished_ttl_s, self._p, secrets.token_hex(8)])
         return action, int(attempts)
 
     def load_request(self, job_id: str) -> str | None:

@@ -353,6 +353,44 @@ def test_a_finish_whose_reply_was_lost_keeps_its_result(service_env, tmp_path):
     assert q.stats()["counters"]["finished:succeeded"] == 1
 
 
+def test_a_start_sent_twice_is_one_attempt(service_env, tmp_path):
+    """redis-py re-sends a command whose reply was lost (a Redis restart): the
+    start script then runs twice with the same arguments. That is one attempt,
+    not a reclaim that uses up the job's attempts and blames its own worker."""
+    settings, q, storage = make(service_env, tmp_path)
+    job_id, _ = q.submit(request())
+    real_start = q._start
+
+    def sent_twice(*args, **kwargs):
+        real_start(*args, **kwargs)
+        return real_start(*args, **kwargs)
+
+    q._start = sent_twice
+    d = q.fetch("w", 50)
+    assert q.start(d, "w") == ("run", 1)
+    raw = q.get_raw(job_id)
+    assert raw["attempts"] == "1" and "last_error" not in raw
+    # A real reclaim (a new call, another worker) still counts.
+    q._start = real_start
+    assert q.start(d, "other") == ("run", 2)
+    assert "stopped responding" in q.get_raw(job_id)["last_error"]
+
+
+def test_a_submit_sent_twice_is_one_job(service_env, tmp_path):
+    settings, q, storage = make(service_env, tmp_path)
+    real_submit = q._submit
+
+    def sent_twice(*args, **kwargs):
+        real_submit(*args, **kwargs)
+        return real_submit(*args, **kwargs)
+
+    q._submit = sent_twice
+    job_id, _ = q.submit(request())
+    assert q.stats()["counters"]["submitted"] == 1 and q.stats()["stream_length"] == 1
+    d = q.fetch("w", 50)
+    assert d.job_id == job_id and q.start(d, "w") == ("run", 1)
+
+
 def test_repeated_finish_is_answered_by_prefix(service_env, tmp_path):
     settings, q, storage = make(service_env, tmp_path)
     q.submit(request())
