@@ -170,7 +170,7 @@ def _eval(args: argparse.Namespace) -> int:
     def run(model: str | None) -> int:
         return eval_cli(task=args.task, trials=args.trials, seed=args.seed,
                         as_json=args.json, model=model, start_distance=args.start_distance,
-                        front_start=args.front, seated_db=args.seated_db)
+                        front_start=args.front, seated_db=args.seated_db, handover_db=args.handover_db)
 
     if not args.checkpoint:
         return run(args.model)
@@ -337,6 +337,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seated-db", default=None,
                    help="getup: start from the sit policy's seated states on the test objects "
                         "(python -m training.seated_poses --split test) instead of seated clip frames")
+    p.add_argument("--handover-db", default=None,
+                   help="follow: start where the get-up hands over on the test objects (python -m "
+                        "training.handover_states --split test), stand and walk away as the service does")
     p.set_defaults(func=_eval)
     return parser
 

@@ -265,6 +265,12 @@ def test_interaction_eval_reports_the_issue_fields(name):
         assert r["success_rate"] == 0.0 and r["exec_time_s"] is None
         f = eval_follow(hold, trials=4, seed=0, seconds=1.0)
         assert set(f) == {"task", "trials", "success_rate", "mean_error_m", "fall_rate"}
+        # From get-up hand-overs on the test objects: the first 0.5 s are the stand,
+        # so holding still is on the path.
+        from training.handover_states import TEST_OUT
+
+        f = eval_follow(hold, trials=4, seed=0, seconds=0.4, handover_db=str(TEST_OUT))
+        assert f["success_rate"] == 1.0 and f["mean_error_m"] < 0.05
 
 
 def test_front_start_sit_trials_stand_just_in_front_of_the_seat():

@@ -18,6 +18,7 @@ from training.export import MODELS_DIR
 
 # Seeds at or above this offset are never used for training episodes.
 EVAL_SEED_OFFSET = 1_000_003
+HANDOVER_EVAL_S = 8.0  # follow trials from a get-up hand-over: the stand and the walk away
 
 
 class OnnxPolicy:
@@ -53,11 +54,15 @@ def _start_trials(task, trials: int, seed: int, seconds: float):
     return env, state, env.observe(state), rng, int(round(seconds / H.CONTROL_DT))
 
 
-def follow_task(seconds: float):
-    """Held-out follow trials: trajectories from seeds training never draws, from standing."""
+def follow_task(seconds: float, handover_db: str | None = None):
+    """Held-out follow trials: trajectories from seeds training never draws, from standing;
+    with `handover_db`, from get-up hand-over states on the test objects
+    (`python -m training.handover_states --split test`), standing and walking away
+    as the service does after a get-up."""
     from training.tasks.follow import FollowTask
 
-    return replace(FollowTask(), episode_s=seconds + 1.0, fail_distance=np.inf)
+    task = FollowTask(handover_db=handover_db, handover_share=1.0 if handover_db else 0.0)
+    return replace(task, episode_s=seconds + 1.0, fail_distance=np.inf)
 
 
 def interaction_task(task_name: str, seconds: float, start_distance: tuple[float, float] = (1.0, 5.0),
@@ -68,21 +73,21 @@ def interaction_task(task_name: str, seconds: float, start_distance: tuple[float
     where the service's walk hands over to the sit policy. Get-up trials start from
     the seated clip frames aligned to the object or, with `seated_db`, from the sit
     policy's seated states on it (`python -m training.seated_poses --split test`)."""
-    from training.tasks.sit import GetUpTask, SitTask
+    from training.tasks.sit import TEST_OBJECTS_PER_KIND, GetUpTask, SitTask
 
     if task_name == "sit":
-        task = SitTask(split="test", objects_per_kind=10, iet_steps=None, clip_init_prob=0.0,
+        task = SitTask(split="test", objects_per_kind=TEST_OBJECTS_PER_KIND, iet_steps=None, clip_init_prob=0.0,
                        episode_s=seconds + 1.0, start_distance=tuple(start_distance),
                        front_start_share=1.0 if front_start else 0.0)
     else:
-        task = GetUpTask(split="test", objects_per_kind=10, iet_steps=None, episode_s=seconds + 1.0,
+        task = GetUpTask(split="test", objects_per_kind=TEST_OBJECTS_PER_KIND, iet_steps=None, episode_s=seconds + 1.0,
                          seated_db=seated_db)
     task.assignment_seed = EVAL_SEED_OFFSET  # the trial -> object draw
     return task
 
 
-def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0) -> dict:
-    task = follow_task(seconds)
+def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0, handover_db: str | None = None) -> dict:
+    task = follow_task(seconds, handover_db)
     env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
     active = np.ones(trials, dtype=bool)
     fell = np.zeros(trials, dtype=bool)
@@ -251,15 +256,20 @@ def _breakdown(task, obj_index, start_xy, final_offset, success, fell, first_suc
 
 def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = False,
              model: str | None = None, start_distance: tuple[float, float] | None = None,
-             front_start: bool = False, seated_db: str | None = None) -> int:
+             front_start: bool = False, seated_db: str | None = None, handover_db: str | None = None) -> int:
     """`start_distance` (sit only): other standing distances than the issue's 1-5 m;
     `front_start` (sit only): just in front of the seat, where the service starts
-    the sit policy after walking there. Both are diagnostics beside the issue's figure."""
+    the sit policy after walking there; `handover_db` (follow only): from where the
+    get-up hands over, walking away. All diagnostics beside the issues' figures."""
     path = _model_path(task, model)
     policy = OnnxPolicy(path)
     t0 = time.time()
     if task == "follow":
-        result = eval_follow(policy, trials, seed)
+        if handover_db:  # 8 s: the stand and the walk away (at most 1.5 s + 3.5 m from rest)
+            result = eval_follow(policy, trials, seed, seconds=HANDOVER_EVAL_S, handover_db=handover_db)
+            result["handover_db"] = str(handover_db)
+        else:
+            result = eval_follow(policy, trials, seed)
     else:
         result = eval_interaction(policy, task, trials, seed,
                                   start_distance=tuple(start_distance or (1.0, 5.0)),

@@ -3,6 +3,7 @@
     python -m training.handover_states [--trials 2048] [--seed 0] [--model models/getup.onnx]
                                        [--seated-db training/runs/getup/seated_poses.npz]
                                        [--out training/runs/follow/handover_states.npz]
+                                       [--split test]  (with --seated-db .../seated_poses_test.npz)
 
 In the service a get-up hands the character to the follow policy (a stand, then the
 walk away) once the root has held within 20 cm of its target for the scheduler's
@@ -11,7 +12,9 @@ walking and idle clips only, and the walk away after a get-up is where the chain
 fail most (README, "Chains through the service"). This runs the shipped get-up policy
 from the sit policy's seated states on the training objects (never the test ones the
 chains are scored on) and keeps each trial's state at that hand-over, so
-FollowTask(handover_db=...) can start a share of its episodes there.
+FollowTask(handover_db=...) can start a share of its episodes there. With `--split
+test` and the test objects' seated states it makes the held-out starts of
+`interscene eval follow --handover-db`.
 """
 from __future__ import annotations
 
@@ -24,18 +27,21 @@ from services import humanoid as H
 
 DEFAULT_OUT = Path(__file__).parent / "runs" / "follow" / "handover_states.npz"
 DEFAULT_SEATED_DB = Path(__file__).parent / "runs" / "getup" / "seated_poses.npz"
+TEST_OUT = Path(__file__).parent / "runs" / "follow" / "handover_states_test.npz"
 
 
-def collect_handover_states(policy, seated_db: Path, trials: int, seed: int) -> dict[str, np.ndarray]:
+def collect_handover_states(policy, seated_db: Path, trials: int, seed: int,
+                            split: str = "train") -> dict[str, np.ndarray]:
     """qpos, qvel (character only) and the object kind of each get-up trial that
     reached the hand-over without a fall; the trials are batched in one env."""
     from training.env import BatchedEnv
     from training.motion_lib import MotionLibrary
-    from training.tasks.sit import SUCCESS_RADIUS, GetUpTask
+    from training.tasks.sit import SUCCESS_RADIUS, GetUpTask, split_objects_per_kind
     from worker import scheduler
 
-    task = GetUpTask(split="train", iet_steps=None, episode_s=scheduler.GETUP_TIMEOUT_S,
-                     seated_db=str(seated_db), seated_db_share=1.0)
+    # The seated databases are keyed by object index: the split's own object count.
+    task = GetUpTask(split=split, objects_per_kind=split_objects_per_kind(split), iet_steps=None,
+                     episode_s=scheduler.GETUP_TIMEOUT_S, seated_db=str(seated_db), seated_db_share=1.0)
     rng = np.random.default_rng(seed)
     env = BatchedEnv(task, MotionLibrary.from_dir(tags=("idle",)), trials)
     state = env.initial_state(rng)
@@ -76,10 +82,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--model", default=None, help="get-up ONNX (default: the shipped one)")
     p.add_argument("--seated-db", default=str(DEFAULT_SEATED_DB))
-    p.add_argument("--out", default=str(DEFAULT_OUT))
+    p.add_argument("--split", choices=["train", "test"], default="train")
+    p.add_argument("--out", default=None, help=f"default: {DEFAULT_OUT.name}, or {TEST_OUT.name} for the test split")
     a = p.parse_args(argv)
-    states = collect_handover_states(OnnxPolicy(_model_path("getup", a.model)), Path(a.seated_db), a.trials, a.seed)
-    out = Path(a.out)
+    states = collect_handover_states(OnnxPolicy(_model_path("getup", a.model)), Path(a.seated_db), a.trials,
+                                     a.seed, a.split)
+    out = Path(a.out) if a.out else (TEST_OUT if a.split == "test" else DEFAULT_OUT)
     out.parent.mkdir(parents=True, exist_ok=True)
     np.savez_compressed(out, **states)
     by_kind = {str(k): int((states["kind"] == k).sum()) for k in sorted(set(states["kind"]))}

@@ -20,7 +20,7 @@ import mujoco
 import numpy as np
 
 from services import humanoid as H
-from training.tasks.sit import SUCCESS_RADIUS, SitTask
+from training.tasks.sit import SUCCESS_RADIUS, SitTask, TRAIN_OBJECTS_PER_KIND, split_objects_per_kind
 from worker.scheduler import SIT_SETTLE_S
 
 # control steps within the target radius before states count as seated: as long
@@ -61,7 +61,8 @@ def seated_checks(model, data, seat, obj_geoms: set[int]) -> bool:
 
 def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8, seconds: float = 10.0,
                         seed: int = 0, max_rounds: int = 20, front_start_share: float = 0.0,
-                        every: int = KEEP_EVERY, split: str = "train", objects_per_kind: int = 30,
+                        every: int = KEEP_EVERY, split: str = "train",
+                        objects_per_kind: int = TRAIN_OBJECTS_PER_KIND,
                         only: list[int] | None = None) -> dict[int, tuple[np.ndarray, np.ndarray]]:
     """Up to `per_object` seated states per training object, from sit trials 1-5 m
     away (or, a `front_start_share` of them, just in front of the seat, where the
@@ -166,7 +167,7 @@ def main() -> None:
                         help="keep the states already in --out and sample only the objects short of --per-object")
     args = parser.parse_args()
     policy = OnnxPolicy(Path(args.model))
-    per_kind = 30 if args.split == "train" else 10
+    per_kind = split_objects_per_kind(args.split)
     options = dict(front_start_share=args.front_start_share, split=args.split, max_rounds=args.max_rounds,
                    objects_per_kind=per_kind)
     if args.fill:

@@ -242,12 +242,21 @@ def aligned_clips(clips: list[Motion], seat: F.Seat):
         qpos, qvel = align_to_seat(m, seat)
         yield m, qpos, qvel
 
+# Objects of each kind in the training split, and in the held-out split every eval,
+# test database and chain uses (the seated databases are keyed by object index).
+TRAIN_OBJECTS_PER_KIND = 30
+TEST_OBJECTS_PER_KIND = 10
+
+
+def split_objects_per_kind(split: str) -> int:
+    return TRAIN_OBJECTS_PER_KIND if split == "train" else TEST_OBJECTS_PER_KIND
+
 
 @dataclass
 class SitTask:
     episode_s: float = 10.0
     iet_steps: int | None = 30  # None: no interaction early termination
-    objects_per_kind: int = 30
+    objects_per_kind: int = TRAIN_OBJECTS_PER_KIND
     split: str = "train"
     start_distance: tuple[float, float] = (1.0, 5.0)
     clip_init_prob: float = 0.7  # share of resets from sit clips aligned to the env's seat
