@@ -19,10 +19,10 @@ from training.evaluate import OnnxPolicy, _model_path, _start_trials, follow_tas
 
 
 def rollout_qpos(task_name: str, policy, trials: int, seed: int, seconds: float,
-                 front_start: bool = False, seated_db: str | None = None):
-    """(env, qpos per step (steps, trials, nq), per-trial end step); `front_start`
-    and `seated_db` as for the eval (training.evaluate.interaction_task)."""
-    task = follow_task(seconds) if task_name == "follow" else interaction_task(
+                 front_start: bool = False, seated_db: str | None = None, handover_db: str | None = None):
+    """(env, qpos per step (steps, trials, nq), per-trial end step); `front_start`,
+    `seated_db` and `handover_db` as for the eval (training.evaluate)."""
+    task = follow_task(seconds, handover_db) if task_name == "follow" else interaction_task(
         task_name, seconds, front_start=front_start, seated_db=seated_db)
     if task_name != "follow":
         task.assignment_seed += seed
@@ -42,7 +42,7 @@ def rollout_qpos(task_name: str, policy, trials: int, seed: int, seconds: float,
 def render_policy(task_name: str, out: Path, trials: int = 2, seed: int = 11, seconds: float | None = None,
                   columns: int = 8, model: str | None = None, window: tuple[float, float] | None = None,
                   front_start: bool = False, seated_db: str | None = None, kind: str | None = None,
-                  start: str | None = None) -> Path:
+                  start: str | None = None, handover_db: str | None = None) -> Path:
     """`window` (start, span) in seconds: frames from that stretch only (e.g. a
     gait cycle at 15 frames a second) instead of the whole episode. `kind`
     (chair, stool, sofa) and `start` (sit: front, side, behind, as the eval's
@@ -52,7 +52,7 @@ def render_policy(task_name: str, out: Path, trials: int = 2, seed: int = 11, se
     policy = OnnxPolicy(_model_path(task_name, model))
     picky = task_name != "follow" and (kind or start)
     env, qpos, end = rollout_qpos(task_name, policy, trials * 16 if picky else trials, seed, seconds,
-                                  front_start, seated_db)
+                                  front_start, seated_db, handover_db)
     chosen = np.arange(trials)
     if picky:
         from training.evaluate import start_sides
@@ -102,6 +102,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--columns", type=int, default=8)
     p.add_argument("--front", action="store_true", help="sit: start just in front of the seat")
     p.add_argument("--seated-db", default=None, help="getup: start from these seated states")
+    p.add_argument("--handover-db", default=None,
+                   help="follow: start from these get-up hand-over states, stand and walk away")
     p.add_argument("--kind", choices=["chair", "stool", "sofa"], default=None,
                    help="sit/getup: only trials on this kind of object")
     p.add_argument("--start", choices=["front", "side", "behind"], default=None,
@@ -110,7 +112,7 @@ def main(argv: list[str] | None = None) -> int:
     a = p.parse_args(argv)
     print(render_policy(a.task, Path(a.out), a.trials, a.seed, a.seconds, columns=a.columns, model=a.model,
                         window=tuple(a.window) if a.window else None, front_start=a.front,
-                        seated_db=a.seated_db, kind=a.kind, start=a.start))
+                        seated_db=a.seated_db, kind=a.kind, start=a.start, handover_db=a.handover_db))
     return 0
 
 
