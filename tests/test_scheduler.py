@@ -178,6 +178,33 @@ def test_sit_settles_holds_and_hands_over_to_the_next_step(world):
     assert sched.goal(feet_bs).shape == (1, O.OBJECT_GOAL_DIM)
 
 
+def test_get_up_also_ends_standing_upright_near_its_target(world):
+    """Off the 20 cm radius but standing (root at standing height, head above it)
+    within GETUP_STOOD_RADIUS, held for the get-up's hold: the get-up is done.
+    Crouched there, or standing farther off, it is not."""
+    _, sm, planner = world
+    steps = expand(world, {"do": "sit", "object": "chair_1"}, {"do": "get_up"})
+    seat = sm.objects["chair_1"].seat
+
+    def getup_from_seat():
+        sched = S.Scheduler(steps[2:], sm, planner)  # the get-up itself
+        sched.begin(0, at(seat.sit_target))
+        assert sched.policy == "getup"
+        return sched, sched.current.target[0]
+
+    side = np.array([-seat.facing[1], seat.facing[0], 0.0])
+    for offset, height, done in [(0.3, H.STAND_ROOT_HEIGHT - 0.04, True), (0.3, 0.72, False),
+                                 (0.5, H.STAND_ROOT_HEIGHT - 0.04, False)]:
+        sched, target = getup_from_seat()
+        where = target + offset * side
+        where[2] = height
+        assert np.linalg.norm(where - target) > S.OBJECT_RADIUS
+        for k in range(1, sched.getup_settle_k + 3):
+            sched.update(k, at(where))
+        assert (sched.index == 1) == done, (offset, height)
+        assert sched.runs[0].succeeded == done
+
+
 def test_timeout_fails_the_job_with_the_distance(world):
     _, sm, planner = world
     steps = expand(world, {"do": "sit", "object": "chair_1"})

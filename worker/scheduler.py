@@ -76,6 +76,13 @@ SIT_SETTLE_S = 1.0
 # A get-up hands over to the walker after the root has held inside the radius this
 # long (training.handover_eval measures the walk that follows).
 GETUP_SETTLE_S = 0.5
+# A get-up also ends when the character stands upright (root within GETUP_STOOD_DZ of
+# standing height, head GETUP_STOOD_HEAD above it) within GETUP_STOOD_RADIUS of the
+# target, held as long: on stools the policy often stood 0.20-0.26 m short of its
+# target, timed out, or sat back down and fell (handover_eval, seed 11).
+GETUP_STOOD_RADIUS = 0.4
+GETUP_STOOD_DZ = 0.07
+GETUP_STOOD_HEAD = 0.4
 SIT_TIMEOUT_S = 10.0
 GETUP_TIMEOUT_S = 6.0
 # After a get-up the character stands this long under the follow policy, target
@@ -249,6 +256,14 @@ def describe_action(act: Any) -> str:
 
 def _fmt(p: Sequence[float]) -> str:
     return f"({p[0]:.2f}, {p[1]:.2f})"
+
+
+def stood_up(bs: O.BodyStates, target: np.ndarray) -> bool:
+    """Standing upright near the get-up target (see GETUP_STOOD_RADIUS)."""
+    root = bs.pos[0, 0]
+    return (math.hypot(root[0] - target[0], root[1] - target[1]) < GETUP_STOOD_RADIUS
+            and abs(root[2] - H.STAND_ROOT_HEIGHT) < GETUP_STOOD_DZ
+            and bs.pos[0, HEAD, 2] - root[2] > GETUP_STOOD_HEAD)
 
 
 def predicted_standing_spot(seat) -> np.ndarray:
@@ -777,7 +792,7 @@ class Scheduler:
             t = run.target[0]
             d = math.sqrt((root[0] - t[0]) ** 2 + (root[1] - t[1]) ** 2 + (root[2] - t[2]) ** 2)
             run.distance = d
-            inside = d < OBJECT_RADIUS
+            inside = d < OBJECT_RADIUS or (s.kind == "getup" and stood_up(bs, t))
         if run.phase is Phase.ACTIVE and inside:
             self.fire(run, Trigger.ENTER, k)
             run.k_settle = k
