@@ -143,6 +143,8 @@ def _train(args: argparse.Namespace) -> int:
         options["handover_db"] = args.handover_db
     if args.handover_share is not None:
         options["handover_share"] = args.handover_share
+    if args.slip_penalty is not None:
+        options["slip_penalty"] = args.slip_penalty
     return train_cli(task=args.task, resume=args.resume, hours=args.hours,
                      iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
                      export=not args.no_export, task_options=options, init_from=args.init_from,
@@ -297,6 +299,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--handover-share", type=float, default=None,
                    help="follow: share of episodes that start from --handover-db, stand, and walk away "
                         "as the service does after a get-up (default 0)")
+    p.add_argument("--slip-penalty", type=float, default=None,
+                   help="follow: weight of a penalty on foot-box corners sliding on the floor "
+                        "(training/tasks/follow.py:foot_slip_term; default 0)")
     p.add_argument("--init-from", default=None,
                    help="fresh run: start the actor from another task's checkpoint "
                         "(e.g. training/runs/follow/checkpoint.pt for sit)")

@@ -909,3 +909,25 @@ def test_handover_states_are_standing_after_the_shipped_getup():
     got = collect_handover_states(OnnxPolicy(_model_path("getup", None)), DEFAULT_SEATED_DB, trials=6, seed=0)
     assert 4 <= len(got["qpos"]) <= 6 and got["qvel"].shape == (len(got["qpos"]), 34)
     assert not fallen_standing(body_states(got["qpos"], got["qvel"])).any()
+
+
+def test_foot_slip_term_counts_only_feet_on_the_floor():
+    from services import humanoid as H
+    from services.observations import body_states
+    from training.tasks.follow import SLIP_SCALE, foot_slip_term
+
+    q = np.repeat(H.standing_qpos()[None], 4, axis=0)
+    v = np.zeros((4, H.QVEL_SIZE))
+    v[1, 0] = SLIP_SCALE  # the whole body sliding along x: both planted feet slide
+    v[2, 2] = 0.5  # moving straight up: no horizontal speed
+    q[3, 2] += 0.05  # lifted clear of the floor while sliding
+    v[3, 0] = 1.0
+    term = foot_slip_term(body_states(q, v))
+    np.testing.assert_allclose(term, [0.0, 1.0 - np.exp(-1.0), 0.0, 0.0], atol=1e-9)
+    task = FollowTask(slip_penalty=0.3)
+    traj = np.zeros((4, 200, 2))
+    traj[:, :, 0] = q[:, 0:1]
+    traj[:, :, 1] = q[:, 1:2]
+    with_penalty, *_ = task.evaluate({"traj": traj}, body_states(q, v), np.zeros(4, dtype=np.int64))
+    without, *_ = FollowTask().evaluate({"traj": traj}, body_states(q, v), np.zeros(4, dtype=np.int64))
+    np.testing.assert_allclose(without - with_penalty, 0.3 * term)

@@ -33,7 +33,7 @@ CORNER_CONTACT = 0.01  # a box corner this close to the floor stands on it
 MOVING_SPEED = 0.3
 
 
-def _foot_corners() -> np.ndarray:
+def foot_corners() -> np.ndarray:
     """The 8 corners of the foot's collision box in the foot body frame."""
     box = H.BODIES[H.BODY_NAMES.index("right_foot")].geoms[0]
     signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
@@ -43,7 +43,7 @@ def _foot_corners() -> np.ndarray:
 def corner_slide(bs, dt: float) -> np.ndarray:
     """Horizontal speeds (m/s) of every foot-box corner at the frames where it
     touches the floor at both ends of the frame step."""
-    corners = _foot_corners()
+    corners = foot_corners()
     feet = list(H.FOOT_BODY_IDS)
     world = bs.pos[:, feet, None, :] + np.einsum("tfij,cj->tfci", bs.rot[:, feet], corners)  # (T,2,8,3)
     on = world[..., 2] < CORNER_CONTACT

@@ -60,6 +60,28 @@ def generate_trajectories(rng: np.random.Generator, start_xy: np.ndarray, start_
     return pos
 
 
+# m/s. The 39.2M policy's per-step mean over its touching corners (landings and
+# lift-offs included) is about 0.16 m/s: the term is 0.34 there, so it still has a
+# slope (at 0.1 m/s the term was 0.92 on average in training: saturated).
+SLIP_SCALE = 0.25
+
+
+def foot_slip_term(bs) -> np.ndarray:
+    """(N,) in [0, 1): 1 - exp(-(s / SLIP_SCALE)^2), s the mean horizontal speed of
+    the foot-box corners that touch the floor (0 when none does): the stance slip
+    `training.gait` measures, from the bodies' velocities instead of frame steps."""
+    from training.gait import CORNER_CONTACT, foot_corners
+
+    feet = list(H.FOOT_BODY_IDS)
+    arm = np.einsum("nfij,cj->nfci", bs.rot[:, feet], foot_corners())  # (N, 2, 8, 3)
+    height = bs.pos[:, feet][:, :, None, 2] + arm[..., 2]
+    vel = bs.linvel[:, feet][:, :, None, :] + np.cross(bs.angvel[:, feet][:, :, None, :], arm)
+    on = height < CORNER_CONTACT
+    speed = np.linalg.norm(vel[..., :2], axis=-1)
+    s = (speed * on).sum(axis=(1, 2)) / np.maximum(on.sum(axis=(1, 2)), 1)
+    return 1.0 - np.exp(-(s / SLIP_SCALE) ** 2)
+
+
 def walk_away_paths(rng: np.random.Generator, start_xy: np.ndarray, heading: np.ndarray,
                     seconds: float) -> np.ndarray:
     """(n, K, 2) paths at 0.1 s spacing the way the service walks away from a seat
@@ -128,6 +150,8 @@ class FollowTask:
     # service plans it, since that walk is where the service's chains fall.
     handover_db: str | None = None
     handover_share: float = 0.0
+    # Weight of a penalty on feet sliding on the floor (foot_slip_term); 0: the paper's reward.
+    slip_penalty: float = 0.0
 
     @property
     def episode_steps(self) -> int:
@@ -202,6 +226,8 @@ class FollowTask:
         if self.imitation_weight > 0.0 and "ref_joints" in task and qpos is not None:
             ref = task["ref_joints"][np.arange(len(steps)), np.minimum(steps, task["ref_joints"].shape[1] - 1)]
             reward = reward + self.imitation_weight * pose_term(ref, qpos)
+        if self.slip_penalty > 0.0:
+            reward = reward - self.slip_penalty * foot_slip_term(bs)
         fail = err > self.fail_distance
         return reward, err < 0.5, fail, np.zeros_like(fail)
 
