@@ -242,6 +242,7 @@ def aligned_clips(clips: list[Motion], seat: F.Seat):
         qpos, qvel = align_to_seat(m, seat)
         yield m, qpos, qvel
 
+
 # Objects of each kind in the training split, and in the held-out split every eval,
 # test database and chain uses (the seated databases are keyed by object index).
 TRAIN_OBJECTS_PER_KIND = 30
