@@ -931,3 +931,34 @@ def test_foot_slip_term_counts_only_feet_on_the_floor():
     with_penalty, *_ = task.evaluate({"traj": traj}, body_states(q, v), np.zeros(4, dtype=np.int64))
     without, *_ = FollowTask().evaluate({"traj": traj}, body_states(q, v), np.zeros(4, dtype=np.int64))
     np.testing.assert_allclose(without - with_penalty, 0.3 * term)
+
+
+def test_envs_of_different_mjdata_layouts_step_as_if_each_were_alone():
+    """Per-object models differ in layout (MuJoCo 4.2 sizes mjData by the furniture's
+    static BVH); the env steps them in layout groups and must put every env's result
+    back in its own row: each row equals that env's model stepped on its own."""
+    import mujoco
+
+    from services import humanoid as H
+    from training.env import data_layout_key
+
+    task = SitTask(objects_per_kind=2, clip_init_prob=0.0)
+    env = BatchedEnv(task, MotionLibrary.from_dir(tags=("idle", "locomotion")), 12, nthread=2)
+    assert len({data_layout_key(m) for m in env.models}) == len(env._groups)
+    rng = np.random.default_rng(3)
+    state = env.initial_state(rng)
+    before = state.physics.copy()
+    action = np.random.default_rng(4).normal(0.0, 0.3, (env.num_envs, 28))
+    env.step(rng, state, action)
+    after = env._out[:, -1]
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    for i, model in enumerate(env.models):
+        data = mujoco.MjData(model)
+        mujoco.mj_setState(model, data, before[i], spec)
+        data.ctrl[:] = H.action_to_target(action[i:i + 1])[0]
+        for _ in range(H.SUBSTEPS):
+            mujoco.mj_step(model, data)
+        alone = np.empty(mujoco.mj_stateSize(model, spec))
+        mujoco.mj_getState(model, data, alone, spec)
+        np.testing.assert_allclose(after[i], alone, rtol=0, atol=1e-9, err_msg=f"env {i}")
+    env.close()

@@ -49,6 +49,27 @@ class StepOut:
     final_obs: np.ndarray  # (N, obs) observation before reset, for bootstrapping truncation
 
 
+# Model sizes that do not size mjData (names and text live only in the model).
+_NOT_DATA_LAYOUT = {"nnames", "nnames_map", "npaths", "nbuffer", "ntext", "ntextdata",
+                    "ntuple", "ntupledata"}
+
+
+def data_layout_key(model: mujoco.MjModel) -> tuple:
+    """The model's sizes that shape its mjData: models with equal keys can share one
+    `mujoco.rollout` call."""
+    return tuple((name, getattr(model, name)) for name in sorted(dir(model))
+                 if name.startswith("n") and name not in _NOT_DATA_LAYOUT
+                 and isinstance(getattr(model, name), int))
+
+
+def layout_groups(models: list) -> list[np.ndarray]:
+    """Env indices grouped by their model's mjData layout, in order of first use."""
+    groups: dict[tuple, list[int]] = {}
+    for i, m in enumerate(models):
+        groups.setdefault(data_layout_key(m), []).append(i)
+    return [np.asarray(g) for g in groups.values()]
+
+
 class BatchedEnv:
     def __init__(self, task, motion_lib, num_envs: int, nthread: int = 2):
         self.task = task
@@ -58,8 +79,18 @@ class BatchedEnv:
         # holds its own object.
         self.models = task.build_models(num_envs) if hasattr(task, "build_models") else None
         self.model = self.models[0] if self.models else task.build_model()
-        self._datas = [mujoco.MjData(self.model) for _ in range(nthread)]
+        # mujoco.rollout steps a list of models only when they share one mjData layout;
+        # since MuJoCo 4.2 the static BVH (sized by the furniture's geometry) is part
+        # of it, so envs are stepped in groups of equal layout, one rollout each.
+        self._groups = layout_groups(self.models) if self.models else [np.arange(num_envs)]
+        self._group_models = [[self.models[i] for i in g] if self.models else self.model
+                              for g in self._groups]
+        self._group_datas = [[mujoco.MjData(self.models[g[0]] if self.models else self.model)
+                              for _ in range(nthread)] for g in self._groups]
         self._rollout = rollout.Rollout(nthread=nthread)
+        self._env_group = np.empty(num_envs, dtype=np.int64)
+        for k, g in enumerate(self._groups):
+            self._env_group[g] = k
         self.nstate = mujoco.mj_stateSize(self.model, _STATE_SPEC)
         self.obs_dim = O.CHARACTER_STATE_DIM + task.goal_dim
         # The discriminator sees two consecutive frames, plus the task's condition
@@ -69,6 +100,10 @@ class BatchedEnv:
         self._control = np.zeros((num_envs, H.SUBSTEPS, self.model.nu))
         self._out = np.zeros((num_envs, H.SUBSTEPS, self.nstate))
         self._sensors = np.zeros((num_envs, H.SUBSTEPS, self.model.nsensordata))
+
+    def scratch_data(self, env_index: int) -> mujoco.MjData:
+        """An MjData laid out for env `env_index`'s model, for one-off computations."""
+        return self._group_datas[self._env_group[env_index]][0]
 
     def close(self) -> None:
         self._rollout.close()
@@ -106,8 +141,17 @@ class BatchedEnv:
     def step(self, rng: np.random.Generator, state: EnvState, action: np.ndarray
              ) -> tuple[EnvState, StepOut]:
         self._control[:] = H.action_to_target(action)[:, None, :]
-        self._rollout.rollout(self.models or self.model, self._datas, state.physics, self._control,
-                              state=self._out, sensordata=self._sensors)
+        if len(self._groups) == 1:
+            self._rollout.rollout(self._group_models[0], self._group_datas[0], state.physics,
+                                  self._control, state=self._out, sensordata=self._sensors)
+        else:
+            for g, models, datas in zip(self._groups, self._group_models, self._group_datas):
+                out = np.empty((len(g),) + self._out.shape[1:])
+                sensors = np.empty((len(g),) + self._sensors.shape[1:])
+                self._rollout.rollout(models, datas, state.physics[g], self._control[g],
+                                      state=out, sensordata=sensors)
+                self._out[g] = out
+                self._sensors[g] = sensors
         state.physics = self._out[:, -1].copy()
         state.steps += 1
         qpos, qvel = state.qpos, state.qvel

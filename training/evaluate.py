@@ -119,8 +119,8 @@ def _max_object_penetration(env, state) -> np.ndarray:
     import mujoco
 
     depth = np.zeros(env.num_envs)
-    data = env._datas[0]
     for i, model in enumerate(env.models):
+        data = env.scratch_data(i)
         data.qpos[:] = state.qpos[i]
         data.qvel[:] = state.qvel[i]
         mujoco.mj_forward(model, data)

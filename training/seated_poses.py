@@ -81,7 +81,6 @@ def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8,
     n_obj = len(task.objects)
     env = BatchedEnv(task, MotionLibrary.from_dir(tags=("idle", "locomotion")), n_obj * envs_per_object)
     rng = np.random.default_rng(seed)
-    data = mujoco.MjData(env.models[0])
     obj_geoms = {i for i in range(env.model.ngeom) if env.model.geom(i).name.startswith("obj:")}
     kept: dict[int, list[tuple[np.ndarray, np.ndarray]]] = {i: [] for i in range(n_obj)}
     steps = int(round(seconds / H.CONTROL_DT))
@@ -100,7 +99,7 @@ def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8,
                 o = int(state.task["obj_index"][i])
                 if len(kept[o]) >= per_object:
                     continue
-                model = env.models[i]
+                model, data = env.models[i], env.scratch_data(i)
                 data.qpos[:] = state.qpos[i]
                 data.qvel[:] = state.qvel[i]
                 mujoco.mj_forward(model, data)
