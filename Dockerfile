@@ -15,8 +15,11 @@ RUN apt-get update \
 
 WORKDIR /app
 
-# Dependencies first (cached while only code changes): install the project's
-# declared dependencies from pyproject.toml, then the project itself.
+# Dependencies first (cached while only code changes): the runtime lock's exact
+# versions and hashes, then the project itself with no dependency resolution and
+# the locked build backend (no build isolation, so nothing unpinned is fetched).
+COPY requirements.lock ./
+RUN pip install --require-hashes --no-deps -r requirements.lock
 COPY pyproject.toml README.md ./
 COPY interscene ./interscene
 COPY services ./services
@@ -24,7 +27,7 @@ COPY api ./api
 COPY planner ./planner
 COPY worker ./worker
 COPY training ./training
-RUN pip install .
+RUN pip install --no-deps --no-build-isolation . && pip check
 
 # Data the code finds relative to the source tree (policies, examples).
 COPY models ./models
