@@ -253,7 +253,10 @@ def test_interaction_eval_reports_the_issue_fields(name):
 
     r = eval_interaction(hold, name, trials=4, seed=0, seconds=1.0)
     assert set(r) == {"task", "trials", "success_rate", "exec_time_s", "error_mm", "fall_rate",
-                      "max_penetration_m", "breakdown"}
+                      "max_penetration_m", "motion", "motion_reference", "breakdown"}
+    # 1 s of trials: at most 31 frames each (fewer after a fall); the clips have many more
+    assert 4 < r["motion"]["frames"] <= 4 * 31 and r["motion_reference"]["frames"] > 1000
+    assert r["motion_reference"]["skating_ratio"] < 0.05
     assert r["task"] == name and r["trials"] == 4 and 0.0 <= r["success_rate"] <= 1.0
     assert r["max_penetration_m"] >= 0.0
     parts = r["breakdown"]
@@ -264,7 +267,9 @@ def test_interaction_eval_reports_the_issue_fields(name):
     if name == "sit":  # 1-5 m away, standing still: no success
         assert r["success_rate"] == 0.0 and r["exec_time_s"] is None
         f = eval_follow(hold, trials=4, seed=0, seconds=1.0)
-        assert set(f) == {"task", "trials", "success_rate", "mean_error_m", "fall_rate"}
+        assert set(f) == {"task", "trials", "success_rate", "mean_error_m", "fall_rate", "motion",
+                          "motion_reference"}
+        assert 4 < f["motion"]["frames"] <= 4 * 31 and f["motion_reference"]["walk_speed_mps"] > 0.5
         # From get-up hand-overs on the test objects: the first 0.5 s are the stand,
         # so holding still is on the path.
         from training.handover_states import TEST_OUT

@@ -54,6 +54,41 @@ def _start_trials(task, trials: int, seed: int, seconds: float):
     return env, state, env.observe(state), rng, int(round(seconds / H.CONTROL_DT))
 
 
+# The reference clips each task's motion is measured against (services.motion_quality).
+REFERENCE_TAGS = {"follow": "locomotion", "sit": "sit", "getup": "getup"}
+
+
+class TrialRecorder:
+    """Each trial's root-and-joint positions, frame by frame, until it ends (a reset
+    state after a fall or a hand-over is never recorded)."""
+
+    def __init__(self, qpos0: np.ndarray, steps: int):
+        self.qpos = np.empty((steps + 1,) + qpos0.shape, dtype=np.float32)
+        self.qpos[0] = qpos0
+        self.frames = np.ones(len(qpos0), dtype=np.int64)
+        self.k = 0
+
+    def add(self, qpos: np.ndarray, live: np.ndarray) -> None:
+        self.k += 1
+        self.qpos[self.k] = qpos
+        self.frames[live] = self.k + 1
+
+    def sequences(self) -> list[np.ndarray]:
+        return [self.qpos[: f, i] for i, f in enumerate(self.frames)]
+
+
+def motion_figures(task_name: str, recorder: TrialRecorder) -> dict:
+    """The motion-quality figures of the trials and, beside them, of the task's
+    reference clips (their floor), computed by the same code."""
+    from services.motion_quality import motion_quality
+    from training.motion_lib import MotionLibrary
+
+    walking = task_name == "follow"
+    clips = MotionLibrary.from_dir(tags=(REFERENCE_TAGS[task_name],)).motions
+    return {"motion": motion_quality(recorder.sequences(), H.CONTROL_DT, walking=walking),
+            "motion_reference": motion_quality([m.qpos for m in clips], 1.0 / clips[0].fps, walking=walking)}
+
+
 def follow_task(seconds: float, handover_db: str | None = None):
     """Held-out follow trials: trajectories from seeds training never draws, from standing;
     with `handover_db`, from get-up hand-over states on the test objects
@@ -94,6 +129,7 @@ def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0, handover_
     max_err = np.zeros(trials)
     err_sum = np.zeros(trials)
     err_n = np.zeros(trials)
+    recorder = TrialRecorder(state.qpos, steps)
     for _ in range(steps):
         # Where the trajectory says the root should be once this step is taken.
         target = task.target_now(state.task, state.steps + 1)
@@ -101,6 +137,7 @@ def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0, handover_
         obs = out.obs
         ended = out.terminated | out.truncated
         live = active & ~ended  # an ended trial's state was reset: don't read it
+        recorder.add(state.qpos, live)
         err = np.linalg.norm(state.qpos[:, 0:2] - target, axis=1)
         max_err[live] = np.maximum(max_err[live], err[live])
         err_sum[live] += err[live]
@@ -111,7 +148,7 @@ def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0, handover_
     success = ~fell & (max_err <= 0.5)
     return {"task": "follow", "trials": trials, "success_rate": round(float(success.mean()), 4),
             "mean_error_m": round(float(err_sum.sum() / max(err_n.sum(), 1)), 4),
-            "fall_rate": round(float(fell.mean()), 4)}
+            "fall_rate": round(float(fell.mean()), 4), **motion_figures("follow", recorder)}
 
 
 def _max_object_penetration(env, state) -> np.ndarray:
@@ -159,11 +196,13 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
     final_err = np.full(trials, np.nan)
     max_pen = np.zeros(trials)
     max_pen_at = np.full(trials, np.nan)  # when each trial's deepest contact happened (s)
+    recorder = TrialRecorder(state.qpos, steps)
     for k in range(steps):
         state, out = env.step(rng, state, policy(obs))
         obs = out.obs
         ended = out.terminated | out.truncated
         live = active & ~ended
+        recorder.add(state.qpos, live)
         _, _, _, target = task.object_arrays(state.task["obj_index"])
         if "target" in state.task:
             target = state.task["target"]
@@ -192,6 +231,7 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
             "error_mm": round(float(np.mean(final_err[ok]) * 1000), 1) if ok.any() else None,
             "fall_rate": round(float(fell.mean()), 4),
             "max_penetration_m": round(float(max_pen.max()), 4),
+            **motion_figures(task_name, recorder),
             "breakdown": _breakdown(task, obj_index, start_xy if task_name == "sit" and not front_start else None,
                                     final_root - start_target, success, fell, first_success,
                                     (max_pen, max_pen_at))}

@@ -11,9 +11,9 @@ feet's soles (ankle height less the 5 cm ankle-to-sole offset):
   within a couple of centimetres of the floor);
 - flight share: frames with both feet off the ground (a walk has none; a hop or a
   run does);
-- stance slide: horizontal speed of the foot's ground-touching corners (of its
-  collision box) while they touch (planted feet do not slide; a foot rolling from
-  heel to toe moves its ankle but not the corner it stands on).
+- stance slide: the slide of each foot's lowest box corner over its contact pairs,
+  as services.motion_quality defines it (planted feet do not slide; a foot rolling
+  from heel to toe moves its ankle but not the corner it stands on).
 
 Only frames while the root moves faster than 0.3 m/s count for cadence and steps.
 """
@@ -25,31 +25,15 @@ import json
 import numpy as np
 
 from services import humanoid as H
+from services import motion_quality as MQ
 from services import observations as O
 
-SOLE_OFFSET = 0.05  # ankle (foot body origin) above the sole, standing flat
-CONTACT_HEIGHT = 0.025  # sole below this: on the ground
-CORNER_CONTACT = 0.01  # a box corner this close to the floor stands on it
-MOVING_SPEED = 0.3
-
-
-def foot_corners() -> np.ndarray:
-    """The 8 corners of the foot's collision box in the foot body frame."""
-    box = H.BODIES[H.BODY_NAMES.index("right_foot")].geoms[0]
-    signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
-    return np.asarray(box.pos) + signs * np.asarray(box.size)
+SOLE_OFFSET, CONTACT_HEIGHT, MOVING_SPEED = MQ.SOLE_OFFSET, MQ.SOLE_DOWN_M, MQ.MOVING_SPEED
 
 
 def corner_slide(bs, dt: float) -> np.ndarray:
-    """Horizontal speeds (m/s) of every foot-box corner at the frames where it
-    touches the floor at both ends of the frame step."""
-    corners = foot_corners()
-    feet = list(H.FOOT_BODY_IDS)
-    world = bs.pos[:, feet, None, :] + np.einsum("tfij,cj->tfci", bs.rot[:, feet], corners)  # (T,2,8,3)
-    on = world[..., 2] < CORNER_CONTACT
-    both = on[1:] & on[:-1]
-    speed = np.linalg.norm(world[1:, ..., :2] - world[:-1, ..., :2], axis=-1) / dt
-    return speed[both]
+    """Slides of the feet's contact pairs (services.motion_quality's definition)."""
+    return MQ.contact_slides(MQ.foot_corner_positions(bs), dt)
 
 
 def gait_stats(qpos: np.ndarray, end: np.ndarray) -> dict:

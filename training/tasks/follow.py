@@ -64,16 +64,17 @@ def generate_trajectories(rng: np.random.Generator, start_xy: np.ndarray, start_
 # lift-offs included) is about 0.16 m/s: the term is 0.34 there, so it still has a
 # slope (at 0.1 m/s the term was 0.92 on average in training: saturated).
 SLIP_SCALE = 0.25
+CORNER_CONTACT = 0.01  # a foot-box corner this close to the floor counts for the slip term
 
 
 def foot_slip_term(bs) -> np.ndarray:
     """(N,) in [0, 1): 1 - exp(-(s / SLIP_SCALE)^2), s the mean horizontal speed of
     the foot-box corners that touch the floor (0 when none does): the stance slip
     `training.gait` measures, from the bodies' velocities instead of frame steps."""
-    from training.gait import CORNER_CONTACT, foot_corners
+    from services.motion_quality import foot_box_corners
 
     feet = list(H.FOOT_BODY_IDS)
-    arm = np.einsum("nfij,cj->nfci", bs.rot[:, feet], foot_corners())  # (N, 2, 8, 3)
+    arm = np.einsum("nfij,cj->nfci", bs.rot[:, feet], foot_box_corners())  # (N, 2, 8, 3)
     height = bs.pos[:, feet][:, :, None, 2] + arm[..., 2]
     vel = bs.linvel[:, feet][:, :, None, :] + np.cross(bs.angvel[:, feet][:, :, None, :], arm)
     on = height < CORNER_CONTACT

@@ -1,0 +1,79 @@
+"""services.motion_quality: each figure on motions whose answer is known."""
+import numpy as np
+import pytest
+
+from services import humanoid as H
+from services import motion_quality as MQ
+from services import observations as O
+
+DT = H.CONTROL_DT
+
+
+def _standing(frames: int) -> np.ndarray:
+    """The standing pose, feet on the floor (its lowest foot corner at z = 0)."""
+    q = np.repeat(H.standing_qpos()[None], frames, axis=0)
+    bs = O.body_states(q[:1], np.zeros((1, H.QVEL_SIZE)))
+    low = MQ.foot_corner_positions(bs)[..., 2].min()
+    q[:, 2] -= low
+    return q
+
+
+def test_a_planted_stance_does_not_skate_and_touches_the_floor():
+    m = MQ.motion_quality([_standing(60)], DT)
+    assert m["contact_pairs"] > 0 and m["skating_ratio"] == 0.0 and m["slide_median_mps"] == 0.0
+    assert m["penetration_max_m"] == 0.0 and m["float_share"] == 0.0 and m["jerk_mean_mps3"] == 0.0
+
+
+def test_gliding_on_the_floor_skates_at_its_speed():
+    q = _standing(60)
+    q[:, 0] += 0.3 * DT * np.arange(60)  # the whole body glides at 0.3 m/s, feet on the floor
+    m = MQ.motion_quality([q], DT)
+    assert m["skating_ratio"] == 1.0 and m["slide_median_mps"] == pytest.approx(0.3, abs=1e-6)
+    assert m["jerk_mean_mps3"] == pytest.approx(0.0, abs=1e-6)  # constant velocity: no jerk
+    slow = _standing(60)
+    slow[:, 0] += 0.05 * DT * np.arange(60)  # slower than the 0.1 m/s threshold: slides, not skating
+    m = MQ.motion_quality([slow], DT)
+    assert m["skating_ratio"] == 0.0 and m["slide_median_mps"] == pytest.approx(0.05, abs=1e-6)
+
+
+def test_lifted_and_sunk_bodies_float_and_penetrate():
+    up = _standing(30)
+    up[10:20, 2] += 0.1  # a third of the frames 10 cm up: no contact pairs there
+    m = MQ.motion_quality([up], DT)
+    assert m["float_share"] == pytest.approx(10 / 30, abs=1e-4) and m["contact_pairs"] < 2 * 29
+    down = _standing(30)
+    down[5, 2] -= 0.04
+    m = MQ.motion_quality([down], DT)
+    assert m["penetration_max_m"] == pytest.approx(0.04, abs=1e-6)
+    assert m["jerk_mean_mps3"] > 0.0  # the one-frame dip is jerky
+
+
+def test_sequences_pool_their_contact_pairs():
+    glide = _standing(31)
+    glide[:, 0] += 0.3 * DT * np.arange(31)
+    m = MQ.motion_quality([_standing(31), glide], DT)
+    assert m["frames"] == 62 and m["skating_ratio"] == pytest.approx(0.5, abs=1e-4)
+
+
+def test_the_reference_walks_step_like_walks():
+    from training.motion_lib import MotionLibrary
+
+    clips = MotionLibrary.from_dir(tags=("locomotion",)).motions
+    m = MQ.motion_quality([c.qpos for c in clips], 1.0 / clips[0].fps, walking=True)
+    assert m["skating_ratio"] < 0.05 and m["slide_median_mps"] < 0.02
+    assert 1.2 < m["cadence_steps_per_s"] < 2.5 and 0.35 < m["step_length_m"] < 0.9
+    assert 0.5 < m["walk_speed_mps"] < 1.8
+    still = MQ.motion_quality([_standing(90)], DT, walking=True)
+    assert still["walk_speed_mps"] is None and still["cadence_steps_per_s"] is None
+
+
+def test_the_eval_recorder_keeps_each_trial_until_it_ends():
+    from training.evaluate import TrialRecorder
+
+    rec = TrialRecorder(np.zeros((3, H.QPOS_SIZE)), steps=5)
+    for k in range(5):
+        live = np.array([True, k < 2, False])
+        rec.add(np.full((3, H.QPOS_SIZE), k + 1.0), live)
+    lengths = [len(s) for s in rec.sequences()]
+    assert lengths == [6, 3, 1]
+    assert rec.sequences()[1][-1, 0] == 2.0  # the reset state after the end is not in it
