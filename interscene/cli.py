@@ -65,7 +65,7 @@ def _export(args: argparse.Namespace) -> int:
     from services.exports import export_cli
 
     return export_cli(clip_path=args.clip, fmt=args.format, scene_path=args.scene, out=args.out,
-                      resolution=args.resolution, fps=args.fps, quiet=args.quiet)
+                      resolution=args.resolution, fps=args.fps, quiet=args.quiet, quality=args.quality)
 
 
 def _config_value(item: str) -> tuple[str, object]:
@@ -167,9 +167,23 @@ def _ship(args: argparse.Namespace) -> int:
 
 
 def _eval(args: argparse.Namespace) -> int:
-    from training.evaluate import eval_cli
+    from training.evaluate import _model_path, eval_cli
+
+    if args.task == "style":  # `interscene eval style TASK`: the held-out style score
+        if not args.style_task:
+            raise SystemExit("eval style: name the task (follow, sit or getup)")
+        args.task, style = args.style_task, True
+    elif args.style_task:
+        raise SystemExit(f"eval {args.task}: unexpected argument {args.style_task!r}")
+    else:
+        style = False
 
     def run(model: str | None) -> int:
+        if style:
+            from training.style_score import style_cli
+
+            return style_cli(args.task, _model_path(args.task, model), trials=args.trials, seed=args.seed,
+                             as_json=args.json, seated_db=args.seated_db)
         return eval_cli(task=args.task, trials=args.trials, seed=args.seed,
                         as_json=args.json, model=model, start_distance=args.start_distance,
                         front_start=args.front, seated_db=args.seated_db, handover_db=args.handover_db)
@@ -242,6 +256,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--out", default=None, help="output file or folder (default: next to the clip)")
     p.add_argument("--resolution", default="640x360", help="mp4: WIDTHxHEIGHT, both even")
     p.add_argument("--fps", type=float, default=30.0, help="mp4: frames per second")
+    p.add_argument("--quality", default="fast", choices=["fast", "full"],
+                   help="mp4: fast (default: no shadows or multisampling) or full (shadows, 4x multisampling; slower)")
     p.add_argument("-q", "--quiet", action="store_true")
     p.set_defaults(func=_export)
 
@@ -327,7 +343,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_ship)
 
     p = sub.add_parser("eval", help="evaluate a policy over held-out trials")
-    p.add_argument("task", choices=["follow", "sit", "getup"])
+    p.add_argument("task", choices=["follow", "sit", "getup", "style"],
+                   help="a policy's eval, or `style TASK`: the held-out style score")
+    p.add_argument("style_task", nargs="?", choices=["follow", "sit", "getup"], default=None)
     p.add_argument("--trials", type=int, default=1024)
     p.add_argument("--seed", type=int, default=11)
     p.add_argument("--json", action="store_true")

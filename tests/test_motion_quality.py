@@ -77,3 +77,21 @@ def test_the_eval_recorder_keeps_each_trial_until_it_ends():
     lengths = [len(s) for s in rec.sequences()]
     assert lengths == [6, 3, 1]
     assert rec.sequences()[1][-1, 0] == 2.0  # the reset state after the end is not in it
+
+
+def test_style_score_recipe_reads_half_for_the_same_motion_and_one_for_another():
+    pytest.importorskip("torch")
+    from training.style_score import classifier_auc, roc_auc, transition_features
+
+    assert roc_auc(np.array([2.0, 3.0]), np.array([0.0, 1.0])) == 1.0
+    assert roc_auc(np.array([1.0]), np.array([1.0])) == 0.5
+    glide = _standing(40)
+    glide[:, 0] += 0.7 * DT * np.arange(40)
+    f = transition_features(glide, DT)
+    assert f.shape == (39, 66)
+    np.testing.assert_allclose(f[:, 4:7], np.tile([0.7, 0.0, 0.0], (39, 1)), atol=1e-6)  # heading-frame velocity
+    rng = np.random.default_rng(0)
+    a, b = rng.normal(size=(2000, 66)), rng.normal(size=(2000, 66))
+    assert abs(classifier_auc(a[:1000], b[:1000], a[1000:], b[1000:]) - 0.5) < 0.06
+    shifted = b + np.r_[1.5, np.zeros(65)]
+    assert classifier_auc(a[:1000], shifted[:1000], a[1000:], shifted[1000:]) > 0.8

@@ -121,7 +121,10 @@ def interaction_task(task_name: str, seconds: float, start_distance: tuple[float
     return task
 
 
-def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0, handover_db: str | None = None) -> dict:
+def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0, handover_db: str | None = None,
+                keep_sequences: bool = False) -> dict:
+    """With `keep_sequences`, the result also holds each trial's qpos frames under
+    "sequences" (for training.style_score; not JSON)."""
     task = follow_task(seconds, handover_db)
     env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
     active = np.ones(trials, dtype=bool)
@@ -148,7 +151,8 @@ def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0, handover_
     success = ~fell & (max_err <= 0.5)
     return {"task": "follow", "trials": trials, "success_rate": round(float(success.mean()), 4),
             "mean_error_m": round(float(err_sum.sum() / max(err_n.sum(), 1)), 4),
-            "fall_rate": round(float(fell.mean()), 4), **motion_figures("follow", recorder)}
+            "fall_rate": round(float(fell.mean()), 4), **motion_figures("follow", recorder),
+            **({"sequences": recorder.sequences()} if keep_sequences else {})}
 
 
 def _max_object_penetration(env, state) -> np.ndarray:
@@ -172,7 +176,8 @@ def _max_object_penetration(env, state) -> np.ndarray:
 
 def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: float = 10.0,
                      penetration_every: int = 5, start_distance: tuple[float, float] = (1.0, 5.0),
-                     front_start: bool = False, seated_db: str | None = None) -> dict:
+                     front_start: bool = False, seated_db: str | None = None,
+                     keep_sequences: bool = False) -> dict:
     """Sit: a random test object 1-5 m away at a random orientation, character standing.
     Get-up: a seated start on a test object. Success: root within 20 cm of the target,
     without a fall. A sit trial runs its full time (in the service the sit policy also
@@ -232,6 +237,7 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
             "fall_rate": round(float(fell.mean()), 4),
             "max_penetration_m": round(float(max_pen.max()), 4),
             **motion_figures(task_name, recorder),
+            **({"sequences": recorder.sequences()} if keep_sequences else {}),
             "breakdown": _breakdown(task, obj_index, start_xy if task_name == "sit" and not front_start else None,
                                     final_root - start_target, success, fell, first_success,
                                     (max_pen, max_pen_at))}
