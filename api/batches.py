@@ -67,6 +67,7 @@ async def create_batch(request: Request):
             loc=["header", "Idempotency-Key"], msg="must be 1-255 printable ASCII characters without spaces")])
     client = getattr(request.state, "client", "")
     req = await service._cpu(_parse, body)
+    await service.check_meshes(req.scene, req.instruction_list())
     if req.callback_url:
         await service.check_callback(req.callback_url, settings, ["callback_url"])
     account = quotas.account_for(client, settings)

@@ -184,7 +184,11 @@ async def get_clip(job_id: str, request: Request,
                          '{"scene": Scene, "instruction": Instruction (optional)} or a bare Scene',
                          "content": {"application/json": {"schema": {"type": "object"}}}}})
 async def validate_scene(body: bytes = Depends(raw_body)):
-    """Check a scene (and optionally an instruction) without queueing anything."""
+    """Check a scene (and optionally an instruction) without queueing anything, mesh
+    objects included (parsed; the seat of a mesh that is sat on searched and checked).
+    Answers `{"ok": true, "objects", "actions", "meshes": [...]}`: per mesh object its
+    seat (world position, height above the floor, facing, width, depth) or why it has
+    none, and its collision hull count once known."""
     return await service.validate_scene_body(body)
 
 

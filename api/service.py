@@ -1,7 +1,9 @@
 """The API's work, as plain (async) functions over an AsyncJobQueue and a Storage
 (no FastAPI here, so they are easy to call from tests, scripts or another front
 end). Validation is CPU work: bodies over OFFLOAD_BYTES are parsed in a thread so a
-big embedded mesh does not stall the event loop."""
+big embedded mesh does not stall the event loop, and the geometry checks of mesh
+objects (`check_meshes`: parse, units, floor, the seat of a mesh that is sat on)
+always run in a thread."""
 from __future__ import annotations
 
 import json
@@ -69,6 +71,7 @@ async def submit_job(queue: AsyncJobQueue, body: bytes, idempotency_key: str | N
         raise SceneValidationError([FieldError(
             loc=["header", "Idempotency-Key"], msg="must be 1-255 printable ASCII characters without spaces")])
     req = await _cpu(parse_job_body, body)
+    await check_meshes(req.scene, [req.instruction])
     if req.callback_url:
         await check_callback(req.callback_url, queue.settings, ["callback_url"])
     account = quotas.account_for(client, queue.settings)
@@ -82,6 +85,22 @@ async def submit_job(queue: AsyncJobQueue, body: bytes, idempotency_key: str | N
         return job_id, JobStatus.queued, True
     rec = await queue.get(job_id)
     return job_id, (rec.status if rec else JobStatus.queued), False
+
+
+async def check_meshes(scene, instructions, *, all_seats: bool = False) -> list[dict]:
+    """The geometry checks of the scene's mesh objects (services.meshes.inspect_scene_meshes:
+    every mesh parsed, the seat of every mesh a sit action uses found and checked), in
+    a worker thread: a seat search casts rays over the whole mesh (see "Furniture
+    meshes" in the README for the time). Returns one report per mesh object; raises
+    SceneValidationError with every problem, at the object's field."""
+    if not any(o.kind == "mesh" for o in scene.objects):
+        return []
+    from services.meshes import inspect_scene_meshes
+
+    reports, problems = await run_in_threadpool(inspect_scene_meshes, scene, instructions, all_seats=all_seats)
+    if problems:
+        raise SceneValidationError([FieldError(loc=list(p.loc), msg=p.msg, type="mesh") for p in problems])
+    return reports
 
 
 async def check_callback(url: str, settings, loc: list) -> None:
@@ -181,22 +200,24 @@ async def get_clip(queue: AsyncJobQueue, storage: Storage, job_id: str, fmt: str
 
 
 async def validate_scene_body(body: bytes) -> dict:
-    return await _cpu(_validate_scene_body, body)
-
-
-def _validate_scene_body(body: bytes) -> dict:
     """POST /v1/scenes/validate: {"scene": {...}, "instruction": {...}?} or a bare
-    scene. Raises SceneValidationError; returns a small summary when valid."""
+    scene. Raises SceneValidationError; returns a small summary when valid, with
+    what was detected on each mesh object (its seat, its hull count where known)."""
+    scene, instr = await _cpu(_parse_scene_body, body)
+    meshes = await check_meshes(scene, [instr] if instr is not None else [], all_seats=True)
+    return {"ok": True, "objects": len(scene.objects), "actions": len(instr.actions) if instr else 0,
+            "meshes": meshes}
+
+
+def _parse_scene_body(body: bytes):
     data = decode_json_body(body)
     if isinstance(data, dict) and "scene" in data:
         extra = set(data) - {"scene", "instruction"}
         if extra:
             raise SceneValidationError([FieldError(loc=[sorted(extra)[0]], msg="unknown field (not allowed here)",
                                                    type="extra_forbidden")])
-        scene, instr = parse_scene(data["scene"], data.get("instruction"))
-    else:
-        scene, instr = parse_scene(data)
-    return {"ok": True, "objects": len(scene.objects), "actions": len(instr.actions) if instr else 0}
+        return parse_scene(data["scene"], data.get("instruction"))
+    return parse_scene(data)
 
 
 def input_error_detail(exc: InputError) -> list[dict]:

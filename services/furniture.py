@@ -71,6 +71,15 @@ RANGES: dict[str, dict[str, Any]] = {
                  back_height=(0.30, 0.50), arm_height=(0.12, 0.25), p_back=0.95, p_arms=0.85),
 }
 
+# What the sit policy was trained on (training/tasks/sit.py samples its seats from
+# RANGES through furniture_split): seat-top heights above the floor, the deepest
+# seat (sofas), and the widest seat made for one person (chairs, stools). User
+# meshes are held to these (services.meshes).
+TRAINED_SEAT_HEIGHTS: tuple[float, float] = (min(r["seat_height"][0] for r in RANGES.values()),
+                                             max(r["seat_height"][1] for r in RANGES.values()))
+TRAINED_SEAT_DEPTH_MAX: float = max(r["seat_depth"][1] for r in RANGES.values())
+TRAINED_SINGLE_SEAT_WIDTH_MAX: float = max(RANGES[k]["seat_width"][1] for k in ("chair", "stool"))
+
 # What build_furniture() accepts at all (beyond this the shape stops being a seat).
 LIMITS: dict[str, tuple[float, float]] = dict(
     seat_height=(0.15, 1.20), seat_width=(0.25, 5.0), seat_depth=(0.25, 3.0),
@@ -501,7 +510,8 @@ def furniture_split(split: Literal["train", "test"], count: int, seed_base: int 
 
 
 __all__ = [
-    "KINDS", "RANGES", "LIMITS", "SIT_TARGET_OFFSET", "FurnitureDims", "Part", "Seat", "Furniture",
+    "KINDS", "RANGES", "LIMITS", "SIT_TARGET_OFFSET", "TRAINED_SEAT_HEIGHTS", "TRAINED_SEAT_DEPTH_MAX",
+    "TRAINED_SINGLE_SEAT_WIDTH_MAX", "FurnitureDims", "Part", "Seat", "Furniture",
     "FurnitureSample", "default_dims", "dims_from_spec", "dims_problems", "build_furniture",
     "random_furniture", "furniture_split", "convex_hull_2d", "pose_points", "yaw_quat",
 ]

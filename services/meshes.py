@@ -1,18 +1,32 @@
-"""User meshes: loading with limits, seat detection and convex collision hulls.
+"""User meshes: loading with limits, placement, seat detection and convex collision hulls.
 
 A scene object of kind "mesh" names its geometry either by `{"path": ...}` (a
 relative path under the mesh root: `INTERSCENE_MESH_ROOT`, else the settings'
 `mesh_dir` / `INTERSCENE_MESH_DIR`, default ./data/meshes) or by
-`{"data": <base64>, "format": "obj"|"glb"|"stl"}`. Vertices are read as metres,
-z up, in the object frame, then multiplied by `scale`. GLB files follow the glTF
-convention (+y up) and are turned to +z up on loading: (x, y, z) -> (x, -z, y).
+`{"data": <base64>, "format": "obj"|"glb"|"stl"}`. Vertices are read as metres in
+the object frame: OBJ and STL z up (`up_axis` "y" turns a y-up file), GLB +y up as
+glTF defines; both are turned to +z up, (x, y, z) -> (x, -z, y), then multiplied by
+`scale`. Only geometry is read: materials and textures (mtllib, usemtl, images in
+a GLB) are skipped, so a missing .mtl or texture never fails a load.
 
 Limits are checked before heavy work: the file / decoded size
 (`INTERSCENE_MESH_MAX_BYTES`, default 20 MB) before parsing, the face count from the
 file header or text where the format allows and again after parsing
 (`INTERSCENE_MESH_MAX_FACES`, default 200,000). Degenerate meshes (no faces,
-NaN/inf vertices, flat or zero volume, absurdly large) are rejected. Every such
-problem is an `InputError` whose loc names the field.
+NaN/inf vertices, flat or zero volume, absurdly large) are rejected, and so is a
+mesh taller than MAX_OBJECT_HEIGHT, with the length unit it was likely drawn in.
+Every such problem is an `InputError` whose loc names the field.
+
+Placement: the object's pose puts the mesh origin at pose.position, so the floor
+is at z = -pose z in the mesh's frame. A mesh reaching more than FLOOR_TOLERANCE
+below the floor is refused unless the object says `"ground": true`, which moves
+the mesh (and a given seat) so its lowest vertex is on the floor.
+
+Seats are searched relative to the floor (`find_seat`), and a seat is only
+accepted where the sit policy was trained (`seat_problem`: heights from
+services.furniture.TRAINED_SEAT_HEIGHTS; a backless top deeper and wider than any
+trained seat is a table). Results are memoised in-process by mesh content and
+placement.
 
 Collision geometry is a list of convex hulls: connected pieces that are already
 convex become their own hull; the others go through CoACD. Results are cached on
@@ -40,6 +54,7 @@ import numpy as np
 import trimesh
 from scipy import ndimage
 
+from services import furniture as F
 from services.errors import InputError
 from services.furniture import Seat
 
@@ -49,9 +64,25 @@ DEFAULT_MAX_FACES = 200_000
 MAX_EXTENT = 20.0  # metres, after scale
 MIN_EXTENT = 1e-3
 MIN_HULL_VOLUME = 1e-6  # m^3 (1 cm^3)
+UP_AXES = ("z", "y")
+
+# Units: nothing in a room stands taller than this (wardrobes ~2.4 m, ceilings
+# 2.4-3 m), so a taller mesh was drawn in smaller units than metres; the likely
+# unit is the one that brings its height nearest a chair's.
+MAX_OBJECT_HEIGHT = 3.5  # metres, after scale
+CHAIR_HEIGHTS = (0.4, 1.2)  # a chair's overall height, metres
+LENGTH_UNITS = (("decimetres", 0.1), ("centimetres", 0.01), ("millimetres", 0.001))
+
+FLOOR_TOLERANCE = 0.01  # a mesh may reach this far below the floor (modelling slack)
 
 # Seat search
-SEAT_BAND = (0.30, 0.75)  # seat-top heights considered, metres above the object origin
+SEAT_BAND = (0.30, 0.80)  # seat-top heights searched, metres above the floor (wider than the
+#                           trained heights, so a surface just outside them is named, not missed)
+SEAT_HEIGHT_TOL = 0.005  # a seat this close outside the trained heights still passes (rounding)
+# Table rule: a backless, armless top deeper than any trained seat (plus the height
+# field's measuring slack) and wider than a one-person seat is a table, not a seat.
+TABLE_MIN_DEPTH = F.TRAINED_SEAT_DEPTH_MAX + 0.05
+TABLE_MIN_WIDTH = F.TRAINED_SINGLE_SEAT_WIDTH_MAX
 SEAT_MIN_SIZE = 0.28  # diameter of the largest circle that must fit on the seat
 SEAT_FLAT_TOL = 0.025  # +- height variation allowed within one seat surface
 SEAT_HEADROOM = 0.30  # free height above a seat surface (an overhang higher than this is fine)
@@ -226,21 +257,24 @@ def _quick_face_count(raw: bytes, fmt: str) -> int | None:
     return None
 
 
-GLTF_TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])  # (x, y, z) -> (x, -z, y)
+Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])  # (x, y, z) -> (x, -z, y)
+GLTF_TO_Z_UP = Y_UP_TO_Z_UP  # glTF is +y up
 
 
-def _parse(raw: bytes, fmt: str, sloc: list) -> trimesh.Trimesh:
+def _parse(raw: bytes, fmt: str, sloc: list, up_axis: str = "z") -> trimesh.Trimesh:
     try:
-        loaded = trimesh.load(io.BytesIO(raw), file_type=fmt, force="mesh", process=False)
+        # Geometry only: materials would need the .mtl and textures beside the file
+        # (an embedded OBJ has none) and a GLB's images would be decoded for nothing.
+        loaded = trimesh.load(io.BytesIO(raw), file_type=fmt, force="mesh", process=False, skip_materials=True)
     except Exception as exc:  # trimesh raises many types on bad files
         raise InputError(sloc, f"could not read the {fmt} file: {type(exc).__name__}: {exc}"[:300]) from None
     if isinstance(loaded, trimesh.Scene):  # an empty scene
         loaded = loaded.to_mesh() if len(loaded.geometry) else trimesh.Trimesh()
     if not isinstance(loaded, trimesh.Trimesh):
         raise InputError(sloc, f"the {fmt} file holds no triangle mesh")
-    if fmt == "glb" and len(loaded.vertices):
+    if (fmt == "glb" or up_axis == "y") and len(loaded.vertices):
         v = np.asarray(loaded.vertices, dtype=float)
-        loaded = trimesh.Trimesh(vertices=v @ GLTF_TO_Z_UP.T, faces=loaded.faces, process=False)
+        loaded = trimesh.Trimesh(vertices=v @ Y_UP_TO_Z_UP.T, faces=loaded.faces, process=False)
     return loaded
 
 
@@ -261,17 +295,46 @@ def _scale_vector(scale: Any, loc: list) -> np.ndarray:
     return s
 
 
+def likely_unit(height: float) -> tuple[str, float]:
+    """(name, metres per unit) of the length unit that brings a too-tall mesh's
+    `height` (read as metres) nearest a chair's height (log distance)."""
+    lo, hi = CHAIR_HEIGHTS
+
+    def off(h: float) -> float:
+        return max(math.log(lo / h), math.log(h / hi), 0.0) if h > 0 else math.inf
+
+    return min(LENGTH_UNITS, key=lambda u: off(height * u[1]))
+
+
+def _check_units(ext: np.ndarray, s: np.ndarray, sloc: list) -> None:
+    """A mesh taller than anything in a room was drawn in mm, cm or dm: say which."""
+    height = float(ext[2])
+    if height <= MAX_OBJECT_HEIGHT:
+        return
+    unit, factor = likely_unit(height)
+    fixed = s * factor
+    suggest = f"{fixed[0]:g}" if np.allclose(fixed, fixed[0]) else "[" + ", ".join(f"{v:g}" for v in fixed) + "]"
+    raise InputError(sloc, f"the mesh is {height:.4g} units tall ({ext.max():.4g} m across read as metres, after "
+                           f"scale): likely {unit}; set scale {suggest} (nothing in a room is over "
+                           f"{MAX_OBJECT_HEIGHT:g} m tall, a chair is {CHAIR_HEIGHTS[0]:g}-{CHAIR_HEIGHTS[1]:g} m)")
+
+
 def load_mesh(spec: Any, scale: Any = None, *, loc: Sequence = ("mesh",),
-              scale_loc: Sequence | None = None, root: Any = None) -> trimesh.Trimesh:
+              scale_loc: Sequence | None = None, root: Any = None, up_axis: str = "z",
+              up_axis_loc: Sequence | None = None) -> trimesh.Trimesh:
     """Load, check and scale a mesh given as {"path": ...} or {"data", "format"}
-    (a dict or the schema's model). `loc` is the location of the mesh field."""
+    (a dict or the schema's model), turned z-up (`up_axis` "y": an OBJ/STL drawn
+    y-up; GLB is always y-up). `loc` is the location of the mesh field."""
     loc = list(loc)
+    if up_axis not in UP_AXES:
+        raise InputError(list(up_axis_loc) if up_axis_loc is not None else loc[:-1] + ["up_axis"],
+                         f"must be one of {', '.join(UP_AXES)}")
     raw, fmt, sloc = _read_source(spec, loc, root)
     fmax = max_faces()
     n = _quick_face_count(raw, fmt)
     if n is not None and n > fmax:
         raise InputError(sloc, f"mesh has {n} faces; the limit is {fmax}")
-    mesh = _parse(raw, fmt, sloc)
+    mesh = _parse(raw, fmt, sloc, up_axis)
     v = np.asarray(mesh.vertices, dtype=float)
     f = np.asarray(mesh.faces)
     if len(f) == 0 or len(v) == 0:
@@ -289,19 +352,36 @@ def load_mesh(spec: Any, scale: Any = None, *, loc: Sequence = ("mesh",),
     if len(mesh.faces) == 0:
         raise InputError(sloc, "mesh has only degenerate (zero-area) faces")
     ext = mesh.extents
+    _check_units(ext, s, sloc)
     if float(ext.max()) > MAX_EXTENT:
         raise InputError(sloc, f"mesh is {ext.max():.1f} m across after scale; the limit is {MAX_EXTENT:g} m "
                                f"(are the units right? vertices are read as metres)")
     if float(ext.min()) < MIN_EXTENT:
         axis = "xyz"[int(np.argmin(ext))]
         raise InputError(sloc, f"mesh is flat (extent {ext.min():.2g} m along {axis}); it needs a volume")
-    try:
-        hull_volume = float(mesh.convex_hull.volume)
-    except Exception:
-        hull_volume = 0.0
-    if not hull_volume > MIN_HULL_VOLUME:
+    if not _has_volume(np.asarray(mesh.vertices)):
         raise InputError(sloc, "mesh has zero volume")
     return mesh
+
+
+def _hull_volume(points: np.ndarray) -> float:
+    try:
+        return float(trimesh.convex.convex_hull(points).volume)
+    except Exception:
+        return 0.0
+
+
+def _has_volume(vertices: np.ndarray, sample: int = 4096) -> bool:
+    """Whether the convex hull of the vertices has a volume. The hull of a sample
+    (with the extreme points) holds no more than the whole one, so it settles the
+    common case: qhull over 100k near-degenerate points (a finely divided cylinder)
+    takes tens of seconds."""
+    if len(vertices) > sample:
+        pick = np.unique(np.r_[np.linspace(0, len(vertices) - 1, sample).astype(np.int64),
+                               vertices.argmin(axis=0), vertices.argmax(axis=0)])
+        if _hull_volume(vertices[pick]) > MIN_HULL_VOLUME:
+            return True
+    return _hull_volume(vertices) > MIN_HULL_VOLUME
 
 
 def content_hash(mesh: trimesh.Trimesh) -> str:
@@ -379,63 +459,116 @@ def _seat_extents(hf: HeightField, mask: np.ndarray, center: np.ndarray, yaw: fl
     return float(a.max() - a.min() + 2 * h), float(b.max() - b.min() + 2 * h), float(a.max() + h)
 
 
-def _facing_from_back(hf: HeightField, center: np.ndarray, seat_h: float) -> float:
-    """Yaw facing away from the tall geometry (back, arms) around the seat; +x
-    when there is none or it is balanced."""
+def _tall_geometry_offset(hf: HeightField, center: np.ndarray, seat_h: float) -> np.ndarray | None:
+    """Mean offset from the seat centre of the geometry rising BACK_MIN_RISE above the
+    seat within BACK_SEARCH_RADIUS (a back, arms); None when there is none."""
     i, j = np.nonzero(np.isfinite(hf.top_z) & (hf.top_z > seat_h + BACK_MIN_RISE))
     if len(i) == 0:
-        return 0.0
+        return None
     p = hf.xy(i, j) - center
     near = np.linalg.norm(p, axis=1) <= BACK_SEARCH_RADIUS
     if not np.any(near):
-        return 0.0
-    m = p[near].mean(axis=0)
-    if np.linalg.norm(m) < 0.05:
-        return 0.0
-    return _snap_yaw(math.degrees(math.atan2(-m[1], -m[0])))
+        return None
+    return p[near].mean(axis=0)
 
 
-def find_seat(mesh: trimesh.Trimesh, loc: Sequence = ("seat",), *, band: tuple[float, float] = SEAT_BAND,
-              min_size: float = SEAT_MIN_SIZE, hf: HeightField | None = None) -> Seat:
-    """The seat surface of a mesh in its own frame: the largest flat, upward
-    patch with headroom whose top lies in `band` and that fits a `min_size`
-    circle; facing away from the backrest. Raises InputError at `loc` if none."""
-    hf = hf if hf is not None else height_field(mesh, band)
+def _facing_from_back(offset: np.ndarray | None) -> float:
+    """Yaw facing away from the tall geometry around the seat (`_tall_geometry_offset`);
+    +x when there is none or it is balanced (arms on both sides)."""
+    if offset is None or np.linalg.norm(offset) < 0.05:
+        return 0.0
+    return _snap_yaw(math.degrees(math.atan2(-offset[1], -offset[0])))
+
+
+def _flat_patches(hf: HeightField, band: tuple[float, float], min_size: float) -> list[tuple[np.ndarray, np.ndarray]]:
+    """(cells, distance to the nearest outside cell) of every flat, upward patch with
+    headroom whose top lies in `band` (mesh frame) and that fits a `min_size`
+    circle, largest first. Patches 0.02 m apart in height overlap: one surface
+    may come several times."""
     H = hf.seat_z
-    best = None
     valid = np.isfinite(H)
-    if np.any(valid):
-        need = (min_size / 2) / hf.spacing + 0.5  # in cells, distance to the nearest outside cell
-        for level in np.arange(band[0], band[1] + 1e-9, 0.02):
-            mask = valid & (np.abs(np.where(valid, H, -10.0) - level) <= SEAT_FLAT_TOL)
-            if mask.sum() < 4:
-                continue
-            labels, n = ndimage.label(mask, structure=np.ones((3, 3)))
-            for k in range(1, n + 1):
+    out: list[tuple[int, np.ndarray, np.ndarray]] = []
+    if not np.any(valid):
+        return []
+    need = (min_size / 2) / hf.spacing + 0.5  # in cells, distance to the nearest outside cell
+    Hv = np.where(valid, H, -10.0)
+    for level in np.arange(band[0], band[1] + 1e-9, 0.02):
+        mask = valid & (np.abs(Hv - level) <= SEAT_FLAT_TOL)
+        if mask.sum() < 4:
+            continue
+        labels, n = ndimage.label(mask, structure=np.ones((3, 3)))
+        # one distance transform per level: 8-separated patches see each other's
+        # cells only past an outside cell, so it is each patch's own distance
+        dist = ndimage.distance_transform_edt(np.pad(mask, 1))[1:-1, 1:-1]
+        index = np.arange(1, n + 1)
+        widest = ndimage.maximum(dist, labels, index)
+        areas = ndimage.sum(mask, labels, index)
+        for k, wide, area in zip(index, widest, areas):
+            if wide >= need:
                 comp = labels == k
-                area = int(comp.sum())
-                if best is not None and area <= best[0]:
-                    continue
-                dist = ndimage.distance_transform_edt(np.pad(comp, 1))[1:-1, 1:-1]
-                if dist.max() < need:
-                    continue
-                best = (area, comp, dist)
-    if best is None:
-        raise InputError(list(loc), "no seat surface found: no flat, upward-facing area of at least "
-                                    f"{min_size:.2f} m across with its top {band[0]:.2f}-{band[1]:.2f} m "
-                                    "above the object origin (meshes are read z-up, GLB y-up as glTF "
-                                    "defines); give \"seat\" explicitly")
-    _, comp, dist = best
-    seat_h = float(np.median(H[comp]))
+                out.append((int(area), comp, np.where(comp, dist, 0.0)))
+    out.sort(key=lambda t: -t[0])
+    return [(comp, dist) for _, comp, dist in out]
+
+
+def _seat_on_patch(hf: HeightField, comp: np.ndarray, dist: np.ndarray) -> tuple[Seat, bool]:
+    """The seat a patch makes (centre on the ridge of its distance map, facing away
+    from the backrest) and whether a back or arms rise beside it."""
+    seat_h = float(np.median(hf.seat_z[comp]))
     ridge = dist >= dist.max() - 1.0
     ri, rj = np.nonzero(ridge)
     pts = hf.xy(ri, rj)
     c = pts.mean(axis=0)
     c = pts[int(np.argmin(np.linalg.norm(pts - c, axis=1)))] if not _in_mask(hf, comp, c) else c
-    yaw = _facing_from_back(hf, c, seat_h)
+    tall = _tall_geometry_offset(hf, c, seat_h)
+    yaw = _facing_from_back(tall)
     depth, width, front = _seat_extents(hf, comp, c, yaw)
-    return Seat(center=(float(c[0]), float(c[1]), seat_h), facing_yaw_deg=yaw, height=seat_h,
+    seat = Seat(center=(float(c[0]), float(c[1]), seat_h), facing_yaw_deg=yaw, height=seat_h,
                 depth=depth, width=width, front_offset=front)
+    return seat, tall is not None
+
+
+def seat_problem(seat: Seat, floor_z: float = 0.0, *, backed: bool | None = None) -> str | None:
+    """Why the sit policy cannot use `seat` (None: it can). `floor_z` is the floor's
+    height in the seat's frame; `backed` whether a back or arms rise beside the seat
+    (None for a seat the user gave: the table rule is for detected seats only)."""
+    h = seat.height - floor_z
+    if backed is False and seat.depth > TABLE_MIN_DEPTH and seat.width > TABLE_MIN_WIDTH:
+        return (f"looks like a table: a flat top {seat.depth:.2f} m deep and {seat.width:.2f} m wide at "
+                f"{h:.2f} m with no back or arms; no seat the sit policy was trained on is deeper than "
+                f"{F.TRAINED_SEAT_DEPTH_MAX:.2f} m, nor one person's seat wider than "
+                f"{F.TRAINED_SINGLE_SEAT_WIDTH_MAX:.2f} m (give \"seat\" explicitly to sit on it anyway)")
+    lo, hi = F.TRAINED_SEAT_HEIGHTS
+    if not lo - SEAT_HEIGHT_TOL <= h <= hi + SEAT_HEIGHT_TOL:
+        return (f"the seat is {h:.2f} m above the floor; the sit policy was trained on seats "
+                f"{lo:.2f}-{hi:.2f} m high (check the scale, pose z and up_axis)")
+    return None
+
+
+def find_seat(mesh: trimesh.Trimesh, loc: Sequence = ("seat",), *, floor_z: float = 0.0,
+              band: tuple[float, float] = SEAT_BAND, min_size: float = SEAT_MIN_SIZE,
+              hf: HeightField | None = None) -> Seat:
+    """The seat of a mesh in its own frame, where the floor is at z = `floor_z`: of
+    the flat, upward patches with headroom whose top lies `band` above the floor
+    and that fit a `min_size` circle, the largest the sit policy can use
+    (`seat_problem`), facing away from the backrest. Raises InputError at `loc`
+    when there is none: why the largest patch was refused, or that none was found."""
+    mesh_band = (floor_z + band[0], floor_z + band[1])
+    hf = hf if hf is not None else height_field(mesh, mesh_band)
+    refused = None
+    for comp, dist in _flat_patches(hf, mesh_band, min_size):
+        seat, backed = _seat_on_patch(hf, comp, dist)
+        why = seat_problem(seat, floor_z, backed=backed)
+        if why is None:
+            return seat
+        refused = refused or why
+    if refused is not None:
+        raise InputError(list(loc), refused)
+    raise InputError(list(loc), "no seat surface found: no flat, upward-facing area of at least "
+                                f"{min_size:.2f} m across with its top {band[0]:.2f}-{band[1]:.2f} m "
+                                f"above the floor (the floor is at z = {floor_z:.2f} m in the mesh's frame: "
+                                "-pose z; OBJ/STL are read z-up unless up_axis is \"y\", GLB y-up as glTF "
+                                "defines); give \"seat\" explicitly")
 
 
 def _in_mask(hf: HeightField, mask: np.ndarray, p: np.ndarray) -> bool:
@@ -617,6 +750,19 @@ def convex_hulls(mesh: trimesh.Trimesh, *, params: dict | None = None,
     return hulls
 
 
+def cached_hull_count(mesh: trimesh.Trimesh, *, params: dict | None = None) -> int | None:
+    """The hull count of `mesh` from the disk cache (None: not decomposed yet)."""
+    p = dict(COACD_PARAMS)
+    if params:
+        p.update(params)
+    path = cache_dir() / "hulls" / f"{_cache_key(mesh, p)}.npz"
+    try:
+        with np.load(path) as z:
+            return int(len(z["nv"]))
+    except Exception:  # missing or unreadable: unknown
+        return None
+
+
 class _EntryLock:
     """An advisory cross-process lock (flock) on `<entry>.lock`; a no-op where the
     cache folder cannot be written or flock is missing."""
@@ -649,56 +795,143 @@ class _EntryLock:
 # ---------------------------------------------------------------------------
 
 
+_MOVED_MAX = 4  # grounded placements kept per loaded mesh
+
+
 @dataclass
 class _Loaded:
     mesh: trimesh.Trimesh
     content_hash: str
     hulls: list | None = None
+    moved: dict = field(default_factory=dict)  # z shift -> (mesh, hulls or None), for "ground": true
+
+    def at(self, dz: float, cache: Any = None, *, with_hulls: bool = False) -> tuple[trimesh.Trimesh, list | None]:
+        """The mesh (and its hulls) moved up by `dz`; the shared originals when 0.
+        The hulls are decomposed once, unmoved, so a move does not redo CoACD."""
+        if with_hulls and self.hulls is None:
+            self.hulls = convex_hulls(self.mesh, cache=cache)
+        if not dz:
+            return self.mesh, self.hulls
+        mesh, hulls = self.moved.get(dz, (None, None))
+        if mesh is None:
+            mesh = self.mesh.copy()
+            mesh.apply_translation([0.0, 0.0, dz])
+        if hulls is None and self.hulls is not None:
+            hulls = [trimesh.Trimesh(vertices=np.asarray(h.vertices) + [0.0, 0.0, dz], faces=h.faces, process=False)
+                     for h in self.hulls]
+        if dz not in self.moved and len(self.moved) >= _MOVED_MAX:
+            self.moved.pop(next(iter(self.moved)))  # the oldest placement
+        self.moved[dz] = (mesh, hulls)
+        return mesh, hulls
 
 
 @dataclass
 class MeshAsset:
-    """A loaded mesh object in its own (scaled) frame: `mesh`, `hulls()` (convex
-    collision pieces, computed once and cached) and `seat()`."""
+    """A loaded mesh object in its own (scaled, z-up) frame as placed: `mesh`,
+    `hulls()` (convex collision pieces, computed once and cached), `seat()`, and
+    `floor_z`, the floor's height in that frame (-pose z). With `"ground": true`
+    the mesh, its hulls and a given seat are moved up by `z_shift` so that the
+    lowest vertex is on the floor."""
 
     loaded: _Loaded
     seat_spec: Any = None
     loc: list = field(default_factory=list)
+    pose_z: float = 0.0
+    z_shift: float = 0.0
     _seat: Seat | None = field(default=None, repr=False)
 
     @property
     def mesh(self) -> trimesh.Trimesh:
-        return self.loaded.mesh
+        return self.loaded.at(self.z_shift)[0]
 
     @property
     def content_hash(self) -> str:
         return self.loaded.content_hash
 
+    @property
+    def floor_z(self) -> float:
+        return -self.pose_z
+
     def hulls(self, cache: Any = None) -> list[trimesh.Trimesh]:
-        if self.loaded.hulls is None:
-            self.loaded.hulls = convex_hulls(self.loaded.mesh, cache=cache)
-        return self.loaded.hulls
+        return self.loaded.at(self.z_shift, cache, with_hulls=True)[1]
+
+    def hull_count(self) -> int | None:
+        """How many collision hulls the mesh has, where known (decomposed in this
+        process or in the disk cache); None before its first decomposition."""
+        if self.loaded.hulls is not None:
+            return len(self.loaded.hulls)
+        return cached_hull_count(self.loaded.mesh)
 
     def seat(self) -> Seat:
-        """The seat (object frame): the user's if given, else found; InputError if none."""
+        """The seat (object frame, as placed): the user's if given, else found.
+        InputError (under this object's loc) if there is none or the sit policy
+        cannot use it (`seat_problem`). Memoised by content and placement."""
         if self._seat is None:
-            if self.seat_spec is not None:
-                self._seat = seat_from_spec(self.mesh, self.seat_spec, self.loc + ["seat"])
-            else:
-                self._seat = find_seat(self.mesh, self.loc + ["mesh"])
+            spec = json.dumps(self.seat_spec, sort_keys=True, default=str)
+            key = (self.content_hash, self.z_shift, self.floor_z, spec)
+            with _SEATS_LOCK:
+                hit = _SEATS.get(key)
+                if hit is not None:
+                    _SEATS.move_to_end(key)
+            if hit is None:
+                try:
+                    hit = (self._search_seat(), None, None)
+                except InputError as exc:
+                    hit = (None, list(exc.loc[len(self.loc):]), exc.msg)  # loc relative to the object
+                with _SEATS_LOCK:
+                    _SEATS[key] = hit
+                    while len(_SEATS) > _SEATS_MAX:
+                        _SEATS.popitem(last=False)
+            seat, rel_loc, msg = hit
+            if seat is None:
+                raise InputError(self.loc + rel_loc, msg)
+            self._seat = seat
         return self._seat
+
+    def _search_seat(self) -> Seat:
+        if self.seat_spec is None:
+            return find_seat(self.mesh, self.loc + ["mesh"], floor_z=self.floor_z)
+        spec = dict(self.seat_spec)
+        if self.z_shift and spec.get("position") is not None:
+            p = list(spec["position"])
+            spec["position"] = [p[0], p[1], p[2] + self.z_shift] if len(p) == 3 else p
+        seat = seat_from_spec(self.mesh, spec, self.loc + ["seat"])
+        why = seat_problem(seat, self.floor_z)
+        if why is not None:
+            raise InputError(self.loc + ["seat", "position"], why)
+        return seat
 
 
 _LOADED: "OrderedDict[tuple, _Loaded]" = OrderedDict()
 _LOADED_LOCK = threading.Lock()
 _LOADED_MAX = 16
+# Seat searches (ray casts over the mesh) by content hash and placement: the API's
+# validation, the scene build and the preview share one.
+_SEATS: "OrderedDict[tuple, tuple]" = OrderedDict()
+_SEATS_LOCK = threading.Lock()
+_SEATS_MAX = 64
+
+
+def _pose_z(obj: Any, loc: list) -> float:
+    position = _get(_get(obj, "pose"), "position")
+    if position is None:
+        return 0.0
+    try:
+        z = float(list(position)[2]) if len(position) > 2 else 0.0
+    except (TypeError, ValueError):
+        raise InputError(loc + ["pose", "position"], "must be [x, y, z]") from None
+    if not math.isfinite(z):
+        raise InputError(loc + ["pose", "position"], "must be finite numbers")
+    return z
 
 
 def load_mesh_object(obj: Any, loc: Sequence = (), *, root: Any = None) -> MeshAsset:
-    """Load a scene object of kind "mesh" (dict or schema model). `loc` is the
-    object's location, e.g. ["scene", "objects", 3]. Loads are memoised (by the
-    data's hash, or the file's path, size and mtime, and the scale), so the
-    planner and the scene builder share one load and one decomposition."""
+    """Load and place a scene object of kind "mesh" (dict or schema model). `loc` is
+    the object's location, e.g. ["scene", "objects", 3]. A mesh reaching more than
+    FLOOR_TOLERANCE below the floor is an InputError at its pose.position unless
+    the object has `"ground": true`. Loads are memoised (by the data's hash, or the
+    file's path, size and mtime, the scale and the up axis), so the planner and the
+    scene builder share one load and one decomposition."""
     loc = list(loc)
     spec = _get(obj, "mesh")
     if spec is None:
@@ -706,22 +939,27 @@ def load_mesh_object(obj: Any, loc: Sequence = (), *, root: Any = None) -> MeshA
     if hasattr(spec, "model_dump"):
         spec = spec.model_dump()
     scale = _get(obj, "scale")
+    up_axis = _get(obj, "up_axis") or "z"
+    ground = _get(obj, "ground", False)
+    if not isinstance(ground, bool):
+        raise InputError(loc + ["ground"], "must be true or false")
     seat_spec = _get(obj, "seat")
     if seat_spec is not None and hasattr(seat_spec, "model_dump"):
         seat_spec = seat_spec.model_dump()
+    pose_z = _pose_z(obj, loc)
     s = tuple(_scale_vector(scale, loc + ["scale"]).tolist())
     key: tuple | None = None
     if _get(spec, "path") is not None:
         try:
             target = resolve_mesh_path(_get(spec, "path"), root, loc + ["mesh", "path"])
             st = target.stat()
-            key = ("path", str(target), st.st_size, st.st_mtime_ns, s)
+            key = ("path", str(target), st.st_size, st.st_mtime_ns, s, up_axis)
         except InputError:
             key = None  # load_mesh reports it
     elif isinstance(_get(spec, "data"), (str, bytes)):
         d = _get(spec, "data")
         d = d.encode("ascii", errors="replace") if isinstance(d, str) else d
-        key = ("data", hashlib.sha256(d).hexdigest(), _get(spec, "format"), s)
+        key = ("data", hashlib.sha256(d).hexdigest(), _get(spec, "format"), s, up_axis)
     loaded = None
     if key is not None:
         with _LOADED_LOCK:
@@ -729,18 +967,96 @@ def load_mesh_object(obj: Any, loc: Sequence = (), *, root: Any = None) -> MeshA
             if loaded is not None:
                 _LOADED.move_to_end(key)
     if loaded is None:
-        mesh = load_mesh(spec, scale, loc=loc + ["mesh"], scale_loc=loc + ["scale"], root=root)
+        mesh = load_mesh(spec, scale, loc=loc + ["mesh"], scale_loc=loc + ["scale"], root=root, up_axis=up_axis,
+                         up_axis_loc=loc + ["up_axis"])
         loaded = _Loaded(mesh=mesh, content_hash=content_hash(mesh))
         if key is not None:
             with _LOADED_LOCK:
                 _LOADED[key] = loaded
                 while len(_LOADED) > _LOADED_MAX:
                     _LOADED.popitem(last=False)
-    return MeshAsset(loaded=loaded, seat_spec=seat_spec, loc=loc)
+    lowest = pose_z + float(loaded.mesh.bounds[0][2])  # world z of the lowest vertex
+    z_shift = 0.0
+    if ground:
+        z_shift = -lowest
+    elif lowest < -FLOOR_TOLERANCE:
+        raise InputError(loc + ["pose", "position"],
+                         f"the mesh reaches {-lowest:.3f} m below the floor (its lowest vertex is at z = "
+                         f"{lowest:.3f} m after pose and scale; {FLOOR_TOLERANCE * 100:g} cm is allowed): raise "
+                         f"pose.position z by {-lowest:.3f} or set \"ground\": true to drop it onto the floor")
+    return MeshAsset(loaded=loaded, seat_spec=seat_spec, loc=loc, pose_z=pose_z, z_shift=z_shift)
+
+
+# ---------------------------------------------------------------------------
+# What was detected, and the checks validation runs
+# ---------------------------------------------------------------------------
+
+
+def _wrap_deg(a: float) -> float:
+    a = (float(a) + 180.0) % 360.0 - 180.0
+    return 180.0 if a == -180.0 else a
+
+
+def mesh_object_report(obj_id: str, index: int, *, seat: Seat | None = None, given: bool = False,
+                       seat_error: str | None = None, hulls: int | None = None) -> dict:
+    """One mesh object's detected facts as the job's metrics, the clip header and
+    POST /v1/scenes/validate report them. `seat` is in the world (Seat.posed)."""
+    return {
+        "id": obj_id, "index": index,
+        "seat": None if seat is None else {
+            "position": [round(float(c), 4) for c in seat.center],
+            "height_m": round(float(seat.height), 4),  # the floor is z = 0
+            "facing_yaw_deg": round(_wrap_deg(seat.facing_yaw_deg), 2),
+            "width_m": round(float(seat.width), 3), "depth_m": round(float(seat.depth), 3),
+            "source": "given" if given else "detected",
+        },
+        "seat_error": seat_error,
+        "hulls": hulls,
+    }
+
+
+def inspect_scene_meshes(scene: Any, instructions: Sequence = (), *, all_seats: bool = False,
+                         prefix: Sequence = ("scene",), root: Any = None) -> tuple[list[dict], list[InputError]]:
+    """The geometry checks of submit-time validation (the schema cannot do them):
+    every mesh object is loaded (parse, limits, units, floor) and the seat of every
+    mesh a sit action of `instructions` uses is found or checked (seat rules).
+    `all_seats`: look for the other meshes' seats too, for the report only.
+    Returns (a mesh_object_report per loaded mesh object, the problems found)."""
+    sat_on = {a.object for ins in instructions if ins is not None for a in ins.actions if a.do == "sit"}
+    reports: list[dict] = []
+    problems: list[InputError] = []
+    for i, obj in enumerate(scene.objects):
+        if obj.kind != "mesh":
+            continue
+        loc = list(prefix) + ["objects", i]
+        try:
+            asset = load_mesh_object(obj, loc, root=root)
+        except InputError as exc:
+            problems.append(exc)
+            continue
+        except Exception as exc:  # hostile bytes can break a parser in undeclared ways: still the user's input
+            problems.append(InputError(loc + ["mesh"], f"could not read the mesh: {type(exc).__name__}: {exc}"[:300]))
+            continue
+        seat = seat_error = None
+        if obj.id in sat_on or all_seats:
+            try:
+                seat = asset.seat().posed(list(obj.pose.position), float(obj.pose.yaw_deg))
+            except InputError as exc:
+                seat_error = exc.msg
+                if obj.id in sat_on:
+                    problems.append(exc)
+            except Exception as exc:
+                seat_error = f"could not search the mesh for a seat: {type(exc).__name__}: {exc}"[:300]
+                if obj.id in sat_on:
+                    problems.append(InputError(loc + ["mesh"], seat_error))
+        reports.append(mesh_object_report(obj.id, i, seat=seat, given=obj.seat is not None, seat_error=seat_error,
+                                          hulls=asset.hull_count()))
+    return reports, problems
 
 
 __all__ = [
-    "FORMATS", "COACD_PARAMS", "SEAT_BAND", "MeshAsset", "HeightField",
-    "mesh_root", "cache_dir", "max_bytes", "max_faces", "resolve_mesh_path", "load_mesh", "content_hash",
-    "height_field", "find_seat", "seat_from_spec", "convex_hulls", "load_mesh_object",
+    "FORMATS", "UP_AXES", "COACD_PARAMS", "SEAT_BAND", "MAX_OBJECT_HEIGHT", "FLOOR_TOLERANCE", "MeshAsset",
+    "HeightField", "mesh_root", "cache_dir", "max_bytes", "max_faces", "resolve_mesh_path", "load_mesh",
+    "content_hash", "likely_unit", "height_field", "find_seat", "seat_problem", "seat_from_spec", "convex_hulls",
+    "cached_hull_count", "load_mesh_object", "mesh_object_report", "inspect_scene_meshes",
 ]

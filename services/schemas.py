@@ -2,7 +2,8 @@
 
 Units: metres; z is up; the floor is z = 0; yaw is about +z in degrees, 0 = facing +x,
 counter-clockwise positive. Positions of objects are their base centre on the floor
-(furniture/box) or the mesh's local origin (mesh).
+(furniture/box) or the mesh's local origin (mesh). What needs a mesh's geometry
+(parsing, units, the floor, its seat) is checked by services.meshes, not here.
 
 User-facing models forbid unknown fields and reject non-finite numbers. Size limits
 (objects, actions, path points, base64 bytes) come from `services.config`.
@@ -79,7 +80,8 @@ class _Strict(BaseModel):
 
 
 class Pose(_Strict):
-    position: Vec3 = Field(description="[x, y, z] in metres; furniture/box: base centre, z = 0 on the floor")
+    position: Vec3 = Field(description="[x, y, z] in metres; furniture/box: base centre, z = 0 on the floor; "
+                                        "mesh: where the mesh's origin goes")
     yaw_deg: Angle = Field(0.0, description="rotation about +z in degrees; 0 = the object's front faces +x")
 
 
@@ -196,15 +198,41 @@ Scale = Annotated[
 
 
 class MeshSeat(_Strict):
-    position: Vec3 = Field(description="seat point in object coordinates (after scale)")
+    position: Vec3 = Field(description="seat-top point in object coordinates (after up_axis and scale; "
+                                        "moved with the mesh by ground)")
     facing_yaw_deg: Angle = Field(0.0, description="direction a seated person faces, object coordinates")
 
 
+def _source_format(source: Any) -> str | None:
+    if isinstance(source, MeshData):
+        return source.format
+    if isinstance(source, MeshPath):
+        return source.path.rsplit(".", 1)[-1].lower() if "." in source.path else None
+    return None
+
+
 class MeshObject(_ObjectBase):
+    """A user mesh placed with its origin at pose.position (see "Furniture meshes"
+    in the README and services.meshes)."""
+
     kind: Literal["mesh"]
     mesh: MeshSource
     scale: Scale | None = None
+    up_axis: Literal["z", "y"] = Field(
+        "z", description='OBJ/STL only: the axis the file has up; "y" turns a y-up file z-up, '
+                         "(x, y, z) -> (x, -z, y). GLB files are always read +y up, as glTF defines")
+    ground: Annotated[bool, Field(strict=True)] = Field(
+        False, description="true: move the mesh up or down so its lowest vertex is on the floor (whatever pose "
+                           "z says); false: a mesh reaching more than 1 cm below the floor is refused")
     seat: MeshSeat | None = None
+
+    @field_validator("up_axis")
+    @classmethod
+    def _glb_is_y_up(cls, v: str, info) -> str:
+        # runs only when up_axis is given: a GLB says "y" or nothing
+        if _source_format(info.data.get("mesh")) == "glb" and v != "y":
+            raise ValueError('GLB files are +y up by the glTF standard and are read so; up_axis is for OBJ and STL')
+        return v
 
 
 SceneObject = Annotated[Union[Furniture, Box, MeshObject], Field(discriminator="kind")]

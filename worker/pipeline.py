@@ -20,6 +20,9 @@ test suite checks them against each other to 1e-9 and every job checks its first
 state), and everything downstream of the body states is the shared module's code.
 `exact_observations=True` (or INTERSCENE_EXACT_OBS=1) uses body_states instead.
 
+The metrics (metrics.json in embedded mode) and the clip's meta carry `meshes`: per
+mesh object the seat found in the world and its collision hull count (`mesh_reports`).
+
 Ends: all steps done (succeeded); a fall, a step timeout, NaN/Inf in the physics,
 the simulated-time limit or the wall-clock limit (failed, with the partial clip and
 the reason in JobResult.error); should_cancel() -> JobCanceled.
@@ -192,6 +195,21 @@ def validate_geometry(scene: Scene, sm: SceneModel) -> None:
             raise InputError(["scene", "character", "position"],
                              f"the character starts {where} object {oi.id!r} (objects[{oi.index}]); "
                              f"keep at least {START_CLEARANCE:g} m clear of its footprint")
+
+
+def mesh_reports(scene: Scene, sm: SceneModel) -> list[dict]:
+    """What was detected on each mesh object of the built scene: its seat in the world
+    (or why it has none) and its collision hull count (one geom per hull)."""
+    infos = [o for o in sm.objects.values() if o.kind == "mesh"]
+    if not infos:
+        return []
+    from services.meshes import mesh_object_report
+
+    return [mesh_object_report(o.id, o.index, seat=o.seat.seat if o.seat is not None else None,
+                               given=scene.objects[o.index].seat is not None,
+                               seat_error=o.seat_error.msg if o.seat_error is not None else None,
+                               hulls=len(o.geom_ids))
+            for o in infos]
 
 
 # ---------------------------------------------------------------------------
@@ -484,8 +502,13 @@ class Simulation:
             "seed": self.options.seed,
             "observations": "numpy_fk" if self.exact else "mujoco_kinematics",
         }
+        meshes = mesh_reports(self.scene, self.sm)
+        if meshes:
+            metrics["meshes"] = meshes
         meta = {"scene_hash": self.sm.content_hash, "seed": self.options.seed, "control_dt": H.CONTROL_DT,
                 "physics_dt": H.PHYSICS_DT, "substeps": H.SUBSTEPS}
+        if meshes:
+            meta["meshes"] = meshes
         return rec.finish(contacts=contacts, actions=[{"index": j, "do": a.do, "label": describe_action(a)}
                                    for j, a in enumerate(self.instruction.actions)],
                           steps=[s.step.to_dict() for s in sched.runs], paths=sched.paths, metrics=metrics,
@@ -610,4 +633,4 @@ def _json_safe(x: Any) -> Any:
     return _finite_or_none(x)
 
 
-__all__ = ["run_job", "synthesize_cli", "prepare", "Simulation", "ContactProbe", "validate_geometry"]
+__all__ = ["run_job", "synthesize_cli", "prepare", "Simulation", "ContactProbe", "validate_geometry", "mesh_reports"]
