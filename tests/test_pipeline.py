@@ -312,6 +312,10 @@ def test_cli_writes_clip_and_metrics(follow_policies, tmp_path, capsys):
     metrics = json.loads((out / "metrics.json").read_text())
     assert metrics["status"] == "succeeded" and metrics["seed"] == 1
     assert Clip.from_npz_bytes((out / "clip.npz").read_bytes()).num_frames == metrics["frames"]
+    # motion quality of the whole clip and of each action (services.motion_quality)
+    assert metrics["motion"]["frames"] == metrics["frames"]
+    assert metrics["motion"]["contact_pairs"] > 0 and metrics["motion"]["skating_ratio"] is not None
+    assert metrics["actions"][0]["motion"]["frames"] > 0 and "walk_speed_mps" not in metrics["actions"][0]["motion"]
 
 
 @pytest.mark.slow

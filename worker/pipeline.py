@@ -46,6 +46,7 @@ from services import humanoid as H
 from services import observations as O
 from services.clip import OTHER_FLOOR, OTHER_SELF, OTHER_WORLD, Clip, ClipRecorder
 from services.config import get_settings
+from services.motion_quality import motion_quality
 from services.errors import InputError, JobCanceled
 from services.scene_model import SceneModel, build_scene_model, point_polygon_distance
 from services.scene_model import cache_info as scene_cache_info
@@ -476,6 +477,12 @@ class Simulation:
         sched = self.sched
         steps = sched.step_metrics()
         actions = sched.action_metrics(self.instruction.actions)
+        # Motion quality (services.motion_quality), of the whole clip and of each
+        # action's own frames; the walking figures count only frames that walk.
+        qpos = rec.qpos[:rec.n]
+        for a in actions:
+            a["motion"] = motion_quality([qpos[rec.action_index[:rec.n] == a["index"]]], H.CONTROL_DT,
+                                         walking=a["do"] in ("walk_to", "follow"))
         pen = max((s["max_penetration_m"] for s in steps), default=0.0)
         pen_obj = next((s["penetration_object"] for s in steps if s["max_penetration_m"] == pen and pen > 0), None)
         sim_s = k * H.CONTROL_DT
@@ -494,6 +501,7 @@ class Simulation:
             "replans": sched.replans,
             "start_replans": sum(r.start_replans for r in sched.runs),
             "realtime_factor": round(sim_s / loop_s, 2) if loop_s > 0 else None,
+            "motion": motion_quality([qpos], H.CONTROL_DT, walking=True),
             "actions": actions,
             "steps": steps,
             "events": sched.events[-100:],
