@@ -239,6 +239,67 @@ class Settings:
         )
 
 
+# What each Settings field means, for the README's configuration reference
+# (`python docs/settings_table.py` prints it; tests/test_docs.py checks that every
+# field has a line here and that the README holds the printed table).
+FIELD_HELP: dict[str, str] = {
+    "redis_url": "Redis connection URL of the queue, job records and quota accounting.",
+    "storage_dir": "Result storage: a local directory, or `s3://bucket/prefix` for S3-compatible storage.",
+    "mesh_dir": "Root of scene meshes given as `{\"path\": ...}` (`INTERSCENE_MESH_ROOT` overrides it).",
+    "key_prefix": "Prefix of every Redis key.",
+    "api_keys": "Comma-separated API keys; empty (and no keys file) = no authentication. Never printed.",
+    "api_keys_file": "File of more API keys (one per line or comma-separated, `#` comments); "
+                     "re-read when it changes, so keys rotate without a restart.",
+    "max_objects": "Most objects in one scene.",
+    "max_actions": "Most actions in one instruction.",
+    "max_path_points": "Most points of one `follow` path.",
+    "max_mesh_b64_bytes": "Largest base64 text of one embedded mesh, bytes (16 MiB).",
+    "max_total_mesh_b64_bytes": "Largest base64 text of all the meshes of one scene, bytes (20 MiB).",
+    "max_metadata_bytes": "Largest caller `metadata` of a job, as JSON, bytes.",
+    "max_body_bytes": "Largest HTTP request body, bytes (25 MiB); larger bodies get 413 without being read.",
+    "max_sim_seconds": "Upper bound of a job's `options.max_seconds` (simulated seconds).",
+    "max_coord": "Largest |x|, |y|, |z| of any position, metres.",
+    "max_attempts": "Deliveries of one job before it is failed.",
+    "claim_min_idle_ms": "A queue entry idle this long (its worker died) is taken over by another worker, ms.",
+    "heartbeat_s": "How often a worker renews its claim on the job it runs, s.",
+    "block_ms": "XREADGROUP block time; also how often a worker checks for entries to take over, ms.",
+    "job_wall_clock_s": "Wall-clock limit of one job in the worker, s.",
+    "job_kill_grace_s": "After the wall-clock limit, time the pipeline gets to stop before SIGALRM, s.",
+    "finished_ttl_s": "How long job records and results are kept after a job finishes, s (7 days).",
+    "idempotency_ttl_s": "How long an `Idempotency-Key` is remembered, s (1 day).",
+    "list_max_jobs": "Jobs kept in the job listing index.",
+    "pipeline": "`module:function` the worker calls for each job.",
+    "cache_dir": "Mesh convex-hull cache directory; share it between the workers of a host "
+                 "(`interscene worker` makes it absolute and sets the variable, which services.meshes reads).",
+    "max_batch_jobs": "Most jobs one `POST /v1/batches` may fan out to.",
+    "s3_bucket": "S3 bucket for results (S3 storage is used when this is set).",
+    "s3_prefix": "Key prefix inside the S3 bucket.",
+    "s3_endpoint_url": "S3 endpoint, e.g. MinIO or Ceph; empty = AWS. Credentials come from boto3's usual chain.",
+    "s3_region": "S3 region; empty = boto3's default.",
+    "s3_presign": "Clip downloads redirect (307) to a presigned S3 URL instead of streaming through the API.",
+    "s3_presign_ttl_s": "Lifetime of a presigned URL, s.",
+    "webhook_secrets": "Webhook signing secrets per API key (or client id, or `*`): `KEY=SECRET,...` "
+                       "or a JSON object. Never printed.",
+    "webhook_secret": "Master secret: per-key webhook secrets are derived from it. Never printed.",
+    "webhook_max_attempts": "POSTs of one webhook delivery before it is given up.",
+    "webhook_backoff_s": "First webhook retry after this, doubling each time, s.",
+    "webhook_backoff_max_s": "Longest wait between webhook retries, s.",
+    "webhook_timeout_s": "Timeout of one webhook POST, s.",
+    "webhook_poll_s": "How often a webhook sender looks for due deliveries, s.",
+    "webhook_lease_s": "A claimed delivery whose sender vanished is retried after this, s.",
+    "webhooks_in_worker": "Every worker runs a webhook sender thread (else run `interscene webhooks`).",
+    "callback_allow_private": "Callback URLs may point at loopback, private or link-local hosts (local use).",
+    "callback_allowed_hosts": "Comma-separated hosts (or `*.suffix`); non-empty: only these callback hosts.",
+    "max_callback_url_len": "Longest callback URL, characters.",
+    "quota_max_queued": "Per API key: most jobs waiting in the queue (0 = unlimited).",
+    "quota_max_running": "Per API key: most jobs running at once (0 = unlimited).",
+    "quota_sim_seconds_per_day": "Per API key: simulated seconds per UTC day (0 = unlimited).",
+    "quota_overrides": "Per-key quota overrides, JSON: `{\"<api key or client id or *>\": "
+                       "{\"max_queued\": 10, \"max_running\": 2, \"sim_seconds_per_day\": 3600}}`.",
+    "quota_retry_after_s": "`Retry-After` of a 429 for a full queue, s.",
+}
+
+
 @lru_cache(maxsize=1)
 def get_settings() -> Settings:
     return Settings.from_env()
