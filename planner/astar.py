@@ -302,6 +302,12 @@ def line_of_sight(grid: OccupancyGrid, a: Sequence[float], b: Sequence[float], m
                             (b[1] - oy) / c, float(max_penalty)))
 
 
+def polyline_free(grid: OccupancyGrid, points: np.ndarray, max_penalty: float = 1.0) -> bool:
+    """True when every segment of the polyline has a line of sight (line_of_sight)."""
+    pts = np.asarray(points, dtype=float)
+    return all(line_of_sight(grid, pts[k], pts[k + 1], max_penalty) for k in range(len(pts) - 1))
+
+
 def smooth_path(grid: OccupancyGrid, cells: np.ndarray, start: Sequence[float] | None = None,
                 goal: Sequence[float] | None = None, *, tolerance: float = DEFAULT_SMOOTH_TOLERANCE
                 ) -> np.ndarray:
@@ -374,7 +380,7 @@ def round_corners(grid: OccupancyGrid, points: np.ndarray, radius: float = 0.35,
             m = max(3, int(math.ceil(2 * d / spacing)))
             t = np.linspace(0.0, 1.0, m + 1)[:, None]
             cand = (1 - t) ** 2 * a + 2 * (1 - t) * t * p + t ** 2 * b
-            if grid.polyline_free(np.vstack([p0, cand, n])):
+            if polyline_free(grid, np.vstack([p0, cand, n])):
                 arc = cand
                 break
             d *= 0.5
@@ -396,5 +402,5 @@ def warm_up() -> None:
     smooth_path(g, path, (0.5, 0.5), (3.5, 3.5))
 
 
-__all__ = ["HAVE_NUMBA", "DEFAULT_CLEARANCE_WEIGHT", "DEFAULT_SMOOTH_TOLERANCE", "astar", "line_of_sight", "smooth_path",
+__all__ = ["HAVE_NUMBA", "DEFAULT_CLEARANCE_WEIGHT", "DEFAULT_SMOOTH_TOLERANCE", "astar", "line_of_sight", "polyline_free", "smooth_path",
            "round_corners", "warm_up"]

@@ -131,17 +131,6 @@ class OccupancyGrid:
             return None
         return (float(pts[n, 0]), float(pts[n, 1]))
 
-    def segment_free(self, a: Sequence[float], b: Sequence[float], max_penalty: float = 1.0) -> bool:
-        """True when every cell the segment a-b passes through is free (and, with
-        `max_penalty` < 1, no closer to the walls than that penalty)."""
-        from planner.astar import line_of_sight
-
-        return line_of_sight(self, a, b, max_penalty)
-
-    def polyline_free(self, points: np.ndarray, max_penalty: float = 1.0) -> bool:
-        pts = np.asarray(points, dtype=float)
-        return all(self.segment_free(pts[k], pts[k + 1], max_penalty) for k in range(len(pts) - 1))
-
 
 # ---------------------------------------------------------------------------
 # Building

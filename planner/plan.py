@@ -14,8 +14,8 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from planner.astar import (DEFAULT_CLEARANCE_WEIGHT, DEFAULT_SMOOTH_TOLERANCE, astar, round_corners,
-                           smooth_path)
+from planner.astar import (DEFAULT_CLEARANCE_WEIGHT, DEFAULT_SMOOTH_TOLERANCE, astar, line_of_sight,
+                           round_corners, smooth_path)
 from planner.errors import PlanningError
 from planner.grid import (DEFAULT_BAND, DEFAULT_CELL, DEFAULT_MARGIN, DEFAULT_RADIUS, GridTooLarge,
                           OccupancyGrid, auto_bounds, build_grid)
@@ -137,7 +137,6 @@ def standing_spot(seat_xy: Sequence[float], facing_yaw_deg: float, front_offset:
     spot = (float(ideal[0]), float(ideal[1]))
     if grid is None:
         return spot
-    from planner.astar import line_of_sight
 
     def ok(p) -> bool:
         if not grid.is_free(p) or (region is not None and grid.region_of(p) != region):
@@ -437,7 +436,7 @@ class ScenePlanner:
         cur = s
         search_ms = 0.0
         for q in pts:
-            if grid.segment_free(cur, q):
+            if line_of_sight(grid, cur, q):
                 way.append(np.asarray([q]))
             else:
                 leg = plan_path(grid, cur, q, **kw)

@@ -281,3 +281,13 @@ def standing_qpos(x: float = 0.0, y: float = 0.0, yaw: float = 0.0) -> np.ndarra
     q[0:3] = (x, y, STAND_ROOT_HEIGHT)
     q[3:7] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
     return q
+
+
+HEAD_BODY = BODY_NAMES.index("head")
+
+
+def fallen_standing(bs, head_min: float = 0.9, pelvis_min: float = 0.5) -> np.ndarray:
+    """(N,) True where a standing or walking character has fallen: its head below
+    `head_min` or its pelvis below `pelvis_min` (metres). Training ends episodes and
+    the scheduler fails walks by this one rule."""
+    return (bs.pos[:, HEAD_BODY, 2] < head_min) | (bs.pos[:, 0, 2] < pelvis_min)

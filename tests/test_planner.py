@@ -465,7 +465,7 @@ def test_example_walks_are_plannable(folder):
             grid = sp.grid()
             pts = [pos] + [tuple(p) for p in act.path]
             # a user path in an example is walkable as given: no leg needs re-planning
-            assert all(grid.segment_free(a, b) for a, b in zip(pts[:-1], pts[1:]))
+            assert all(line_of_sight(grid, a, b) for a, b in zip(pts[:-1], pts[1:]))
             r = sp.plan_through([list(p) for p in act.path], start=pos)
             pos = r.goal
         else:

@@ -67,7 +67,8 @@ def test_a_few_iterations_export_and_resume(tmp_path, name, capsys):
 
 
 def test_seated_pose_database_round_trip_and_getup_starts(tmp_path):
-    from training.seated_poses import load_database, save_database
+    from training.state_db import load_seated_database as load_database
+    from training.state_db import save_seated_database as save_database
 
     task = GetUpTask(objects_per_kind=1)
     task.build_models(3)
@@ -686,7 +687,7 @@ def test_getup_eval_starts_from_a_seated_database(tmp_path):
     """`interscene eval getup --seated-db`: the held-out trials start from the
     database's states on the test objects (here: a database of 2 states per object)."""
     from training.evaluate import eval_interaction, interaction_task
-    from training.seated_poses import save_database
+    from training.state_db import save_seated_database as save_database
     from worker.stub_policy import hold_action
 
     clip_task = interaction_task("getup", 1.0)
@@ -909,7 +910,7 @@ def test_handover_states_are_standing_after_the_shipped_getup():
     from services.observations import body_states
     from training.evaluate import OnnxPolicy, _model_path
     from training.handover_states import DEFAULT_SEATED_DB, collect_handover_states
-    from training.tasks.common import fallen_standing
+    from services.humanoid import fallen_standing
 
     got = collect_handover_states(OnnxPolicy(_model_path("getup", None)), DEFAULT_SEATED_DB, trials=6, seed=0)
     assert 4 <= len(got["qpos"]) <= 6 and got["qvel"].shape == (len(got["qpos"]), 34)

@@ -69,11 +69,6 @@ def collect_handover_states(policy, seated_db: Path, trials: int, seed: int,
     return {"qpos": kept_q[ok], "qvel": kept_v[ok], "kind": kinds[ok]}
 
 
-def load_handover_states(path: Path) -> tuple[np.ndarray, np.ndarray]:
-    with np.load(path) as z:
-        return z["qpos"], z["qvel"]
-
-
 def main(argv: list[str] | None = None) -> int:
     from training.evaluate import OnnxPolicy, _model_path
 

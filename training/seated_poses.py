@@ -20,6 +20,7 @@ import mujoco
 import numpy as np
 
 from services import humanoid as H
+from training.state_db import load_seated_database, save_seated_database
 from training.tasks.sit import SUCCESS_RADIUS, SitTask, TRAIN_OBJECTS_PER_KIND, split_objects_per_kind
 from worker.scheduler import SIT_SETTLE_S
 
@@ -134,21 +135,6 @@ def fill_database(db: dict[int, tuple[np.ndarray, np.ndarray]], policy, per_obje
     return out
 
 
-def save_database(db: dict[int, tuple[np.ndarray, np.ndarray]], path: Path) -> None:
-    arrays = {}
-    for o, (q, v) in db.items():
-        arrays[f"qpos_{o}"] = q.astype(np.float32)
-        arrays[f"qvel_{o}"] = v.astype(np.float32)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(path, **arrays)
-
-
-def load_database(path: Path) -> dict[int, tuple[np.ndarray, np.ndarray]]:
-    with np.load(path) as z:
-        objs = sorted({int(k.split("_")[1]) for k in z.files})
-        return {o: (z[f"qpos_{o}"].astype(np.float64), z[f"qvel_{o}"].astype(np.float64)) for o in objs}
-
-
 def main() -> None:
     from training.evaluate import OnnxPolicy
     from training.export import MODELS_DIR
@@ -172,11 +158,11 @@ def main() -> None:
     if args.fill:
         from services.furniture import KINDS
 
-        db = fill_database(load_database(Path(args.out)), policy, args.per_object,
+        db = fill_database(load_seated_database(Path(args.out)), policy, args.per_object,
                            num_objects=per_kind * len(KINDS), **options)
     else:
         db = sample_seated_poses(policy, per_object=args.per_object, **options)
-    save_database(db, Path(args.out))
+    save_seated_database(db, Path(args.out))
     counts = [len(q) for q, _ in db.values()]
     print(f"{len(db)} objects, {sum(counts)} seated states (min {min(counts) if counts else 0} per object)"
           f" -> {args.out}")

@@ -61,7 +61,7 @@ import numpy as np
 from services import humanoid as H
 from services import observations as O
 from services.errors import InputError
-from training.tasks.common import fallen_standing  # the fall test training uses (numpy only)
+from services.humanoid import fallen_standing  # the fall rule training uses too
 
 # --- tunables ------------------------------------------------------------------
 WALK_SPEED = 1.0  # m/s, the planner's default
@@ -182,6 +182,8 @@ class ScenePathPlanner:
         return Leg(w, _two_points(tr.positions), float(tr.duration), w[-1].copy())
 
     def path_free(self, points: np.ndarray) -> bool:
+        from planner.astar import polyline_free
+
         with self._lock:
             grid = self._sp.grid()
         pts = np.asarray(points, float).reshape(-1, 2)
@@ -189,7 +191,7 @@ class ScenePathPlanner:
             return True  # outside the planned area: nothing known there
         if len(pts) == 1:
             return bool(grid.is_free(pts[0]))
-        return bool(grid.polyline_free(pts))
+        return bool(polyline_free(grid, pts))
 
 
 def _two_points(traj: np.ndarray) -> np.ndarray:

@@ -26,10 +26,6 @@ def place_states(qpos: np.ndarray, qvel: np.ndarray, xy: np.ndarray, yaw: np.nda
     return qpos, qvel
 
 
-def fallen_standing(bs, head_min: float = 0.9, pelvis_min: float = 0.5) -> np.ndarray:
-    return (bs.pos[:, HEAD, 2] < head_min) | (bs.pos[:, PELVIS, 2] < pelvis_min)
-
-
 def pose_term(ref_joints: np.ndarray, qpos: np.ndarray) -> np.ndarray:
     """DeepMimic-style pose reward exp(-2 sum (q_ref - q)^2) of the 28 joint angles;
     0 where there is no reference (a NaN row)."""

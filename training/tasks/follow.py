@@ -14,7 +14,8 @@ import numpy as np
 from services import humanoid as H
 from services import observations as O
 from services.observations import TRAJ_DT, future_points, trajectory_at
-from training.tasks.common import fallen_standing, place_states, pose_term
+from services.humanoid import fallen_standing
+from training.tasks.common import place_states, pose_term
 
 
 @dataclass(frozen=True)
@@ -178,7 +179,7 @@ class FollowTask:
 
     def _handover_states(self) -> tuple[np.ndarray, np.ndarray]:
         if getattr(self, "_handover_cache", None) is None:
-            from training.handover_states import load_handover_states
+            from training.state_db import load_handover_states
 
             self._handover_cache = load_handover_states(Path(self.handover_db))
         return self._handover_cache

@@ -731,9 +731,9 @@ class GetUpTask(SitTask):
         if self.seated_db:
             # States the sit policy produced (training/seated_poses.py) start
             # `seated_db_share` of the episodes on every object the database covers.
-            from training.seated_poses import load_database
+            from training.state_db import load_seated_database
 
-            self._db_states = {obj: states for obj, states in load_database(Path(self.seated_db)).items()
+            self._db_states = {obj: states for obj, states in load_seated_database(Path(self.seated_db)).items()
                                if obj < len(self._init_states) and len(states[0])}
         return models
 
