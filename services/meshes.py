@@ -31,7 +31,8 @@ placement.
 Collision geometry is a list of convex hulls: connected pieces that are already
 convex become their own hull; the others go through CoACD. Results are cached on
 disk (`INTERSCENE_CACHE_DIR`, default ./data/cache) keyed by a hash of the mesh
-content and the parameters, so one mesh is decomposed once.
+content and the parameters, and, in workers, in the result store's shared area
+(`use_shared_hull_store`), so one mesh is decomposed once across all hosts.
 """
 from __future__ import annotations
 
@@ -715,6 +716,50 @@ def _load_hulls(path: Path) -> list[trimesh.Trimesh] | None:
     return out
 
 
+# A store every worker reaches (the result store: services.storage), where the
+# hulls of each mesh are kept by content hash beside the per-host disk cache, so a
+# mesh decomposed on one host is not decomposed again on another. The worker sets
+# it at start-up (use_shared_hull_store); None: the disk cache alone.
+_shared_hull_store: Any = None
+
+
+def use_shared_hull_store(store: Any) -> None:
+    """Share decomposed hulls through `store` (get_shared / put_shared), or stop (None)."""
+    global _shared_hull_store
+    _shared_hull_store = store
+
+
+def _shared_hulls(path: Path) -> list[trimesh.Trimesh] | None:
+    """The hulls of cache entry `path` from the shared store, written to `path` too."""
+    store = _shared_hull_store
+    if store is None:
+        return None
+    try:
+        data = store.get_shared(f"hulls/{path.name}")
+    except Exception:  # the store is away: decompose here, as without one
+        return None
+    if not data:
+        return None
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.{threading.get_ident()}.shared")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp.write_bytes(data)
+        os.replace(tmp, path)
+    except OSError:
+        return None
+    return _load_hulls(path)
+
+
+def _share_hulls(path: Path) -> None:
+    store = _shared_hull_store
+    if store is None:
+        return
+    try:
+        store.put_shared(f"hulls/{path.name}", path.read_bytes())
+    except Exception:  # best effort: another host decomposes it again
+        pass
+
+
 def convex_hulls(mesh: trimesh.Trimesh, *, params: dict | None = None,
                  cache: str | os.PathLike | None | bool = None) -> list[trimesh.Trimesh]:
     """Convex collision pieces of `mesh` (same frame). A convex mesh gives its own
@@ -741,10 +786,14 @@ def convex_hulls(mesh: trimesh.Trimesh, *, params: dict | None = None,
             got = _load_hulls(path)
             if got:
                 return got
+        got = _shared_hulls(path)
+        if got:
+            return got
         hulls = _decompose(mesh, p)
         if hulls:
             try:
                 _save_hulls(path, hulls)
+                _share_hulls(path)
             except OSError:
                 pass  # a read-only cache only costs time
     return hulls
@@ -1058,5 +1107,5 @@ __all__ = [
     "FORMATS", "UP_AXES", "COACD_PARAMS", "SEAT_BAND", "MAX_OBJECT_HEIGHT", "FLOOR_TOLERANCE", "MeshAsset",
     "HeightField", "mesh_root", "cache_dir", "max_bytes", "max_faces", "resolve_mesh_path", "load_mesh",
     "content_hash", "likely_unit", "height_field", "find_seat", "seat_problem", "seat_from_spec", "convex_hulls",
-    "cached_hull_count", "load_mesh_object", "mesh_object_report", "inspect_scene_meshes",
+    "cached_hull_count", "use_shared_hull_store", "load_mesh_object", "mesh_object_report", "inspect_scene_meshes",
 ]

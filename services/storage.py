@@ -27,6 +27,9 @@ from services.config import Settings, get_settings
 
 _JOB_ID = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_\-]{0,127}$")
 _NAME_PART = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.\-]{0,127}$")
+# Where shared artefacts live (e.g. a mesh's convex hulls, by content hash), beside
+# the job folders: no job id can be this name, so result sweeps never touch it.
+SHARED_AREA = "_shared"
 
 
 def result_name(attempt_token: str, fmt: str) -> str:
@@ -87,6 +90,15 @@ class Storage(ABC):
         """A URL clients can fetch directly (e.g. presigned S3), when available."""
         return None
 
+    # Shared artefacts: content-addressed files every worker may reuse (a mesh's
+    # convex hulls), kept in SHARED_AREA apart from job results.
+    def put_shared(self, name: str, data: bytes) -> None:
+        raise NotImplementedError(f"{type(self).__name__} keeps no shared artefacts")
+
+    def get_shared(self, name: str) -> bytes | None:
+        """The shared artefact `name`, or None when there is none."""
+        return None
+
 
 class LocalStorage(Storage):
     def __init__(self, root: str | os.PathLike):
@@ -103,9 +115,21 @@ class LocalStorage(Storage):
         return p
 
     def put(self, job_id: str, name: str, data: bytes) -> None:
+        self._write(self._resolve(job_id, name), name, data)
+
+    def put_shared(self, name: str, data: bytes) -> None:
+        self._write(self.root / SHARED_AREA / _check_name(name), name, data)
+
+    def get_shared(self, name: str) -> bytes | None:
+        try:
+            return (self.root / SHARED_AREA / _check_name(name)).read_bytes()
+        except (FileNotFoundError, IsADirectoryError, NotADirectoryError):
+            return None
+
+    @staticmethod
+    def _write(dest: Path, name: str, data: bytes) -> None:
         if not isinstance(data, (bytes, bytearray, memoryview)):
             raise StorageError(f"data for {name!r} must be bytes, got {type(data).__name__}")
-        dest = self._resolve(job_id, name)
         dest.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=dest.parent)
         try:
@@ -213,6 +237,21 @@ class S3Storage(Storage):
         if not isinstance(data, (bytes, bytearray, memoryview)):
             raise StorageError(f"data for {name!r} must be bytes, got {type(data).__name__}")
         self.s3.put_object(Bucket=self.bucket, Key=self._key(job_id, name), Body=bytes(data))
+
+    def put_shared(self, name: str, data: bytes) -> None:
+        self.s3.put_object(Bucket=self.bucket, Key=f"{self.prefix}{SHARED_AREA}/{_check_name(name)}", Body=bytes(data))
+
+    def get_shared(self, name: str) -> bytes | None:
+        from botocore.exceptions import ClientError
+
+        try:
+            obj = self.s3.get_object(Bucket=self.bucket, Key=f"{self.prefix}{SHARED_AREA}/{_check_name(name)}")
+        except ClientError as exc:
+            if self._missing(exc):
+                return None
+            raise
+        with obj["Body"] as body:
+            return body.read()
 
     def get(self, job_id: str, name: str) -> bytes:
         from botocore.exceptions import ClientError

@@ -233,3 +233,37 @@ def test_single_piece_chair_decomposes_in_seconds():
     assert mesh.volume * 0.9 < total < mesh.volume * 2.0
     seat = M.find_seat(mesh)
     assert seat.height == pytest.approx(0.45, abs=0.01) and seat.facing_yaw_deg == 0.0
+
+
+def test_hulls_decomposed_on_one_host_are_reused_on_another(tmp_path, monkeypatch):
+    """Two workers with their own disk caches and one result store: the second never
+    decomposes the mesh (the hulls come from the store's shared area), and result
+    sweeps, which walk job folders, do not see that area."""
+    from services.storage import LocalStorage
+
+    store = LocalStorage(tmp_path / "results")
+    torus = M.load_mesh(b64(trimesh.creation.torus(0.4, 0.1, major_sections=24, minor_sections=12), "stl"))
+    M.use_shared_hull_store(store)
+    try:
+        first = M.convex_hulls(torus, cache=tmp_path / "host_a")
+        assert list((tmp_path / "results" / "_shared" / "hulls").glob("*.npz"))
+        monkeypatch.setattr(M, "_run_coacd", lambda *a, **k: pytest.fail("decomposed again on host b"))
+        second = M.convex_hulls(torus, cache=tmp_path / "host_b")
+    finally:
+        M.use_shared_hull_store(None)
+    assert len(second) == len(first) >= 3
+    assert np.allclose(np.concatenate([h.vertices for h in second]), np.concatenate([h.vertices for h in first]))
+    assert list((tmp_path / "host_b" / "hulls").glob("*.npz"))  # and now on host b's disk too
+    assert list(store.iter_jobs()) == []
+
+
+def test_a_worker_shares_hulls_through_its_result_store(tmp_path):
+    from services.storage import LocalStorage
+    from worker.main import Worker
+
+    store = LocalStorage(tmp_path / "results")
+    try:
+        Worker(queue=object(), storage=store, run_job=lambda *a, **k: None, name="w")
+        assert M._shared_hull_store is store
+    finally:
+        M.use_shared_hull_store(None)

@@ -67,6 +67,13 @@ def test_s3_storage_interface(s3_endpoint):
     st.delete(job)
     assert st.list(job) == [] and list(st.iter_jobs()) == []
     assert storage(s3_endpoint).url(job, "1-aa/clip.npz") is None  # presigning off
+    # shared artefacts (a mesh's hulls by content hash): beside the jobs, never one of them
+    assert st.get_shared("hulls/abc.npz") is None
+    st.put_shared("hulls/abc.npz", b"hull bytes")
+    assert storage(s3_endpoint).get_shared("hulls/abc.npz") == b"hull bytes"  # another client, same bucket
+    assert list(st.iter_jobs()) == []
+    with pytest.raises(StorageError):
+        st.put_shared("../escape", b"x")
 
 
 def test_worker_and_api_on_s3(s3_endpoint, redis_url, tmp_path_factory, hold_models):  # noqa: F811

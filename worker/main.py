@@ -178,6 +178,11 @@ class Worker:
         self.settings = settings or get_settings()
         self.queue = queue or JobQueue(settings=self.settings)
         self.storage = storage or get_storage(self.settings)
+        # Mesh hulls decomposed by any worker are kept in the result store's shared
+        # area, so a mesh is decomposed once for all workers, not once per host.
+        from services.meshes import use_shared_hull_store
+
+        use_shared_hull_store(self.storage)
         self.run_job = run_job or load_pipeline(self.settings.pipeline)
         self.name = name or f"{socket.gethostname()}-{os.getpid()}"
         self._stopping = threading.Event()
