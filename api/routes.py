@@ -16,6 +16,7 @@ from api import service
 from api.auth import require_api_key
 from services.queue import AsyncJobQueue
 from services.storage import result_name
+from services.storage import scene_name as stored_scene_name
 from services.schemas import (
     JobList,
     JobRecord,
@@ -134,7 +135,7 @@ async def _exported_clip(queue, storage, job_id: str, fmt: str) -> tuple[service
     src_fmt = "npz" if "npz" in stored or "json" not in stored else "json"
     src = await service.get_clip(queue, storage, job_id, src_fmt)  # status checks: 404 / 409
     prefix = raw["result_prefix"]
-    scene_name = f"{prefix}/scene.json"
+    scene_name = stored_scene_name(prefix)
     if not await run_in_threadpool(storage.exists, job_id, scene_name):
         scene_name = None
     name = result_name(prefix, fmt if scene_name else f"noscene.{fmt}")

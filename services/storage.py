@@ -32,6 +32,11 @@ _NAME_PART = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.\-]{0,127}$")
 SHARED_AREA = "_shared"
 
 
+def scene_name(attempt_token: str) -> str:
+    """Object name of the scene a job's clip was made in, stored beside the clip."""
+    return f"{attempt_token}/scene.json"
+
+
 def result_name(attempt_token: str, fmt: str) -> str:
     """Object name of a job's clip in one format; each attempt writes under its own
     token and the job record names the token of the completion that won."""

@@ -55,7 +55,7 @@ from services.errors import InputError, JobCanceled, JobTimeout
 from services.queue import Delivery, JobQueue
 from services.batches import load_job_request
 from services.schemas import JobResult, field_errors_from_pydantic
-from services.storage import Storage, get_storage, result_name
+from services.storage import Storage, get_storage, result_name, scene_name
 
 log = logging.getLogger("interscene.worker")
 
@@ -320,7 +320,7 @@ class Worker:
                 # Even if another worker took the entry over ("lost"), a finished
                 # result is offered: the first completion wins, the other is dropped.
                 try:
-                    return self._complete(d, token, result)
+                    return self._complete(d, token, result, scene=req.scene)
                 except redis.RedisError:
                     # Whether the finish landed is unknown: keep the files. If it did
                     # not, the entry is reclaimed and the next winner deletes them.
@@ -358,7 +358,10 @@ class Worker:
             return "retrying" if st == "queued" else st
         return self._fail(d, f"failed after {attempt} attempt(s): {msg}")
 
-    def _complete(self, d: Delivery, token: str, result: Any) -> str:
+    def _complete(self, d: Delivery, token: str, result: Any, scene: Any = None) -> str:
+        """Store the attempt's files under `token`, with the job's scene beside them
+        (`<token>/scene.json`: GLB and MP4 made later from the clip draw its furniture),
+        then finish the job; the first completion wins."""
         files = getattr(result, "files", None)
         metrics = getattr(result, "metrics", None)
         error = getattr(result, "error", None)
@@ -370,6 +373,8 @@ class Worker:
                 raise ValueError(f"bad result format name {fmt!r}")
             self.storage.put(d.job_id, result_name(token, fmt), bytes(data))
             stored.append(fmt)
+        if scene is not None and stored:
+            self.storage.put(d.job_id, scene_name(token), scene.model_dump_json(exclude_none=True).encode())
         outcome = "failed" if error else "succeeded"
         if outcome == "succeeded" and not stored:
             outcome, error = "failed", "the pipeline produced no result files"
