@@ -162,3 +162,20 @@ def queue(service_env):
     q.ensure_group()
     yield q
     q.close()
+
+
+@pytest.fixture
+def mesh_dirs(tmp_path, monkeypatch):
+    """A fresh mesh root and hull cache for one test, the default mesh limits, and
+    empty in-process mesh and seat memos."""
+    from services import meshes
+
+    root = tmp_path / "meshes"
+    root.mkdir()
+    monkeypatch.setenv("INTERSCENE_MESH_ROOT", str(root))
+    monkeypatch.setenv("INTERSCENE_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.delenv("INTERSCENE_MESH_MAX_BYTES", raising=False)
+    monkeypatch.delenv("INTERSCENE_MESH_MAX_FACES", raising=False)
+    meshes._LOADED.clear()
+    meshes._SEATS.clear()
+    return root

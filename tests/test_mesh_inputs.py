@@ -118,13 +118,8 @@ IDLE = {"actions": [{"do": "idle", "seconds": 1.0}]}
 
 
 @pytest.fixture(autouse=True)
-def _mesh_dirs(tmp_path, monkeypatch):
-    root = tmp_path / "meshes"
-    root.mkdir()
-    monkeypatch.setenv("INTERSCENE_MESH_ROOT", str(root))
-    monkeypatch.setenv("INTERSCENE_CACHE_DIR", str(tmp_path / "cache"))
-    M._LOADED.clear()
-    M._SEATS.clear()
+def _mesh_dirs(mesh_dirs):
+    return mesh_dirs
     return root
 
 

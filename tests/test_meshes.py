@@ -12,15 +12,8 @@ from services.furniture import build_furniture, default_dims
 
 
 @pytest.fixture(autouse=True)
-def _dirs(tmp_path, monkeypatch):
-    root = tmp_path / "meshes"
-    root.mkdir()
-    monkeypatch.setenv("INTERSCENE_MESH_ROOT", str(root))
-    monkeypatch.setenv("INTERSCENE_CACHE_DIR", str(tmp_path / "cache"))
-    monkeypatch.delenv("INTERSCENE_MESH_MAX_BYTES", raising=False)
-    monkeypatch.delenv("INTERSCENE_MESH_MAX_FACES", raising=False)
-    M._LOADED.clear()
-    return root
+def _dirs(mesh_dirs):
+    return mesh_dirs
 
 
 def b64(mesh: trimesh.Trimesh, fmt: str) -> dict:
