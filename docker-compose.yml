@@ -45,14 +45,6 @@ services:
       timeout: 5s
       retries: 5
 
-  # The path planner as an HTTP service (interscene planner); the worker plans
-  # in-process today, so this one serves other clients.
-  planner:
-    <<: *app
-    command: ["interscene", "planner", "--host", "0.0.0.0", "--port", "8001"]
-    expose:
-      - "8001"
-
   worker:
     <<: *app
     command: ["interscene", "worker"]
