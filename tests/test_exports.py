@@ -654,6 +654,93 @@ def test_mp4_rejects_bad_options():
             export_bytes(clip, None, "mp4", resolution=res)
     with pytest.raises(ExportError, match="fps"):
         export_bytes(clip, None, "mp4", resolution="64x64", fps=0.5)
+    with pytest.raises(ExportError, match="quality"):
+        export_bytes(clip, None, "mp4", resolution="64x64", quality="best")
+
+
+def decode_all(path: Path, w: int, h: int) -> np.ndarray:
+    from services.exports.video import ffmpeg_exe
+
+    r = subprocess.run([ffmpeg_exe(), "-v", "error", "-i", str(path), "-f", "rawvideo", "-pix_fmt", "rgb24",
+                        "pipe:1"], capture_output=True, timeout=120)
+    assert r.returncode == 0, r.stderr.decode()
+    assert len(r.stdout) % (w * h * 3) == 0
+    return np.frombuffer(r.stdout, np.uint8).reshape(-1, h, w, 3)
+
+
+def test_mp4_fast_path_has_every_frame_at_the_requested_size(tmp_path, has_ffmpeg):
+    """The default (quality="fast": one renderer, raw frames piped to ffmpeg): the
+    requested size, one sample and one decoded frame per output time, and each
+    decoded frame is the one rendered for its time. The character jumps between
+    three places frame by frame, so a dropped, doubled or reordered frame puts it in
+    the wrong place from there on even if the count came out right."""
+    from services.exports.video import clip_to_mp4, render_clip
+
+    n, w, h = 31, 320, 180
+    q = walking_qpos(n)
+    q[:, 0] = 0.7 * (np.arange(n) % 3)
+    clip = clip_from_qpos(q, 30.0)
+    data = clip_to_mp4(clip, None, (w, h), 30.0)
+    assert data == export_bytes(clip, None, "mp4", resolution=f"{w}x{h}", fps=30)  # the default path, deterministic
+    info = mp4_video_info(data)
+    assert info["codec"] == "avc1" and (info["width"], info["height"]) == (w, h) and info["samples"] == n
+    assert info["duration_s"] == pytest.approx(n / 30.0, abs=1.01 / 30.0)
+    p = tmp_path / "fast.mp4"
+    p.write_bytes(data)
+    dec = decode_all(p, w, h).astype(np.int16)
+    ref = np.stack(list(render_clip(clip, None, (w, h), 30.0))).astype(np.int16)
+    assert len(dec) == len(ref) == n
+    # Compare where the character is in some frame (the floor is the same in all).
+    moving = (np.abs(ref - np.median(ref, axis=0)).max(axis=-1) > 40).any(axis=0)
+    assert 0.02 < moving.mean() < 0.5
+    err = np.array([np.abs(ref[:, moving] - d[moving]).mean(axis=(1, 2)) for d in dec])  # decoded x rendered
+    for i in range(n):
+        others = [err[i, j] for j in (i - 1, i + 1) if 0 <= j < n]
+        assert err[i, i] < 0.6 * min(others), (i, err[i, max(0, i - 1):i + 2])
+    # Frames rendered in one pass (one context; the path and target markers kept while
+    # they stay) are the frames rendered one at a time.
+    walk, scene = walking_clip(30), Scene.model_validate(SCENE)
+    seq = list(render_clip(walk, scene, (w, h), 30.0))
+    for i in (3, 14, 15, 29):  # the walk's path and disc, then the chair's ball
+        single = next(render_clip(walk, scene, (w, h), 30.0, frames=[i]))
+        assert np.abs(single.astype(np.int16) - seq[i]).mean() < 0.01, i
+
+
+def test_fast_floor_is_the_infinite_floor(monkeypatch):
+    """The fast renderer draws an infinite floor as a few quads (services.render.
+    _finite_floor): the same picture as MuJoCo's 200 x 200 grid, checker in place."""
+    import services.render as R
+    from services.exports.video import render_clip
+
+    clip = walking_clip(30)
+    scene = Scene.model_validate(SCENE)
+    fast = next(render_clip(clip, scene, (320, 180), 30.0, frames=[12])).astype(np.int16)
+    monkeypatch.setattr(R, "_finite_floor", lambda model: None)
+    grid = next(render_clip(clip, scene, (320, 180), 30.0, frames=[12])).astype(np.int16)
+    assert np.abs(fast - grid).mean() < 0.3
+
+
+def test_mp4_full_quality_is_the_previous_look(has_ffmpeg):
+    """quality="full" keeps what the exports drew before (shadows, the model's
+    multisampling and tessellation); "fast" turns those off."""
+    from services.render import FrameRenderer
+
+    clip = walking_clip(12)
+    data = export_bytes(clip, Scene.model_validate(SCENE), "mp4", resolution="96x54", quality="full")
+    info = mp4_video_info(data)
+    assert (info["width"], info["height"], info["samples"]) == (96, 54, 12)
+    base = H.build_model()
+    for quality in ("full", "fast"):
+        m = H.build_model()
+        with FrameRenderer(m, 96, 54, quality=quality) as r:
+            q = m.vis.quality
+            if quality == "full":
+                assert r.shadows and q.offsamples == base.vis.quality.offsamples > 0
+                assert q.numslices == base.vis.quality.numslices and (m.geom_size == base.geom_size).all()
+            else:
+                assert not r.shadows and q.offsamples == 0
+                assert (m.vis.global_.offwidth, m.vis.global_.offheight) == (96, 54)
+            assert r.render().shape == (54, 96, 3)
 
 
 def test_camera_frames_the_character_and_the_target():
@@ -716,6 +803,21 @@ def test_cli_export(tmp_path, capsys):
     assert "cannot read the clip" in err and "cannot read the scene" in err and "resolution" in err
     with pytest.raises(SystemExit):
         main(["export", str(clip_path), "--format", "fbx"])
+
+
+def test_cli_export_mp4_quality(tmp_path, has_ffmpeg):
+    from interscene.cli import main
+
+    clip_path = tmp_path / "c.npz"
+    clip_path.write_bytes(walking_clip(12).to_npz_bytes())
+    for quality in ("fast", "full"):
+        out = tmp_path / f"{quality}.mp4"
+        assert main(["export", str(clip_path), "--format", "mp4", "--resolution", "64x36", "--quality", quality,
+                     "-q", "-o", str(out)]) == 0
+        info = mp4_video_info(out.read_bytes())
+        assert (info["width"], info["height"], info["samples"]) == (64, 36, 12)
+    with pytest.raises(SystemExit):
+        main(["export", str(clip_path), "--format", "mp4", "--quality", "best"])
 
 
 def test_synthesize_formats_writes_exports(tmp_path, monkeypatch):
@@ -793,6 +895,11 @@ def test_api_serves_converted_clips_and_caches_them(client, has_ffmpeg):
     job_id = client.post("/v1/jobs", json=req).json()["id"]
     clip = walking_clip(20)
     assert _finish_job(job_id, {"npz": clip.to_npz_bytes()}) == "succeeded"
+    # The worker stores the job's scene beside its clip; a result stored without it
+    # (from before workers did) still converts, without the objects.
+    stored = LocalStorage(get_settings().storage_dir)
+    (scene_obj,) = [n for n in stored.list(job_id) if n.endswith("/scene.json")]
+    stored.delete(job_id, scene_obj)
     r = client.get(f"/v1/jobs/{job_id}/clip?format=bvh")
     assert r.status_code == 200, r.text
     assert parse_bvh(r.text)["frames"].shape[0] == 20 and r.headers["x-export-scene"] == "absent"

@@ -3,10 +3,12 @@
 - `export_bytes(clip, scene, fmt, **options) -> bytes` for fmt in npz | json | bvh | glb | mp4
 - `write_formats(clip, scene, out_dir, formats, **options) -> {fmt: path}` writes clip.<fmt>
 - `export_cli(...)`: `interscene export CLIP.npz --format bvh|glb|mp4|json|npz [--scene SCENE.json]
-  [-o OUT] [--resolution 640x360] [--fps 30]`
+  [-o OUT] [--resolution 640x360] [--fps 30] [--quality fast|full]`
 
 Options: bvh `scale` (1 = metres, 100 = centimetres); glb `floor` (bool); mp4
-`resolution` ("640x360" or (w, h)) and `fps`. The scene (services.schemas.Scene, a
+`resolution` ("640x360" or (w, h)), `fps` and `quality` ("fast", the default: no
+shadows or multisampling; "full": shadows and 4x multisampling, several times slower
+on a CPU). The scene (services.schemas.Scene, a
 dict, JSON or a path; may be None) adds the objects to GLB and MP4; BVH ignores it.
 
 Axes, units and rotation order (BVH and GLB alike): y up, metres. Our world is z up
@@ -49,7 +51,7 @@ def export_bytes(clip, scene: Any, fmt: str, **options: Any) -> bytes:
         from services.exports.video import DEFAULT_FPS, DEFAULT_RESOLUTION, clip_to_mp4
 
         return clip_to_mp4(clip, scene, resolution=options.get("resolution") or DEFAULT_RESOLUTION,
-                           fps=options.get("fps") or DEFAULT_FPS)
+                           fps=options.get("fps") or DEFAULT_FPS, quality=options.get("quality") or "fast")
     raise ExportError(f"unknown format {fmt!r}; one of {', '.join(FORMATS)}")
 
 
@@ -85,7 +87,7 @@ def write_formats(clip, scene: Any, out_dir: str | Path, formats: str | Iterable
 
 
 def export_cli(clip_path: str, fmt: str, scene_path: str | None = None, out: str | None = None,
-               resolution: str = "640x360", fps: float = 30.0, quiet: bool = False) -> int:
+               resolution: str = "640x360", fps: float = 30.0, quiet: bool = False, quality: str = "fast") -> int:
     """`interscene export`: 0 written, 2 bad input (unreadable clip/scene, bad options),
     3 the export itself failed (e.g. no ffmpeg)."""
     import time
@@ -114,10 +116,10 @@ def export_cli(clip_path: str, fmt: str, scene_path: str | None = None, out: str
         return 2
     t0 = time.perf_counter()
     try:
-        data = export_bytes(clip, scene, fmt, resolution=resolution, fps=fps)
+        data = export_bytes(clip, scene, fmt, resolution=resolution, fps=fps, quality=quality)
     except ExportError as exc:
         print(f"error: {exc}", file=err)
-        return 2 if ("resolution" in str(exc) or "fps" in str(exc)) else 3
+        return 2 if any(k in str(exc) for k in ("resolution", "fps", "quality")) else 3
     dest.parent.mkdir(parents=True, exist_ok=True)
     dest.write_bytes(data)
     if not quiet:

@@ -10,10 +10,25 @@ target changes). The target is marked by a green disc, the path being walked by 
 thin line on the floor. Tall objects (walls) are drawn translucent so they never hide
 the character.
 
-ffmpeg: the one on PATH, else the binary of the `imageio-ffmpeg` wheel.
+Speed (`quality`, see services.render): "fast", the default, draws without shadows or
+multisampling, with a coarse floor and fewer facets (the same picture otherwise: the
+checker stays in place, the walls stay translucent); "full" is the previous look
+(shadows, 4x multisampling), several times slower on a CPU. Per clip one renderer
+(GL context, mjrContext, scene) draws every frame into one buffer, which goes raw
+into ffmpeg's stdin bottom row first (ffmpeg's vflip turns it without a copy), in
+blue-green-red order where there is no multisampling (ffmpeg's bgr24 -> yuv420p is
+its fast unscaled path; 0.9 dB less RGB PSNR than rgb24's filtered chroma, SSIM
+0.979 either way); the path and target markers are rebuilt only when they change.
+On one core (Mesa llvmpipe) a 30 s clip at 640x360, 30 fps takes 12-16 s, encode
+included, where the previous settings took 130-210 s (bench/bench_video.py).
+
+ffmpeg: the one on PATH, else the binary of the `imageio-ffmpeg` wheel; for "fast"
+x264 preset superfast with a 10-frame lookahead and macroblock tree on one thread
+(the SSIM of veryfast for 11 % more bytes), for "full" veryfast on two threads.
 """
 from __future__ import annotations
 
+import itertools
 import math
 import os
 import shutil
@@ -193,54 +208,68 @@ def _render_model(scene):
     return model, sm
 
 
-def _add_geom(scn, gtype, size, pos, mat, rgba) -> None:
+_IDENTITY = np.eye(3).ravel()
+_ZERO3 = np.zeros(3)
+_PATH_RGBA = np.array([0.15, 0.45, 0.95, 0.8], np.float32)
+_DISC_RGBA = np.array([0.1, 0.8, 0.25, 0.65], np.float32)
+_BALL_RGBA = np.array([0.1, 0.8, 0.25, 0.7], np.float32)
+_DISC_SIZE = np.array([0.2, 0.004, 0.0])
+_BALL_SIZE = np.array([0.05, 0.05, 0.05])
+
+
+def _add_markers(scn, target: np.ndarray | None, segments: list | None) -> None:
+    """The walked path (`segments`: (from, to) points on the floor) and the target."""
     import mujoco
 
-    if scn.ngeom >= scn.maxgeom:
-        return
-    mujoco.mjv_initGeom(scn.geoms[scn.ngeom], gtype, np.asarray(size, float), np.asarray(pos, float),
-                        np.asarray(mat, float).ravel(), np.asarray(rgba, np.float32))
-    scn.ngeom += 1
-
-
-def _add_markers(scn, target: np.ndarray | None, path: np.ndarray | None) -> None:
-    import mujoco
-
-    if path is not None and len(path) >= 2:
-        for a, b in zip(path[:-1], path[1:]):
+    if segments:
+        for a, b in segments:
             if scn.ngeom >= scn.maxgeom:
                 break
-            mujoco.mjv_initGeom(scn.geoms[scn.ngeom], mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3),
-                                np.eye(3).ravel(), np.array([0.15, 0.45, 0.95, 0.8], np.float32))
-            mujoco.mjv_connector(scn.geoms[scn.ngeom], mujoco.mjtGeom.mjGEOM_CAPSULE, 0.012,
-                                 np.array([a[0], a[1], 0.012]), np.array([b[0], b[1], 0.012]))
+            g = scn.geoms[scn.ngeom]
+            mujoco.mjv_initGeom(g, mujoco.mjtGeom.mjGEOM_CAPSULE, _ZERO3, _ZERO3, _IDENTITY, _PATH_RGBA)
+            mujoco.mjv_connector(g, mujoco.mjtGeom.mjGEOM_CAPSULE, 0.012, a, b)
             scn.ngeom += 1
-    if target is not None and np.isfinite(target).all():
+    if target is not None and np.isfinite(target).all() and scn.ngeom < scn.maxgeom:
         if target[2] < 0.05:  # a place on the floor: a disc
-            _add_geom(scn, mujoco.mjtGeom.mjGEOM_CYLINDER, (0.2, 0.004, 0.0), (target[0], target[1], 0.005),
-                      np.eye(3), (0.1, 0.8, 0.25, 0.65))
+            mujoco.mjv_initGeom(scn.geoms[scn.ngeom], mujoco.mjtGeom.mjGEOM_CYLINDER, _DISC_SIZE,
+                                np.array([target[0], target[1], 0.005]), _IDENTITY, _DISC_RGBA)
         else:  # a seat: a small ball just above it
-            _add_geom(scn, mujoco.mjtGeom.mjGEOM_SPHERE, (0.05, 0.05, 0.05), (target[0], target[1], target[2] + 0.08),
-                      np.eye(3), (0.1, 0.8, 0.25, 0.7))
+            mujoco.mjv_initGeom(scn.geoms[scn.ngeom], mujoco.mjtGeom.mjGEOM_SPHERE, _BALL_SIZE,
+                                np.array([target[0], target[1], target[2] + 0.08]), _IDENTITY, _BALL_RGBA)
+        scn.ngeom += 1
 
 
-def render_clip(clip, scene: Any = None, resolution: Any = DEFAULT_RESOLUTION, fps: float = DEFAULT_FPS,
-                frames: Any = None, markers: bool = True, shadows: bool = True):
-    """Yield RGB frames (H, W, 3) uint8 of the clip rendered in the scene, at `fps`
-    (resampled from the clip's own rate). `frames`: only these output frame indices."""
+def _path_segments(clip) -> list[list[tuple[np.ndarray, np.ndarray]]]:
+    """Per clip path its (from, to) segment end points, 12 mm above the floor."""
+    out = []
+    for p in clip.paths:
+        pts = np.asarray(p.get("points", []), float).reshape(-1, 2)
+        out.append([(np.array([a[0], a[1], 0.012]), np.array([b[0], b[1], 0.012])) for a, b in zip(pts[:-1], pts[1:])])
+    return out
+
+
+def _raw_frames(clip, scene: Any, resolution: Any, fps: float, frames: Any, markers: bool, shadows: bool | None,
+                quality: str, bgr: bool = False, order: list | None = None):
+    """Yield (index, buffer): the frame drawn into one reused (H, W, 3) buffer,
+    bottom row first (OpenGL's order). Everything per clip is set up once. `bgr`:
+    blue, green, red if the renderer can (the channel order goes into `order`)."""
     import mujoco
+
+    from services.render import FrameRenderer, check_quality
 
     clip = check_clip(clip)
     w, h = parse_resolution(resolution)
     fps = float(fps)
     if not (math.isfinite(fps) and 1.0 <= fps <= 120.0):
         raise ExportError(f"fps must be between 1 and 120, got {fps!r}")
+    try:
+        quality = check_quality(quality)
+    except ValueError as exc:
+        raise ExportError(str(exc)) from None
     scene = load_scene(scene)
     model, sm = _render_model(scene)
     model.vis.headlight.ambient[:] = (0.35, 0.35, 0.35)
     model.vis.headlight.diffuse[:] = (0.45, 0.45, 0.45)
-    model.vis.global_.offwidth = max(int(model.vis.global_.offwidth), w)
-    model.vis.global_.offheight = max(int(model.vis.global_.offheight), h)
     t_src = frame_times(clip)
     t_out = output_times(clip, fps)
     qpos = resample_qpos(clip.qpos, t_src, t_out)
@@ -252,50 +281,138 @@ def render_clip(clip, scene: Any = None, resolution: Any = DEFAULT_RESOLUTION, f
 
     lookat, dist, az = at(track["lookat"]), at(track["distance"]), at(track["azimuth"])
     nearest = np.clip(np.searchsorted(t_src, t_out - 0.5 / clip.fps), 0, len(t_src) - 1)
+    target, path_of = track["target"], track["path_of"]
+    segments = _path_segments(clip) if markers else []
     idx = range(len(t_out)) if frames is None else [int(i) for i in frames if 0 <= int(i) < len(t_out)]
     data = mujoco.MjData(model)
     cam = mujoco.MjvCamera()
     cam.type = mujoco.mjtCamera.mjCAMERA_FREE
-    with mujoco.Renderer(model, h, w) as renderer:
-        opt = mujoco.MjvOption()
+    cam.elevation = ELEVATION_DEG
+    kinematics = mujoco.mj_kinematics
+    qpos_view = data.qpos[:H.QPOS_SIZE]
+    with FrameRenderer(model, w, h, quality=quality, shadows=shadows, bgr=bgr) as renderer:
+        if order is not None:
+            order.append(renderer.order)
+        scn = renderer.scene
+        last_key, last_n = None, 0
         for i in idx:
-            data.qpos[:H.QPOS_SIZE] = qpos[i]
-            mujoco.mj_kinematics(model, data)
+            qpos_view[:] = qpos[i]
+            kinematics(model, data)
             cam.lookat[:] = lookat[i]
-            cam.distance = float(dist[i])
-            cam.azimuth = float(az[i])
-            cam.elevation = ELEVATION_DEG
-            renderer.update_scene(data, cam, scene_option=opt)
-            scn = renderer.scene
-            scn.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = bool(shadows)
-            scn.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
+            cam.distance = dist[i]
+            cam.azimuth = az[i]
+            renderer.update(data, cam)
             if markers:
+                # mjv_updateScene writes only the geoms it counts: the markers of the
+                # previous frame are still there past them, and are reused while the
+                # path and target stay (building them is most of the Python per frame).
                 k = nearest[i]
-                pi = int(track["path_of"][k])
-                path = np.asarray(clip.paths[pi]["points"], float).reshape(-1, 2) if pi >= 0 else None
-                _add_markers(scn, track["target"][k], path)
-            yield renderer.render().copy()
+                pi = int(path_of[k])
+                key = (scn.ngeom, pi, target[k].tobytes())
+                if key == last_key:
+                    scn.ngeom += last_n
+                else:
+                    _add_markers(scn, target[k], segments[pi] if pi >= 0 else None)
+                    last_key, last_n = key, scn.ngeom - key[0]
+            yield i, renderer.render()
+
+
+def render_clip(clip, scene: Any = None, resolution: Any = DEFAULT_RESOLUTION, fps: float = DEFAULT_FPS,
+                frames: Any = None, markers: bool = True, shadows: bool | None = None, quality: str = "fast"):
+    """Yield RGB frames (H, W, 3) uint8 of the clip rendered in the scene, at `fps`
+    (resampled from the clip's own rate). `frames`: only these output frame indices.
+    `quality`: "fast" (no shadows, no multisampling; see services.render) or "full"
+    (shadows, 4x multisampling); `shadows` overrides the quality's choice."""
+    gen = _raw_frames(clip, scene, resolution, fps, frames, markers, shadows, quality)
+    try:
+        for _, buf in gen:
+            yield buf[::-1].copy()
+    finally:
+        gen.close()
+
+
+# x264 per quality: "fast" is preset superfast with veryfast's 10-frame lookahead and
+# macroblock tree (superfast alone turns both off and doubles the file): the same
+# SSIM as veryfast (0.979 on a living-room clip) for 11 % more bytes and a third less
+# CPU; one thread. "full" is the previous encoder: veryfast on two threads.
+ENCODERS = {"fast": ("superfast", "rc-lookahead=10:mbtree=1", 1), "full": ("veryfast", None, 2)}
+
+
+def _ffmpeg_command(exe: str, w: int, h: int, fps: float, out: str, crf: int, preset: str, threads: int,
+                    x264_params: str | None = None, pix_fmt: str = "rgb24") -> list[str]:
+    """ffmpeg reading raw frames (rgb24 or bgr24), bottom row first, from stdin (vflip
+    turns them the right way up without a copy), writing H.264 yuv420p, +faststart."""
+    return [exe, "-hide_banner", "-loglevel", "error", "-nostdin", "-y", "-threads", str(threads),
+            "-filter_threads", str(threads), "-f", "rawvideo", "-pix_fmt", pix_fmt, "-s", f"{w}x{h}",
+            "-framerate", f"{float(fps):g}", "-i", "pipe:0", "-an", "-vf", "vflip", "-c:v", "libx264",
+            "-preset", preset, *(["-x264-params", x264_params] if x264_params else []), "-crf", str(int(crf)),
+            "-threads", str(threads), "-pix_fmt", "yuv420p", "-movflags", "+faststart", out]
+
+
+def _grow_pipe(f, size: int) -> None:
+    """Let the pipe hold a whole frame, up to 1 MiB (Linux's default limit for
+    unprivileged processes): fewer wake-ups of the writer and of ffmpeg."""
+    try:
+        import fcntl
+
+        fcntl.fcntl(f.fileno(), getattr(fcntl, "F_SETPIPE_SZ", 1031), min(int(size), 1 << 20))
+    except (OSError, ImportError, ValueError):
+        pass
 
 
 def clip_to_mp4(clip, scene: Any = None, resolution: Any = DEFAULT_RESOLUTION, fps: float = DEFAULT_FPS,
-                crf: int = 23, preset: str = "veryfast") -> bytes:
-    """The clip as an H.264 MP4 (yuv420p, +faststart) of `resolution` at `fps`."""
+                crf: int = 23, preset: str | None = None, quality: str = "fast", threads: int | None = None,
+                shadows: bool | None = None) -> bytes:
+    """The clip as an H.264 MP4 (yuv420p, +faststart) of `resolution` at `fps`.
+
+    Frames go raw through ffmpeg's stdin (no images on disk), drawn by one renderer
+    for the whole clip into one buffer. `quality` "fast" (the default: no shadows, no
+    multisampling, x264 preset "superfast" with a 10-frame lookahead on one thread)
+    or "full" (the previous look and encoder: shadows, 4x multisampling, preset
+    "veryfast" on 2 threads); `preset` and `threads` override the encoder's."""
+    from services.render import check_quality
+
     w, h = parse_resolution(resolution)
+    try:
+        quality = check_quality(quality)
+    except ValueError as exc:
+        raise ExportError(str(exc)) from None
+    enc_preset, x264_params, enc_threads = ENCODERS[quality]
+    if preset and preset != enc_preset:
+        x264_params = None  # the lookahead settings belong to the default preset
+    preset = preset or enc_preset
+    threads = int(threads) if threads else enc_threads
     exe = ffmpeg_exe()
-    frames = render_clip(clip, scene, (w, h), fps)
+    # BGR where the renderer can: ffmpeg's bgr24 -> yuv420p conversion is the faster one.
+    order: list[str] = []
+    frames = _raw_frames(clip, scene, (w, h), fps, None, True, shadows, quality, bgr=True, order=order)
     with tempfile.TemporaryDirectory(prefix="interscene-mp4-") as d:
         out = os.path.join(d, "clip.mp4")
-        cmd = [exe, "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24",
-               "-s", f"{w}x{h}", "-framerate", f"{float(fps):g}", "-i", "pipe:0", "-an", "-c:v", "libx264",
-               "-preset", preset, "-crf", str(int(crf)), "-pix_fmt", "yuv420p", "-movflags", "+faststart",
-               "-threads", "2", out]
-        proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         try:
-            for img in frames:
-                proc.stdin.write(np.ascontiguousarray(img).tobytes())
+            first = next(frames, None)  # sets up the renderer (and checks the options) before ffmpeg starts
+            if first is None:
+                raise ExportError("the clip has no frames to render")
+            pix_fmt = "bgr24" if order and order[0] == "bgr" else "rgb24"
+            proc = subprocess.Popen(_ffmpeg_command(exe, w, h, fps, out, crf, preset, threads, x264_params, pix_fmt),
+                                    stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                    bufsize=0)
+        except BaseException:
+            frames.close()
+            raise
+        _grow_pipe(proc.stdin, w * h * 3)
+        write = proc.stdin.write
+        try:
+            for _, buf in itertools.chain((first,), frames):
+                view = memoryview(buf).cast("B")
+                while view:  # an unbuffered pipe may take part of a frame
+                    n = write(view)
+                    view = view[n:]
             proc.stdin.close()
-        except BrokenPipeError:
-            pass
+        except BrokenPipeError:  # ffmpeg stopped: its message says why
+            try:
+                proc.stdin.close()
+            except OSError:
+                pass
         except BaseException:
             proc.kill()
             proc.wait()
@@ -311,14 +428,14 @@ def clip_to_mp4(clip, scene: Any = None, resolution: Any = DEFAULT_RESOLUTION, f
 
 
 def contact_sheet(clip, scene: Any = None, count: int = 8, resolution: Any = (320, 180), columns: int = 4,
-                  fps: float = DEFAULT_FPS) -> np.ndarray:
+                  fps: float = DEFAULT_FPS, quality: str = "fast") -> np.ndarray:
     """`count` evenly spaced frames of the video as one image (for looking at a clip)."""
     from services.render import contact_sheet as sheet
 
     clip = check_clip(clip)
     n = len(output_times(clip, fps))
     picks = np.unique(np.linspace(0, n - 1, max(1, count)).round().astype(int))
-    images = list(render_clip(clip, scene, resolution, fps, frames=picks))
+    images = list(render_clip(clip, scene, resolution, fps, frames=picks, quality=quality))
     return sheet(images, columns=columns)
 
 
