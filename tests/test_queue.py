@@ -17,8 +17,14 @@ from services.config import get_settings
 from services.errors import InputError, JobCanceled
 from services.queue import GROUP, IdempotencyConflict, JobQueue
 from services.schemas import JobResult, JobStatus, parse_job_request
-from services.storage import LocalStorage, ObjectNotFound, StorageError, result_name
+from services.storage import LocalStorage, ObjectNotFound, StorageError, result_name, scene_name
 from worker.main import Worker
+
+
+def attempt_files(prefix: str) -> list[str]:
+    """What a worker stores for one attempt of a job with the FakePipeline's files:
+    the clip in both formats and the job's scene beside it."""
+    return sorted([result_name(prefix, "json"), result_name(prefix, "npz"), scene_name(prefix)])
 
 
 def request(seconds: float = 1.0, seed: int = 0, **over):
@@ -151,7 +157,7 @@ def test_success_stores_one_result(service_env, tmp_path):
     assert rec.started_at and rec.finished_at and rec.error is None
     prefix = q.get_raw(job_id)["result_prefix"]
     assert storage.get(job_id, result_name(prefix, "npz")) == b"NPZ\x05"
-    assert len(storage.list(job_id)) == 2
+    assert storage.list(job_id) == attempt_files(prefix)  # the clip files and the scene
     assert q.load_request(job_id) is None  # request payload freed when finished
     assert q.r.ttl(q.job_key(job_id)) > 0  # finished records expire
     assert q.stats() == {"counters": {"submitted": 1, "finished:succeeded": 1}, "stream_length": 0, "pending": 0}
@@ -325,7 +331,7 @@ def test_first_completion_wins(service_env, tmp_path):
     late = Worker(queue=q, storage=storage, run_job=FakePipeline(), name="slow", settings=settings)
     assert late._complete(slow, "1-late", JobResult(files={"npz": b"late", "json": b"{}"})) == "dropped"
     assert q.get_raw(job_id)["result_prefix"] == first["result_prefix"]
-    assert storage.list(job_id) == sorted(result_name(first["result_prefix"], f) for f in ("json", "npz"))
+    assert storage.list(job_id) == attempt_files(first["result_prefix"])
     assert q.stats()["counters"]["finished:succeeded"] == 1
 
 
@@ -349,7 +355,7 @@ def test_a_finish_whose_reply_was_lost_keeps_its_result(service_env, tmp_path):
     assert answers == [(True, "succeeded"), (True, "succeeded")]
     raw = q.get_raw(job_id)
     assert raw["status"] == "succeeded"
-    assert storage.list(job_id) == sorted(result_name(raw["result_prefix"], f) for f in ("json", "npz"))
+    assert storage.list(job_id) == attempt_files(raw["result_prefix"])
     assert q.stats()["counters"]["finished:succeeded"] == 1
 
 
@@ -420,14 +426,14 @@ def test_finish_with_redis_away_keeps_files_for_the_next_attempt(service_env, tm
     with pytest.raises(redis.ConnectionError):
         first.process(cut_off.fetch("first", 50))
     left = storage.list(job_id)
-    assert len(left) == 2 and q.get_raw(job_id)["status"] == "running"
+    assert len(left) == 3 and q.get_raw(job_id)["status"] == "running"
     time.sleep(0.15)
     second = Worker(queue=q, storage=storage, run_job=FakePipeline(), name="second", settings=settings)
     d = q.fetch("second", 50)
     assert d is not None and d.reclaimed and second.process(d) == "succeeded"
     raw = q.get_raw(job_id)
     assert raw["result_prefix"].startswith("2-")
-    assert storage.list(job_id) == sorted(result_name(raw["result_prefix"], f) for f in ("json", "npz"))
+    assert storage.list(job_id) == attempt_files(raw["result_prefix"])
 
 
 def test_lost_lease_stops_the_zombie(service_env, tmp_path):

@@ -107,7 +107,7 @@ def test_worker_and_api_on_s3(s3_endpoint, redis_url, tmp_path_factory, hold_mod
             assert c.get(f"/v1/jobs/{job_id}").json()["status"] == "succeeded"
             st = get_storage()
             names = st.list(job_id)
-            assert sorted(n.split("/")[1] for n in names) == ["clip.json", "clip.npz"]
+            assert sorted(n.split("/")[1] for n in names) == ["clip.json", "clip.npz", "scene.json"]
             assert not (tmp / "results").exists()  # nothing on the local disk
             stored = st.get(job_id, next(n for n in names if n.endswith(".npz")))
             r = c.get(f"/v1/jobs/{job_id}/clip", params={"format": "npz"})  # streamed by the API

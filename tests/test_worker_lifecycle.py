@@ -183,7 +183,8 @@ def _kill_mid_job(procs, sim, extra_env: dict, takeover_s: float):
         assert rec["attempts"] == 2
         files = stored_files(job_id)
         prefixes = {f.split("/")[0] for f in files}
-        assert len(prefixes) == 1 and len(files) == len(rec["formats"]), files  # exactly one result
+        # exactly one result: its clip formats and the scene beside them
+        assert len(prefixes) == 1 and len(files) == len(rec["formats"]) + 1, files
         assert c.get(f"/v1/jobs/{job_id}/clip").status_code == 200
         metrics = c.get("/metrics").text
         assert 'interscene_jobs_finished_total{status="succeeded"} 1.0' in metrics
