@@ -100,6 +100,10 @@ class BatchedEnv:
         self._control = np.zeros((num_envs, H.SUBSTEPS, self.model.nu))
         self._out = np.zeros((num_envs, H.SUBSTEPS, self.nstate))
         self._sensors = np.zeros((num_envs, H.SUBSTEPS, self.model.nsensordata))
+        # Each layout group's rollout writes its own contiguous buffers (made once:
+        # step() is the training loop's hot path), scattered back to the env rows.
+        self._group_out = [np.zeros((len(g),) + self._out.shape[1:]) for g in self._groups]
+        self._group_sensors = [np.zeros((len(g),) + self._sensors.shape[1:]) for g in self._groups]
 
     def scratch_data(self, env_index: int) -> mujoco.MjData:
         """An MjData laid out for env `env_index`'s model, for one-off computations."""
@@ -145,9 +149,8 @@ class BatchedEnv:
             self._rollout.rollout(self._group_models[0], self._group_datas[0], state.physics,
                                   self._control, state=self._out, sensordata=self._sensors)
         else:
-            for g, models, datas in zip(self._groups, self._group_models, self._group_datas):
-                out = np.empty((len(g),) + self._out.shape[1:])
-                sensors = np.empty((len(g),) + self._sensors.shape[1:])
+            for g, models, datas, out, sensors in zip(self._groups, self._group_models, self._group_datas,
+                                                      self._group_out, self._group_sensors):
                 self._rollout.rollout(models, datas, state.physics[g], self._control[g],
                                       state=out, sensordata=sensors)
                 self._out[g] = out
