@@ -22,6 +22,7 @@ COPY requirements.lock ./
 RUN pip install --require-hashes --no-deps -r requirements.lock
 COPY pyproject.toml README.md ./
 COPY interscene ./interscene
+COPY simulation ./simulation
 COPY services ./services
 COPY api ./api
 COPY planner ./planner

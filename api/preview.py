@@ -7,7 +7,7 @@ Routes:
                                     web/; no auth: it is a static shell, all data
                                     comes from the authenticated endpoints below)
   GET  /v1/character                the character's bodies and collision geoms
-                                    (services.humanoid), for drawing it
+                                    (simulation.humanoid), for drawing it
   POST /v1/scenes/geometry          a scene's renderable geometry in world
                                     coordinates: furniture as the box/cylinder parts
                                     the simulation uses, boxes, meshes as triangles
@@ -172,7 +172,7 @@ def _r(v, nd: int = 6) -> list[float]:
 
 @lru_cache(maxsize=1)
 def character_doc() -> bytes:
-    from services import humanoid as H
+    from simulation import humanoid as H
 
     bodies = []
     for i, b in enumerate(H.BODIES):
@@ -228,7 +228,7 @@ def _world(points: np.ndarray, position, yaw_deg: float) -> np.ndarray:
 
 
 def _seat_doc(seat) -> dict:
-    from services.furniture import SIT_TARGET_OFFSET
+    from simulation.furniture import SIT_TARGET_OFFSET
 
     return {"center": _r(seat.center, 5), "facing_yaw_deg": round(float(seat.facing_yaw_deg), 4),
             "height": round(float(seat.height), 5), "width": round(float(seat.width), 5),
@@ -246,8 +246,8 @@ def _part_doc(part) -> dict:
 
 
 def _object_geometry(obj, i: int, mesh_mode: str) -> dict:
-    from services import furniture as F
-    from services.scene_model import COLORS
+    from simulation import furniture as F
+    from simulation.scene_model import COLORS
 
     loc = ["scene", "objects", i]
     pos = np.array(obj.pose.position, float)
@@ -279,7 +279,7 @@ def _object_geometry(obj, i: int, mesh_mode: str) -> dict:
         corners = part.corners()
         doc["footprint"] = [_r(p, 5) for p in part.footprint()]
     else:  # mesh
-        from services import meshes as M
+        from simulation import meshes as M
         from services.errors import InputError
 
         asset = M.load_mesh_object(obj, loc)

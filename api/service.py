@@ -88,14 +88,14 @@ async def submit_job(queue: AsyncJobQueue, body: bytes, idempotency_key: str | N
 
 
 async def check_meshes(scene, instructions, *, all_seats: bool = False) -> list[dict]:
-    """The geometry checks of the scene's mesh objects (services.meshes.inspect_scene_meshes:
+    """The geometry checks of the scene's mesh objects (simulation.meshes.inspect_scene_meshes:
     every mesh parsed, the seat of every mesh a sit action uses found and checked), in
     a worker thread: a seat search casts rays over the whole mesh (see "Furniture
     meshes" in the README for the time). Returns one report per mesh object; raises
     SceneValidationError with every problem, at the object's field."""
     if not any(o.kind == "mesh" for o in scene.objects):
         return []
-    from services.meshes import inspect_scene_meshes
+    from simulation.meshes import inspect_scene_meshes
 
     reports, problems = await run_in_threadpool(inspect_scene_meshes, scene, instructions, all_seats=all_seats)
     if problems:

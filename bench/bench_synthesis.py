@@ -36,7 +36,7 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from services import humanoid as H  # noqa: E402
+from simulation import humanoid as H  # noqa: E402
 from services.schemas import Instruction, JobOptions, Scene  # noqa: E402
 from worker import pipeline as PL  # noqa: E402
 
@@ -94,7 +94,7 @@ def profile_step(sim_factory, steps: int = 600) -> dict:
     instrumented run: the parts as the loop runs them)."""
     import mujoco
 
-    from services import observations as O
+    from simulation import observations as O
 
     sim = sim_factory()
     m, d = sim.model, sim.data
@@ -147,7 +147,7 @@ def main(argv=None) -> int:
     ap.add_argument("--keep-going", action="store_true", help="falls do not end the clip")
     ap.add_argument("--profile", action="store_true", help="also print the per-step cost of each part")
     ap.add_argument("--exact", action="store_true",
-                    help="also time the loop with services.observations.body_states (numpy FK) for the body states")
+                    help="also time the loop with simulation.observations.body_states (numpy FK) for the body states")
     ap.add_argument("--check", action="store_true", help="exit 1 when a target is missed")
     args = ap.parse_args(argv)
 

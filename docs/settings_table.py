@@ -36,11 +36,11 @@ if str(REPO) not in sys.path:
 
 # (variable, default as shown, the files that read it (", "-separated), meaning)
 OTHER_VARIABLES: tuple[tuple[str, str, str, str], ...] = (
-    ("INTERSCENE_MESH_ROOT", "(empty)", "services/meshes.py",
+    ("INTERSCENE_MESH_ROOT", "(empty)", "simulation/meshes.py",
      "Root of `{\"path\": ...}` meshes; when set it overrides `INTERSCENE_MESH_DIR`."),
-    ("INTERSCENE_MESH_MAX_BYTES", "`20971520`", "services/meshes.py",
+    ("INTERSCENE_MESH_MAX_BYTES", "`20971520`", "simulation/meshes.py",
      "Largest mesh file or decoded mesh, bytes (20 MiB), checked before parsing."),
-    ("INTERSCENE_MESH_MAX_FACES", "`200000`", "services/meshes.py",
+    ("INTERSCENE_MESH_MAX_FACES", "`200000`", "simulation/meshes.py",
      "Most faces of one mesh, checked from the header where the format allows and after parsing."),
     ("INTERSCENE_API_WORKERS", "`1`", "api/app.py",
      "uvicorn worker processes of `interscene serve`."),
@@ -62,7 +62,7 @@ OTHER_VARIABLES: tuple[tuple[str, str, str, str], ...] = (
      "Directory of the ONNX policies and their `manifest.json`, relative to the working directory."),
     ("INTERSCENE_EXACT_OBS", "(empty)", "worker/pipeline.py",
      "Set and not `0`: observations from the numpy forward kinematics "
-     "(`services.observations.body_states`) instead of MuJoCo's own; slower, same values."),
+     "(`simulation.observations.body_states`) instead of MuJoCo's own; slower, same values."),
     ("INTERSCENE_API_KEY", "(empty)", "interscene/client.py",
      "API key of `interscene.client.Client` / `AsyncClient` and `interscene submit` when none is given."),
     ("INTERSCENE_SERVER", "`http://127.0.0.1:8000`", "interscene/client.py",

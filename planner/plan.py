@@ -22,7 +22,7 @@ from planner.grid import (DEFAULT_BAND, DEFAULT_CELL, DEFAULT_MARGIN, DEFAULT_RA
 from planner.scene import get, object_pose, object_seat, scene_obstacles
 from planner.trajectory import DEFAULT_ACCEL, DEFAULT_DT, DEFAULT_SPEED, Trajectory, timed_trajectory
 from services.errors import InputError
-from services.furniture import Seat
+from simulation.furniture import Seat
 
 DEFAULT_SNAP_RADIUS = 0.5  # how far a blocked start may be moved to the nearest free cell
 DEFAULT_STAND_DISTANCE = 0.55  # standing spot: this far in front of the seat's front edge

@@ -2,8 +2,8 @@
 
 `object_footprints(obj)` gives the world-space convex floor polygons of the part
 of an object inside the character's height band (default z in [0.05, 1.8] m):
-furniture parts (boxes / cylinders from `services.furniture`), boxes, and the
-convex hulls of user meshes (`services.meshes`), each hull cut exactly to the band.
+furniture parts (boxes / cylinders from `simulation.furniture`), boxes, and the
+convex hulls of user meshes (`simulation.meshes`), each hull cut exactly to the band.
 Objects may be plain dicts (scene JSON) or the `services.schemas` models.
 """
 from __future__ import annotations
@@ -17,7 +17,7 @@ import numpy as np
 
 from planner.grid import DEFAULT_BAND
 from services.errors import InputError
-from services.furniture import Furniture, Seat, build_furniture, convex_hull_2d, dims_from_spec, pose_points
+from simulation.furniture import Furniture, Seat, build_furniture, convex_hull_2d, dims_from_spec, pose_points
 
 FURNITURE_KINDS = ("chair", "stool", "sofa")
 
@@ -62,7 +62,7 @@ def object_furniture(obj: Any, loc: Sequence = ()) -> Furniture:
 
 
 def _mesh_asset(obj: Any, loc: Sequence):
-    from services.meshes import load_mesh_object
+    from simulation.meshes import load_mesh_object
 
     return load_mesh_object(obj, loc)
 

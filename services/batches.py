@@ -13,8 +13,8 @@ A batch job's stored request is small: `{"scene_ref": <batch id>, "instruction",
 which keeps the parsed scene per batch in the process, so the scene JSON (with any
 embedded meshes) is read and validated once per worker, not once per job; the
 MuJoCo model and the planner are then cached by the scene's content hash
-(services.scene_model, worker.pipeline), and the meshes' convex decompositions on disk
-(services.meshes, shared by the workers of a host through INTERSCENE_CACHE_DIR).
+(simulation.scene_model, worker.pipeline), and the meshes' convex decompositions on disk
+(simulation.meshes, shared by the workers of a host through INTERSCENE_CACHE_DIR).
 
 Everything about a batch's creation is one Lua script (services.queue._LUA_SUBMIT):
 the jobs, the batch record and the quota reservation happen together or not at all.

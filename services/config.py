@@ -141,7 +141,7 @@ class Settings:
     idempotency_ttl_s: int = 24 * 3600
     list_max_jobs: int = 10_000  # jobs kept in the listing index
     pipeline: str = "worker.pipeline:run_job"  # module:function the worker calls
-    cache_dir: str = "./data/cache"  # mesh hull cache (services.meshes); share it between workers of a host
+    cache_dir: str = "./data/cache"  # mesh hull cache (simulation.meshes); share it between workers of a host
 
     # --- batches ---------------------------------------------------------------
     max_batch_jobs: int = 1000  # jobs one POST /v1/batches may fan out to
@@ -270,7 +270,7 @@ FIELD_HELP: dict[str, str] = {
     "list_max_jobs": "Jobs kept in the job listing index.",
     "pipeline": "`module:function` the worker calls for each job.",
     "cache_dir": "Mesh convex-hull cache directory; share it between the workers of a host "
-                 "(`interscene worker` makes it absolute and sets the variable, which services.meshes reads).",
+                 "(`interscene worker` makes it absolute and sets the variable, which simulation.meshes reads).",
     "max_batch_jobs": "Most jobs one `POST /v1/batches` may fan out to.",
     "s3_bucket": "S3 bucket for results (S3 storage is used when this is set).",
     "s3_prefix": "Key prefix inside the S3 bucket.",

@@ -3,7 +3,7 @@
 Units: metres; z is up; the floor is z = 0; yaw is about +z in degrees, 0 = facing +x,
 counter-clockwise positive. Positions of objects are their base centre on the floor
 (furniture/box) or the mesh's local origin (mesh). What needs a mesh's geometry
-(parsing, units, the floor, its seat) is checked by services.meshes, not here.
+(parsing, units, the floor, its seat) is checked by simulation.meshes, not here.
 
 User-facing models forbid unknown fields and reject non-finite numbers. Size limits
 (objects, actions, path points, base64 bytes) come from `services.config`.
@@ -87,7 +87,7 @@ class Pose(_Strict):
 
 class FurnitureDims(_Strict):
     """Optional overrides; anything left out takes the kind's default from
-    `services.furniture.default_dims(kind)`."""
+    `simulation.furniture.default_dims(kind)`."""
 
     seat_height: _pos(1.5) | None = None
     seat_width: _pos(5.0) | None = None
@@ -213,7 +213,7 @@ def _source_format(source: Any) -> str | None:
 
 class MeshObject(_ObjectBase):
     """A user mesh placed with its origin at pose.position (see "Furniture meshes"
-    in the README and services.meshes)."""
+    in the README and simulation.meshes)."""
 
     kind: Literal["mesh"]
     mesh: MeshSource
@@ -639,7 +639,7 @@ DEFAULT_FOOTPRINT_RADIUS = 0.3
 
 def _default_dim(kind: str, name: str) -> float | None:
     try:
-        from services.furniture import default_dims  # another component; optional
+        from simulation.furniture import default_dims  # another component; optional
     except Exception:
         return None
     try:

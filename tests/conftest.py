@@ -168,7 +168,7 @@ def queue(service_env):
 def mesh_dirs(tmp_path, monkeypatch):
     """A fresh mesh root and hull cache for one test, the default mesh limits, and
     empty in-process mesh and seat memos."""
-    from services import meshes
+    from simulation import meshes
 
     root = tmp_path / "meshes"
     root.mkdir()

@@ -8,8 +8,10 @@ from collections import defaultdict
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-PACKAGES = ("services", "api", "planner", "worker", "training", "interscene")
-RUNTIME = ("services", "api", "planner", "worker")
+PACKAGES = ("simulation", "services", "api", "planner", "worker", "training", "interscene")
+RUNTIME = ("simulation", "services", "api", "planner", "worker")
+# The simulation core sits at the bottom: of ours it may use only these leaf contracts.
+SIMULATION_MAY_IMPORT = {"services.errors", "services.config"}
 
 
 def _modules() -> dict[str, Path]:
@@ -89,6 +91,16 @@ def test_the_runtime_packages_never_import_training():
     assert not bad, f"runtime modules importing training/: {bad}"
 
 
+def test_the_simulation_core_imports_only_itself_and_two_leaf_contracts():
+    graph = import_graph()
+    bad = {m: sorted(t for t in ts if t.split(".")[0] != "simulation" and t not in SIMULATION_MAY_IMPORT)
+           for m, ts in graph.items() if m.split(".")[0] == "simulation"}
+    bad = {m: ts for m, ts in bad.items() if ts}
+    assert not bad, f"simulation/ modules importing higher layers: {bad}"
+    for leaf in SIMULATION_MAY_IMPORT:  # leaves: they import nothing of ours
+        assert not graph[leaf], f"{leaf} imports {sorted(graph[leaf])}"
+
+
 def test_no_import_circles():
     found = cycles(import_graph())
     assert not found, f"modules importing each other in a circle: {found}"
@@ -98,5 +110,5 @@ def test_the_checks_see_a_circle_and_a_wrong_way_import():
     assert cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
     assert cycles({"a": {"b"}, "b": set()}) == []
     graph = import_graph()
-    assert "services.humanoid" in graph["worker.scheduler"]  # the fall rule's one home
+    assert "simulation.humanoid" in graph["worker.scheduler"]  # the fall rule's one home
     assert "training.env" in graph["training.train"]

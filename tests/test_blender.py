@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from services import humanoid as H
+from simulation import humanoid as H
 from services.exports import clip_from_qpos, export_bytes, load_clip
 from services.schemas import Scene
 

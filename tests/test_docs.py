@@ -18,7 +18,7 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 README = REPO / "README.md"
-CODE_PACKAGES = ("services", "worker", "api", "planner", "interscene", "training", "bench")
+CODE_PACKAGES = ("simulation", "services", "worker", "api", "planner", "interscene", "training", "bench")
 VARIABLE = re.compile(r"INTERSCENE_[A-Z0-9_]+")
 MAX_README_LINES = 300
 

@@ -22,7 +22,7 @@ import pytest
 
 import services  # noqa: F401  (sets MUJOCO_GL=egl before mujoco loads)
 import mujoco
-from services import humanoid as H
+from simulation import humanoid as H
 from services.exports import EXPORT_FORMATS, ExportError, clip_from_qpos, export_bytes, load_clip, write_formats
 from services.schemas import Scene
 
@@ -707,9 +707,9 @@ def test_mp4_fast_path_has_every_frame_at_the_requested_size(tmp_path, has_ffmpe
 
 
 def test_fast_floor_is_the_infinite_floor(monkeypatch):
-    """The fast renderer draws an infinite floor as a few quads (services.render.
+    """The fast renderer draws an infinite floor as a few quads (simulation.render.
     _finite_floor): the same picture as MuJoCo's 200 x 200 grid, checker in place."""
-    import services.render as R
+    import simulation.render as R
     from services.exports.video import render_clip
 
     clip = walking_clip(30)
@@ -723,7 +723,7 @@ def test_fast_floor_is_the_infinite_floor(monkeypatch):
 def test_mp4_full_quality_is_the_previous_look(has_ffmpeg):
     """quality="full" keeps what the exports drew before (shadows, the model's
     multisampling and tessellation); "fast" turns those off."""
-    from services.render import FrameRenderer
+    from simulation.render import FrameRenderer
 
     clip = walking_clip(12)
     data = export_bytes(clip, Scene.model_validate(SCENE), "mp4", resolution="96x54", quality="full")
@@ -745,7 +745,7 @@ def test_mp4_full_quality_is_the_previous_look(has_ffmpeg):
 
 def test_camera_frames_the_character_and_the_target():
     from services.exports.video import camera_track
-    from services.scene_model import build_scene_model
+    from simulation.scene_model import build_scene_model
 
     clip = walking_clip(60)
     sm = build_scene_model(Scene.model_validate(SCENE))

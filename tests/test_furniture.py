@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from services.errors import InputError
-from services.furniture import (
+from simulation.furniture import (
     KINDS,
     RANGES,
     FurnitureDims,

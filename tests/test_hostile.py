@@ -342,7 +342,7 @@ def test_wall_clock_limit_fails_the_job_with_a_partial_clip(hostile):
 
 
 def test_inf_in_the_state_fails_with_the_reason_and_a_finite_partial_clip(hold_models):
-    from services.clip import Clip
+    from simulation.clip import Clip
     from services.schemas import Instruction, JobOptions, Scene
     from worker import pipeline as PL
     from worker.policy import PolicySet

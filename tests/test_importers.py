@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from services import humanoid as H
-from services.motion import Motion, lowest_point
-from services.observations import body_states
+from simulation import humanoid as H
+from simulation.motion import Motion, lowest_point
+from simulation.observations import body_states
 from training.motions import generate as G
 from training.motions import importers as I
 from training.motions.build_library import check_clip

@@ -18,9 +18,9 @@ import pytest
 import trimesh
 from PIL import Image
 
-from services import furniture as F
-from services import meshes as M
-from services.clip import Clip
+from simulation import furniture as F
+from simulation import meshes as M
+from simulation.clip import Clip
 
 with warnings.catch_warnings():
     warnings.simplefilter("ignore")

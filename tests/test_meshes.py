@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 import trimesh
 
-from services import meshes as M
+from simulation import meshes as M
 from services.errors import InputError
-from services.furniture import build_furniture, default_dims
+from simulation.furniture import build_furniture, default_dims
 
 
 @pytest.fixture(autouse=True)

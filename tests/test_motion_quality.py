@@ -1,10 +1,10 @@
-"""services.motion_quality: each figure on motions whose answer is known."""
+"""simulation.motion_quality: each figure on motions whose answer is known."""
 import numpy as np
 import pytest
 
-from services import humanoid as H
-from services import motion_quality as MQ
-from services import observations as O
+from simulation import humanoid as H
+from simulation import motion_quality as MQ
+from simulation import observations as O
 
 DT = H.CONTROL_DT
 

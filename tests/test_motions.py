@@ -6,9 +6,9 @@ import math
 import numpy as np
 import pytest
 
-from services import furniture as F
-from services import humanoid as H
-from services.motion import Motion, lowest_point
+from simulation import furniture as F
+from simulation import humanoid as H
+from simulation.motion import Motion, lowest_point
 from training.motion_lib import CLIP_DIR, MotionLibrary
 from training.motions import generate as G
 from training.motions import ik

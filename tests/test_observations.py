@@ -2,8 +2,8 @@
 import mujoco
 import numpy as np
 
-from services import humanoid as H
-from services import observations as O
+from simulation import humanoid as H
+from simulation import observations as O
 
 
 def _random_states(model, n, seed=0):

@@ -12,11 +12,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from services import humanoid as H
-from services import observations as O
-from services.clip import OTHER_FLOOR, Clip, ClipRecorder
+from simulation import humanoid as H
+from simulation import observations as O
+from simulation.clip import OTHER_FLOOR, Clip, ClipRecorder
 from services.errors import InputError, JobCanceled
-from services.scene_model import build_scene_model
+from simulation.scene_model import build_scene_model
 from services.schemas import Instruction, JobOptions, Scene
 from worker import pipeline as PL
 from worker.policy import PolicySet
@@ -312,7 +312,7 @@ def test_cli_writes_clip_and_metrics(follow_policies, tmp_path, capsys):
     metrics = json.loads((out / "metrics.json").read_text())
     assert metrics["status"] == "succeeded" and metrics["seed"] == 1
     assert Clip.from_npz_bytes((out / "clip.npz").read_bytes()).num_frames == metrics["frames"]
-    # motion quality of the whole clip and of each action (services.motion_quality)
+    # motion quality of the whole clip and of each action (simulation.motion_quality)
     assert metrics["motion"]["frames"] == metrics["frames"]
     assert metrics["motion"]["contact_pairs"] > 0 and metrics["motion"]["skating_ratio"] is not None
     assert metrics["actions"][0]["motion"]["frames"] > 0 and "walk_speed_mps" not in metrics["actions"][0]["motion"]

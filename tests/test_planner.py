@@ -17,7 +17,7 @@ from planner.plan import PlanOptions, ScenePlanner, plan_path, plan_to_seat, sta
 from planner.scene import object_footprints, scene_obstacles
 from planner.trajectory import timed_trajectory
 from services.errors import InputError
-from services.furniture import Seat
+from simulation.furniture import Seat
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from services import humanoid as H
-from services import observations as O
+from simulation import humanoid as H
+from simulation import observations as O
 from worker import policy as P
 
 REPO = Path(__file__).resolve().parents[1]

@@ -109,7 +109,7 @@ def test_page_needs_no_key_but_the_data_does(keyed_client):
 
 
 def test_character_is_the_simulated_humanoid(client):
-    from services import humanoid as H
+    from simulation import humanoid as H
 
     doc = client.get("/v1/character").json()
     assert doc["up"] == "z" and doc["quat_order"] == "wxyz"
@@ -148,7 +148,7 @@ def test_geometry_is_the_simulated_scene(client, name):
     same world pose and size."""
     import mujoco
 
-    from services.scene_model import build_scene_model
+    from simulation.scene_model import build_scene_model
     from services.schemas import Scene
 
     scene, instruction = example(name)
@@ -366,8 +366,8 @@ def stand_in_models(d: Path) -> Path:
     import onnx
     from onnx import TensorProto, helper, numpy_helper
 
-    from services import humanoid as H
-    from services import observations as O
+    from simulation import humanoid as H
+    from simulation import observations as O
     from worker.policy import TASK_GOALS
 
     d.mkdir(parents=True, exist_ok=True)

@@ -9,9 +9,9 @@ import mujoco
 import numpy as np
 import pytest
 
-from services import furniture as F
-from services import humanoid as H
-from services import scene_model as SM
+from simulation import furniture as F
+from simulation import humanoid as H
+from simulation import scene_model as SM
 from services.errors import InputError
 from services.schemas import Scene
 

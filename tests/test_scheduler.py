@@ -7,10 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from services import humanoid as H
-from services import observations as O
+from simulation import humanoid as H
+from simulation import observations as O
 from services.errors import InputError
-from services.scene_model import build_scene_model
+from simulation.scene_model import build_scene_model
 from services.schemas import Instruction, Scene
 from worker import scheduler as S
 
@@ -95,7 +95,7 @@ def test_walk_follow_and_idle(world):
     # walk_to a box: next to it, not into it
     _, sm, _ = world
     end = steps[4].leg.trajectory[-1]
-    from services.scene_model import point_polygon_distance
+    from simulation.scene_model import point_polygon_distance
 
     d = point_polygon_distance(end[None], sm.objects["crate"].footprint)[0]
     assert 0.2 < d < 0.5
@@ -340,7 +340,7 @@ def test_follow_path_through_a_box_is_replanned_around_it(world):
     p = sched.paths[-1]
     assert p["kind"] == "replanned" and p["reason"] == "path ahead blocked"
     assert sched._replan_leg is not None
-    from services.scene_model import point_polygon_distance
+    from simulation.scene_model import point_polygon_distance
 
     d = point_polygon_distance(p["trajectory"], sm.objects["crate"].footprint)
     assert d.min() > 0.15  # the new trajectory keeps off the box

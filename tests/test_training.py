@@ -98,7 +98,7 @@ def test_seated_pose_database_round_trip_and_getup_starts(tmp_path):
 def test_sit_actor_starts_from_a_follow_checkpoint(tmp_path):
     """Transfer keeps the character-state pathway: the new actor equals the old one on
     any character state, whatever its own (differently sized) goal inputs say."""
-    from services.observations import CHARACTER_STATE_DIM
+    from simulation.observations import CHARACTER_STATE_DIM
 
     follow = _trainer(FollowTask(), ("locomotion", "idle"), tmp_path / "follow")
     with torch.no_grad():  # a non-trivial source: random weights and statistics
@@ -155,7 +155,7 @@ def test_teacher_path_goes_around_the_seat_and_stops_in_front():
 
 def test_distill_warm_start_fits_the_teacher(tmp_path):
     from training.distill import distill_warm_start
-    from services.observations import CHARACTER_STATE_DIM
+    from simulation.observations import CHARACTER_STATE_DIM
 
     follow = _trainer(FollowTask(), ("locomotion", "idle"), tmp_path / "follow")
     follow.save()
@@ -172,7 +172,7 @@ def test_distill_warm_start_fits_the_teacher(tmp_path):
 def test_distill_with_clips_mixes_in_the_clip_frames(tmp_path):
     from training.bc import bc_dataset
     from training.distill import distill_warm_start
-    from services.observations import CHARACTER_STATE_DIM
+    from simulation.observations import CHARACTER_STATE_DIM
 
     follow = _trainer(FollowTask(), ("locomotion", "idle"), tmp_path / "follow")
     follow.save()
@@ -219,7 +219,7 @@ def test_clip_starts_track_the_rest_of_their_clip(cls):
         np.testing.assert_allclose(ref[i], qpos[i, 7:], atol=1e-5)
     later = task.reference_joints(starts, steps + 10_000)  # held at the clip's last frame
     assert np.isfinite(later[starts >= 0]).all() and np.isnan(later[starts < 0]).all()
-    from services.observations import body_states
+    from simulation.observations import body_states
 
     bs = body_states(qpos, qvel)
     with_pose, *_ = task.evaluate(dict(part), bs, steps + 1, qpos)
@@ -237,7 +237,7 @@ def test_gait_figures_of_the_reference_walk():
     g = gait_stats(walk.qpos[:, None], np.array([walk.num_frames]))
     assert 1.0 < g["cadence_steps_per_s"] < 2.5 and 0.3 < g["step_length_m"] < 0.9, g
     assert g["swing_clearance_m"] > 0.05 and g["stance_slide_mps"] < 0.1 and g["flight_share"] < 0.1, g
-    from services import humanoid as H
+    from simulation import humanoid as H
 
     still = np.repeat(H.standing_qpos()[None, None], 90, axis=0)
     s = gait_stats(still, np.array([90]))
@@ -314,7 +314,7 @@ def test_discriminator_demos_show_every_training_object(cls):
     """The discriminator's reference transitions are conditioned on the same objects
     as the rollouts (each training object, the clips aligned to it), not only on the
     clips' own few seats, and no pair spans the raise of the seated frames."""
-    from services.observations import AMP_FRAME_DIM, OBJECT_FEATURE_DIM
+    from simulation.observations import AMP_FRAME_DIM, OBJECT_FEATURE_DIM
 
     task = cls(objects_per_kind=2)
     demo = task.demo_amp(None)
@@ -350,7 +350,7 @@ def test_lowering_share_starts_in_the_turn_and_lowering():
 def test_hold_seated_starts_run_past_the_iet():
     """With `hold_seated_starts`, an episode that starts seated is not cut by IET
     (it teaches holding the seat); one that starts on the approach still is."""
-    from services import observations as O
+    from simulation import observations as O
 
     task = SitTask(objects_per_kind=1, clip_init_prob=1.0, hold_seated_starts=True, iet_steps=2)
     task.build_models(3)
@@ -382,7 +382,7 @@ def test_config_flag_sets_typed_hyperparameters_and_names_bad_ones():
 def test_sit_discriminator_demos_include_walks_under_standing_start_placements():
     """The sit demos add the library's walks (a `walk_demo_share` of the set), each
     conditioned on a training object 1-5 m away, as the standing starts place it."""
-    from services.observations import AMP_FRAME_DIM, OBJECT_FEATURE_DIM
+    from simulation.observations import AMP_FRAME_DIM, OBJECT_FEATURE_DIM
     from training.motion_lib import MotionLibrary
 
     lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
@@ -400,7 +400,7 @@ def test_sit_discriminator_demos_include_walks_under_standing_start_placements()
 def test_root_tracking_rewards_the_aligned_clip_root():
     """With `root_tracking`, a clip start's imitation reward is highest on the clip's
     own aligned root and falls when the root is turned away or moved."""
-    from services import observations as O
+    from simulation import observations as O
     from training.motion_lib import MotionLibrary
 
     task = SitTask(objects_per_kind=1, clip_init_prob=1.0, root_tracking=True, imitation_weight=1.0)
@@ -556,7 +556,7 @@ def test_route_reward_takes_the_near_bonus_away_from_a_sofa_back():
     paper's reward pays the near bonus there, the route reward does not; walking
     round the sofa pays more than walking into its back; in front of the seat and for
     a stool the two rewards are the same."""
-    from services import observations as O
+    from simulation import observations as O
     from training.tasks.common import PELVIS
     from training.tasks.sit import seat_frame_box
 
@@ -592,7 +592,7 @@ def test_route_reward_takes_the_near_bonus_away_from_a_sofa_back():
 def _rewards_at_offsets(tasks, offsets):
     """Each sit task's reward with the standing character moved so that its root is
     at the seat target plus each of `offsets` (m, world frame), one env per offset."""
-    from services import observations as O
+    from simulation import observations as O
     from training.tasks.common import PELVIS
 
     n = len(offsets)
@@ -647,7 +647,7 @@ def test_clip_start_eval_bins_every_start():
 def test_sit_bc_pairs_are_observed_as_the_policy_observes_them(tmp_path):
     """SitTask.bc_pairs: each pair's observation is what BatchedEnv.observe gives for
     that aligned clip state on that object; with `bc_weight` the trainer fits them."""
-    from services import observations as O
+    from simulation import observations as O
 
     task = SitTask(objects_per_kind=1)
     obs, actions = task.bc_pairs()
@@ -713,8 +713,8 @@ def test_seated_checks_keep_a_seated_frame_and_reject_lying_back():
     the feet in the air), which touches the seat just as well."""
     import mujoco
 
-    from services import humanoid as H
-    from services.motion import quat_mul
+    from simulation import humanoid as H
+    from simulation.motion import quat_mul
     from training.seated_poses import seated_checks
     from training.tasks.sit import furniture_geoms_xml
 
@@ -799,7 +799,7 @@ def test_iet_settle_speed_counts_only_the_settled_steps_within_the_radius():
     """With `iet_settle_speed` a root on the target that still moves faster than the
     threshold does not advance the IET count; a still one does, and ends the episode
     at `iet_steps`, as the plain count does for both."""
-    from services import observations as O
+    from simulation import observations as O
     from training.tasks.common import PELVIS
 
     plain = SitTask(objects_per_kind=1, clip_init_prob=0.0, iet_steps=3)
@@ -828,8 +828,8 @@ def test_penetration_penalty_reads_the_object_contact_depth_from_sensors():
     the seat earns the full penalty less than the same pose without it."""
     import mujoco
 
-    from services import humanoid as H
-    from services import observations as O
+    from simulation import humanoid as H
+    from simulation import observations as O
     from training.tasks.sit import object_penetration
 
     task = SitTask(objects_per_kind=1, clip_init_prob=0.0, penetration_penalty=0.5)
@@ -859,7 +859,7 @@ def test_penetration_penalty_reads_the_object_contact_depth_from_sensors():
 
 
 def test_walk_away_paths_stand_then_leave_as_the_scheduler_plans():
-    from services.observations import TRAJ_DT
+    from simulation.observations import TRAJ_DT
     from training.tasks.follow import walk_away_paths
     from worker.scheduler import TURN_START_DEG, TURN_STEP_DEG
 
@@ -907,10 +907,10 @@ def test_follow_starts_from_handover_states(tmp_path):
 
 
 def test_handover_states_are_standing_after_the_shipped_getup():
-    from services.observations import body_states
+    from simulation.observations import body_states
     from training.evaluate import OnnxPolicy, _model_path
     from training.handover_states import DEFAULT_SEATED_DB, collect_handover_states
-    from services.humanoid import fallen_standing
+    from simulation.humanoid import fallen_standing
 
     got = collect_handover_states(OnnxPolicy(_model_path("getup", None)), DEFAULT_SEATED_DB, trials=6, seed=0)
     assert 4 <= len(got["qpos"]) <= 6 and got["qvel"].shape == (len(got["qpos"]), 34)
@@ -918,8 +918,8 @@ def test_handover_states_are_standing_after_the_shipped_getup():
 
 
 def test_foot_slip_term_counts_only_feet_on_the_floor():
-    from services import humanoid as H
-    from services.observations import body_states
+    from simulation import humanoid as H
+    from simulation.observations import body_states
     from training.tasks.follow import SLIP_SCALE, foot_slip_term
 
     q = np.repeat(H.standing_qpos()[None], 4, axis=0)
@@ -945,7 +945,7 @@ def test_envs_of_different_mjdata_layouts_step_as_if_each_were_alone():
     back in its own row: each row equals that env's model stepped on its own."""
     import mujoco
 
-    from services import humanoid as H
+    from simulation import humanoid as H
     from training.env import data_layout_key
 
     task = SitTask(objects_per_kind=2, clip_init_prob=0.0)

@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from services import humanoid as H
-from services import observations as O
+from simulation import humanoid as H
+from simulation import observations as O
 
 
 def bc_dataset(motions, demo_goals) -> tuple[np.ndarray, np.ndarray]:

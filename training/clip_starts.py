@@ -15,7 +15,7 @@ import json
 
 import numpy as np
 
-from services import humanoid as H
+from simulation import humanoid as H
 
 BINS_S = ((-np.inf, -3.0), (-3.0, -2.0), (-2.0, -1.0), (-1.0, 0.0), (0.0, np.inf))
 

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from services import observations as O
+from simulation import observations as O
 from training.bc import pretrain_actor
 
 APPROACH_SPEED = 1.2  # m/s along the teacher's path

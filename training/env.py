@@ -3,7 +3,7 @@
 `reset(rng, state, mask) -> state` and `step(state, action) -> (state, StepOut)`, with
 the task supplying the goal, reward and termination as small functions (see
 training/tasks/). Physics runs at 120 Hz in `mujoco.rollout` across both cores; the
-policy acts at 30 Hz with PD targets; observations come from services.observations,
+policy acts at 30 Hz with PD targets; observations come from simulation.observations,
 the module the worker uses too.
 """
 from __future__ import annotations
@@ -14,8 +14,8 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from services import humanoid as H
-from services import observations as O
+from simulation import humanoid as H
+from simulation import observations as O
 
 _STATE_SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
 _QPOS = slice(1, 1 + H.QPOS_SIZE)

@@ -29,7 +29,7 @@ def object_model(obj):
     """The character with `obj`'s furniture, as the sit task builds it."""
     import mujoco
 
-    from services import humanoid as H
+    from simulation import humanoid as H
     from training.tasks.sit import furniture_geoms_xml
 
     return mujoco.MjModel.from_xml_string(H.humanoid_mjcf(furniture_geoms_xml(obj.furniture)))
@@ -40,7 +40,7 @@ def held_root(model, qpos: np.ndarray, seconds: float = HOLD_S) -> np.ndarray:
     when the pose is held, from rest, by its own joint angles as PD targets."""
     import mujoco
 
-    from services import humanoid as H
+    from simulation import humanoid as H
 
     data = mujoco.MjData(model)
     data.qpos[:] = qpos

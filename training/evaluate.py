@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from services import humanoid as H
+from simulation import humanoid as H
 from training.export import MODELS_DIR
 
 # Seeds at or above this offset are never used for training episodes.
@@ -54,7 +54,7 @@ def _start_trials(task, trials: int, seed: int, seconds: float):
     return env, state, env.observe(state), rng, int(round(seconds / H.CONTROL_DT))
 
 
-# The reference clips each task's motion is measured against (services.motion_quality).
+# The reference clips each task's motion is measured against (simulation.motion_quality).
 REFERENCE_TAGS = {"follow": "locomotion", "sit": "sit", "getup": "getup"}
 
 
@@ -80,7 +80,7 @@ class TrialRecorder:
 def motion_figures(task_name: str, recorder: TrialRecorder) -> dict:
     """The motion-quality figures of the trials and, beside them, of the task's
     reference clips (their floor), computed by the same code."""
-    from services.motion_quality import motion_quality
+    from simulation.motion_quality import motion_quality
     from training.motion_lib import MotionLibrary
 
     walking = task_name == "follow"

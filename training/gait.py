@@ -12,7 +12,7 @@ feet's soles (ankle height less the 5 cm ankle-to-sole offset):
 - flight share: frames with both feet off the ground (a walk has none; a hop or a
   run does);
 - stance slide: the slide of each foot's lowest box corner over its contact pairs,
-  as services.motion_quality defines it (planted feet do not slide; a foot rolling
+  as simulation.motion_quality defines it (planted feet do not slide; a foot rolling
   from heel to toe moves its ankle but not the corner it stands on).
 
 Only frames while the root moves faster than 0.3 m/s count for cadence and steps.
@@ -24,15 +24,15 @@ import json
 
 import numpy as np
 
-from services import humanoid as H
-from services import motion_quality as MQ
-from services import observations as O
+from simulation import humanoid as H
+from simulation import motion_quality as MQ
+from simulation import observations as O
 
 SOLE_OFFSET, CONTACT_HEIGHT, MOVING_SPEED = MQ.SOLE_OFFSET, MQ.SOLE_DOWN_M, MQ.MOVING_SPEED
 
 
 def corner_slide(bs, dt: float) -> np.ndarray:
-    """Slides of the feet's contact pairs (services.motion_quality's definition)."""
+    """Slides of the feet's contact pairs (simulation.motion_quality's definition)."""
     return MQ.contact_slides(MQ.foot_corner_positions(bs), dt)
 
 

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from services import furniture as F
+from simulation import furniture as F
 from services.schemas import Instruction, JobOptions, Scene
 
 ROOM = 8.0  # m, square planning bounds with the object at their centre

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from services import humanoid as H
+from simulation import humanoid as H
 
 DEFAULT_OUT = Path(__file__).parent / "runs" / "follow" / "handover_states.npz"
 DEFAULT_SEATED_DB = Path(__file__).parent / "runs" / "getup" / "seated_poses.npz"

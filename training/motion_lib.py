@@ -6,8 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
-from services import observations as O
-from services.motion import Motion
+from simulation import observations as O
+from simulation.motion import Motion
 
 CLIP_DIR = Path(__file__).parent / "motions" / "clips"
 

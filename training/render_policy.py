@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from services import humanoid as H
-from services.render import contact_sheet, render_frames, save_png
+from simulation import humanoid as H
+from simulation.render import contact_sheet, render_frames, save_png
 from training.evaluate import OnnxPolicy, _model_path, _start_trials, follow_task, interaction_task
 
 

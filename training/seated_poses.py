@@ -19,7 +19,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from services import humanoid as H
+from simulation import humanoid as H
 from training.state_db import load_seated_database, save_seated_database
 from training.tasks.sit import SUCCESS_RADIUS, SitTask, TRAIN_OBJECTS_PER_KIND, split_objects_per_kind
 from worker.scheduler import SIT_SETTLE_S
@@ -156,7 +156,7 @@ def main() -> None:
     options = dict(front_start_share=args.front_start_share, split=args.split, max_rounds=args.max_rounds,
                    objects_per_kind=per_kind)
     if args.fill:
-        from services.furniture import KINDS
+        from simulation.furniture import KINDS
 
         db = fill_database(load_seated_database(Path(args.out)), policy, args.per_object,
                            num_objects=per_kind * len(KINDS), **options)

@@ -29,8 +29,8 @@ import json
 
 import numpy as np
 
-from services import humanoid as H
-from services import observations as O
+from simulation import humanoid as H
+from simulation import observations as O
 
 STYLE_SEED = 20261219
 MAX_PER_CLASS = 40_000

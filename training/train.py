@@ -110,7 +110,7 @@ def train_cli(task: str, resume: bool = False, hours: float | None = None,
         if bc:  # a nudge towards the clips of a run that has not found them by itself
             warm_start(trainer, task, steps=bc_steps)
     elif init_from:
-        from services.observations import CHARACTER_STATE_DIM
+        from simulation.observations import CHARACTER_STATE_DIM
 
         trainer.init_actor_from(Path(init_from), CHARACTER_STATE_DIM)
         print(f"actor initialised from {init_from} (character-state inputs)")

@@ -27,7 +27,7 @@ job is then taken over by another worker once its entry goes idle).
 
 Batch jobs store a reference to their batch's scene (services.batches); the worker
 keeps the parsed scene per batch, so a batch's scene is parsed once per worker and
-its MuJoCo model built once (services.scene_model's cache by content hash). The
+its MuJoCo model built once (simulation.scene_model's cache by content hash). The
 mesh hull cache directory (INTERSCENE_CACHE_DIR) is made absolute at start-up so
 every worker of a host started with the same setting shares it.
 
@@ -180,7 +180,7 @@ class Worker:
         self.storage = storage or get_storage(self.settings)
         # Mesh hulls decomposed by any worker are kept in the result store's shared
         # area, so a mesh is decomposed once for all workers, not once per host.
-        from services.meshes import use_shared_hull_store
+        from simulation.meshes import use_shared_hull_store
 
         use_shared_hull_store(self.storage)
         self.run_job = run_job or load_pipeline(self.settings.pipeline)
@@ -435,7 +435,7 @@ def warm_up() -> None:
     try:
         import mujoco  # noqa: F401
 
-        import services.meshes  # noqa: F401
+        import simulation.meshes  # noqa: F401
     except Exception as exc:  # the job reports a real problem with its own error
         log.warning("warm-up import failed: %s", exc)
 
@@ -447,7 +447,7 @@ def run_worker(name: str | None = None, max_jobs: int | None = None,
                         format="%(asctime)s %(levelname)s %(name)s: %(message)s")
     settings = settings or get_settings()
     cache = os.path.abspath(os.path.expanduser(settings.cache_dir))
-    os.environ["INTERSCENE_CACHE_DIR"] = cache  # services.meshes reads it; shared by this host's workers
+    os.environ["INTERSCENE_CACHE_DIR"] = cache  # simulation.meshes reads it; shared by this host's workers
     log.info("mesh hull cache: %s", cache)
     worker = Worker(name=name, settings=settings)
     warm_up()

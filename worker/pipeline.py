@@ -5,16 +5,16 @@ the worker loop calls (services.schemas.RunJob); `synthesize_cli(...)` is the
 embedded `interscene synthesize` mode, the same pipeline in-process without Redis.
 
 Stages: cross-field checks (InputError with loc) -> the scene's MuJoCo model
-(services.scene_model, cached) -> expansion of the actions into steps with every walk
+(simulation.scene_model, cached) -> expansion of the actions into steps with every walk
 planned (planner errors become InputError at the action) -> the policies the steps
 need (a missing one is an InputError at the first action needing it) -> the control
 loop: per control step the scheduler's policy reads concat(character_state, goal)
-from services.observations, its action becomes PD targets held for SUBSTEPS
+from simulation.observations, its action becomes PD targets held for SUBSTEPS
 mj_steps, exactly as in training.
 
 The loop is the hot path. Body states come from MuJoCo's own kinematics
 (mj_kinematics + mj_comPos + mj_comVel after the step, `O.MujocoBodyStates`) rather
-than from the numpy forward-kinematics pass in services.observations.body_states,
+than from the numpy forward-kinematics pass in simulation.observations.body_states,
 which costs several times the physics itself; the two are the same quantities (the
 test suite checks them against each other to 1e-9 and every job checks its first
 state), and everything downstream of the body states is the shared module's code.
@@ -42,14 +42,14 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from services import humanoid as H
-from services import observations as O
-from services.clip import OTHER_FLOOR, OTHER_SELF, OTHER_WORLD, Clip, ClipRecorder
+from simulation import humanoid as H
+from simulation import observations as O
+from simulation.clip import OTHER_FLOOR, OTHER_SELF, OTHER_WORLD, Clip, ClipRecorder
 from services.config import get_settings
-from services.motion_quality import motion_quality
+from simulation.motion_quality import motion_quality
 from services.errors import InputError, JobCanceled
-from services.scene_model import SceneModel, build_scene_model, point_polygon_distance
-from services.scene_model import cache_info as scene_cache_info
+from simulation.scene_model import SceneModel, build_scene_model, point_polygon_distance
+from simulation.scene_model import cache_info as scene_cache_info
 from services.schemas import Instruction, JobOptions, JobResult, Scene, validate_job
 from worker.policy import PolicyError, PolicySet
 from worker.scheduler import (JobState, Scheduler, ScenePathPlanner, describe_action, expand_actions,
@@ -204,7 +204,7 @@ def mesh_reports(scene: Scene, sm: SceneModel) -> list[dict]:
     infos = [o for o in sm.objects.values() if o.kind == "mesh"]
     if not infos:
         return []
-    from services.meshes import mesh_object_report
+    from simulation.meshes import mesh_object_report
 
     return [mesh_object_report(o.id, o.index, seat=o.seat.seat if o.seat is not None else None,
                                given=scene.objects[o.index].seat is not None,
@@ -477,7 +477,7 @@ class Simulation:
         sched = self.sched
         steps = sched.step_metrics()
         actions = sched.action_metrics(self.instruction.actions)
-        # Motion quality (services.motion_quality), of the whole clip and of each
+        # Motion quality (simulation.motion_quality), of the whole clip and of each
         # action's own frames; the walking figures count only frames that walk.
         qpos = rec.qpos[:rec.n]
         for a in actions:
@@ -636,7 +636,7 @@ def synthesize_cli(scene_path: str, instruction_path: str, out_dir: str, seed: i
 
 
 def _json_safe(x: Any) -> Any:
-    from services.clip import _finite_or_none
+    from simulation.clip import _finite_or_none
 
     return _finite_or_none(x)
 

@@ -4,8 +4,8 @@ onnxruntime on the CPU.
 `PolicySet.load(models_dir)` reads the manifest and opens one InferenceSession per
 policy (CPU provider, one intra-op thread), once per process and manifest version.
 Every entry is checked against the code that will feed and read it: the observation
-size and layout must be what services.observations builds for that task, the action
-mapping and joint order what services.humanoid uses, the timing the worker's
+size and layout must be what simulation.observations builds for that task, the action
+mapping and joint order what simulation.humanoid uses, the timing the worker's
 stepping, and the file's sha256 the recorded one. Any mismatch is a `PolicyError`
 naming the policy and the field.
 
@@ -23,8 +23,8 @@ from typing import Any
 
 import numpy as np
 
-from services import humanoid as H
-from services import observations as O
+from simulation import humanoid as H
+from simulation import observations as O
 
 DEFAULT_MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
 MANIFEST_NAME = "manifest.json"
@@ -135,16 +135,16 @@ def validate_entry(task: str, entry: dict, models_dir: Path, manifest_label: str
         except (TypeError, ValueError):
             raise bad(name, "is not a list of numbers") from None
         if got.shape != want.shape:
-            raise bad(name, f"has {got.size} values; services.humanoid has {want.size}")
+            raise bad(name, f"has {got.size} values; simulation.humanoid has {want.size}")
         diff = np.abs(got - want)
         if not np.all(diff <= ACTION_TOL):
             j = int(np.flatnonzero(diff > ACTION_TOL)[0])
-            raise bad(name, f"differs from services.humanoid at {H.JOINT_NAMES[j]} "
+            raise bad(name, f"differs from simulation.humanoid at {H.JOINT_NAMES[j]} "
                             f"({got[j]:.6g} vs {want[j]:.6g})")
     if list(entry["joint_names"]) != list(H.JOINT_NAMES):
         got = list(entry["joint_names"])
         k = next((i for i, (a, b) in enumerate(zip(got, H.JOINT_NAMES)) if a != b), min(len(got), H.NUM_DOF))
-        raise bad("joint_names", f"differs from services.humanoid.JOINT_NAMES at index {k}")
+        raise bad("joint_names", f"differs from simulation.humanoid.JOINT_NAMES at index {k}")
     for name, want in (("control_dt", H.CONTROL_DT), ("physics_dt", H.PHYSICS_DT)):
         if name in entry and abs(float(entry[name]) - want) > 1e-9:
             raise bad(name, f"is {entry[name]!r} but the worker steps with {want!r}")

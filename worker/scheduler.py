@@ -7,7 +7,7 @@ point, or seated on an object) and inserts what the user left out:
 - `sit X`: get up first if seated elsewhere, walk (A* via the planner) to the
   standing spot in front of X's seat, then sit (sit policy, root target 10 cm
   above the seat-top centre). Sitting on the seat one already sits on is a no-op.
-- `get_up`: the get-up policy towards services.observations.getup_target (fixed
+- `get_up`: the get-up policy towards simulation.observations.getup_target (fixed
   when the step starts: standing root height just ahead of the feet along the
   seat's facing); a no-op when standing. Every get-up is followed by a 1 s stand
   (STAND_SETTLE_S) before what comes next.
@@ -45,7 +45,7 @@ elapsed, the root stays within 0.3 m of its end point for 0.5 s (timeout: durati
 below 0.9 m or pelvis below 0.5 m); while sitting or getting up, head below 0.6 m;
 always, the pelvis, torso or head touching the floor.
 
-Goal features come from services.observations only: follow ->
+Goal features come from simulation.observations only: follow ->
 follow_goal(bs, future_points(traj, steps since the trajectory started)); sit /
 get-up / seated idle -> object_goal(bs, object, bbox corners, target).
 """
@@ -58,10 +58,10 @@ from typing import Any, Protocol, Sequence
 
 import numpy as np
 
-from services import humanoid as H
-from services import observations as O
+from simulation import humanoid as H
+from simulation import observations as O
 from services.errors import InputError
-from services.humanoid import fallen_standing  # the fall rule training uses too
+from simulation.humanoid import fallen_standing  # the fall rule training uses too
 
 # --- tunables ------------------------------------------------------------------
 WALK_SPEED = 1.0  # m/s, the planner's default
@@ -110,7 +110,7 @@ TURN_STEP_M = 0.6
 START_REPLAN_DISTANCE = 0.3  # replan a walk at its start when the root is this far from the planned start
 FOLLOW_JOIN_DISTANCE = 0.5  # walk to a follow path's first point when farther than this
 MIN_WALK = 0.05  # a walk shorter than this is skipped
-GETUP_FORWARD = O.GETUP_STEP_FORWARD  # services.observations.getup_target's step ahead of the feet
+GETUP_FORWARD = O.GETUP_STEP_FORWARD  # simulation.observations.getup_target's step ahead of the feet
 SEATED_HEAD_MIN = 0.6
 PREDICTED_FEET_AHEAD = 0.15  # expansion: seated feet this far ahead of the seat's front edge
 HEAD = H.BODY_NAMES.index("head")
@@ -513,7 +513,7 @@ class StepRun:
 
 
 def _future_table(traj: np.ndarray, duration: float) -> np.ndarray:
-    """services.observations.future_points of a trajectory (1, K, 2) for every
+    """simulation.observations.future_points of a trajectory (1, K, 2) for every
     control step until all ten points rest on its end, computed in one batch when
     the trajectory starts: row j is future_points(traj, [j])[0]; later steps use the
     last row (identical from there on)."""

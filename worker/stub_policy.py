@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from services import humanoid as H
-from services import observations as O
+from simulation import humanoid as H
+from simulation import observations as O
 from worker.policy import register_policy
 
 NOTE = "stub: holds the standing pose (worker.stub_policy); for tests and benchmarks only"

@@ -6,7 +6,7 @@ Convention (the same as the GLB export):
   character faces +x and its left is -z in the file. Blender's BVH importer with its
   defaults (forward -Z, up Y, scale 1) puts the character back at our own world
   coordinates, z up, facing +x.
-- Hierarchy: one joint per body, named as in services.humanoid (pelvis is the ROOT;
+- Hierarchy: one joint per body, named as in simulation.humanoid (pelvis is the ROOT;
   torso, head, arms, legs below it), OFFSETs from the character tables; the rest
   pose (all channels 0) is the character's zero pose: standing straight, arms down
   the sides. End Sites after the head (crown), hands (below the palm) and feet (toe tip).
@@ -28,7 +28,7 @@ import math
 
 import numpy as np
 
-from services import humanoid as H
+from simulation import humanoid as H
 from services.exports.common import ExportError, check_clip, local_euler_xyz, to_y_up
 
 ROOT_CHANNELS = ("Xposition", "Yposition", "Zposition", "Xrotation", "Zrotation", "Yrotation")
@@ -92,7 +92,7 @@ def clip_to_bvh(clip, scale: float = 1.0) -> str:
     """The clip as BVH text (see the module docstring for the convention).
 
     `scale` multiplies every length: 1 for metres (the default), 100 for centimetres."""
-    from services.observations import quat_to_mat
+    from simulation.observations import quat_to_mat
 
     clip = check_clip(clip)
     if not (isinstance(scale, (int, float)) and math.isfinite(scale) and scale > 0):

@@ -11,8 +11,8 @@ from typing import Any
 
 import numpy as np
 
-from services import humanoid as H
-from services.observations import axis_rotation, body_states, mat_to_quat, quat_to_mat
+from simulation import humanoid as H
+from simulation.observations import axis_rotation, body_states, mat_to_quat, quat_to_mat
 
 # World and body frames are z up, x forward (the character faces +x at yaw 0),
 # y to the character's left. Exports are y up: (x, y, z) -> (x, z, -y), a -90 degree
@@ -162,7 +162,7 @@ def clip_from_qpos(qpos: np.ndarray, fps: float = 30.0, **fields: Any):
     """A Clip of bare generalised coordinates (T, 35) (a reference motion, a test
     motion): body poses by forward kinematics, no contacts; `fields` (steps, paths,
     actions, objects, meta, action_index, step_index) pass on to the Clip."""
-    from services.clip import Clip
+    from simulation.clip import Clip
 
     q = np.atleast_2d(np.asarray(qpos, dtype=np.float64))
     n = q.shape[0]
@@ -193,7 +193,7 @@ def load_scene(scene: Any):
 
 def load_clip(data: bytes | str | Path):
     """A Clip from npz or JSON bytes, or a file of either."""
-    from services.clip import Clip
+    from simulation.clip import Clip
 
     if isinstance(data, (str, Path)):
         data = Path(data).read_bytes()

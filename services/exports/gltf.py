@@ -8,7 +8,7 @@ character faces +X and its left is -Z; Blender's glTF importer (which turns +Y u
 back into +Z up) shows the scene at our own world coordinates.
 
 Nodes: `pelvis` at the top of the character, each body a child of its parent body
-(names from services.humanoid), its static translation the body offset; each body
+(names from simulation.humanoid), its static translation the body offset; each body
 node carries its mesh (spheres, capsules, boxes as triangle meshes in the body
 frame). One node per scene object, named by the object id, placed by a translation
 and a yaw rotation about +Y; a `floor` quad at y = 0.
@@ -28,7 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from services import humanoid as H
+from simulation import humanoid as H
 from services.exports.common import (ExportError, check_clip, continuous_quats, frame_times, load_scene,
                                      local_rotations, quat_to_y_up, to_y_up)
 
@@ -54,7 +54,7 @@ def geom_mesh(g: H.Geom):
     """A humanoid geom as a trimesh in its body's frame (z up)."""
     import trimesh
 
-    from services.observations import quat_to_mat
+    from simulation.observations import quat_to_mat
 
     if g.kind == "sphere":
         m = trimesh.creation.icosphere(subdivisions=2, radius=g.size[0])
@@ -81,7 +81,7 @@ def object_meshes(scene) -> list[tuple[Any, Any]]:
     """(scene object, trimesh in the object's frame, z up) for every object."""
     import trimesh
 
-    from services import furniture as F
+    from simulation import furniture as F
 
     out = []
     for i, obj in enumerate(scene.objects):
@@ -93,7 +93,7 @@ def object_meshes(scene) -> list[tuple[Any, Any]]:
             mesh = trimesh.creation.box(extents=[sx, sy, sz])
             mesh.apply_translation([0.0, 0.0, sz / 2])
         elif obj.kind == "mesh":
-            from services.meshes import load_mesh_object
+            from simulation.meshes import load_mesh_object
 
             mesh = load_mesh_object(obj, ["scene", "objects", i]).mesh
         else:
@@ -200,7 +200,7 @@ def _yaw_quat_y_up(yaw_rad: float) -> list[float]:
 def clip_to_glb(clip, scene: Any = None, floor: bool = True) -> bytes:
     """The clip (and the scene's objects, when given) as GLB bytes; see the module
     docstring for the layout and the convention."""
-    from services.observations import mat_to_quat
+    from simulation.observations import mat_to_quat
 
     clip = check_clip(clip)
     scene = load_scene(scene)

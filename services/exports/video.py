@@ -10,7 +10,7 @@ target changes). The target is marked by a green disc, the path being walked by 
 thin line on the floor. Tall objects (walls) are drawn translucent so they never hide
 the character.
 
-Speed (`quality`, see services.render): "fast", the default, draws without shadows or
+Speed (`quality`, see simulation.render): "fast", the default, draws without shadows or
 multisampling, with a coarse floor and fewer facets (the same picture otherwise: the
 checker stays in place, the walls stay translucent); "full" is the previous look
 (shadows, 4x multisampling), several times slower on a CPU. Per clip one renderer
@@ -38,7 +38,7 @@ from typing import Any
 
 import numpy as np
 
-from services import humanoid as H
+from simulation import humanoid as H
 from services.exports.common import ExportError, check_clip, frame_times, load_scene, step_targets
 
 DEFAULT_RESOLUTION = (640, 360)
@@ -156,7 +156,7 @@ def camera_track(clip, scene_model=None, aspect: float = 16 / 9, fovy_deg: float
     half_h = math.atan(math.tan(half_v) * aspect)
     distance = radius / math.sin(min(half_v, half_h))
     # Direction of view: across the character -> target line, or across the heading.
-    from services.observations import heading_yaw, quat_to_mat
+    from simulation.observations import heading_yaw, quat_to_mat
 
     heading = heading_yaw(quat_to_mat(clip.root_quat))
     line = np.where(span > 1.0, np.arctan2(delta[:, 1], delta[:, 0]), np.nan)
@@ -190,7 +190,7 @@ def _render_model(scene):
     import copy
 
     if scene is not None:
-        from services.scene_model import build_scene_model
+        from simulation.scene_model import build_scene_model
 
         sm = build_scene_model(scene)
         model = copy.copy(sm.model)
@@ -255,7 +255,7 @@ def _raw_frames(clip, scene: Any, resolution: Any, fps: float, frames: Any, mark
     blue, green, red if the renderer can (the channel order goes into `order`)."""
     import mujoco
 
-    from services.render import FrameRenderer, check_quality
+    from simulation.render import FrameRenderer, check_quality
 
     clip = check_clip(clip)
     w, h = parse_resolution(resolution)
@@ -321,7 +321,7 @@ def render_clip(clip, scene: Any = None, resolution: Any = DEFAULT_RESOLUTION, f
                 frames: Any = None, markers: bool = True, shadows: bool | None = None, quality: str = "fast"):
     """Yield RGB frames (H, W, 3) uint8 of the clip rendered in the scene, at `fps`
     (resampled from the clip's own rate). `frames`: only these output frame indices.
-    `quality`: "fast" (no shadows, no multisampling; see services.render) or "full"
+    `quality`: "fast" (no shadows, no multisampling; see simulation.render) or "full"
     (shadows, 4x multisampling); `shadows` overrides the quality's choice."""
     gen = _raw_frames(clip, scene, resolution, fps, frames, markers, shadows, quality)
     try:
@@ -370,7 +370,7 @@ def clip_to_mp4(clip, scene: Any = None, resolution: Any = DEFAULT_RESOLUTION, f
     multisampling, x264 preset "superfast" with a 10-frame lookahead on one thread)
     or "full" (the previous look and encoder: shadows, 4x multisampling, preset
     "veryfast" on 2 threads); `preset` and `threads` override the encoder's."""
-    from services.render import check_quality
+    from simulation.render import check_quality
 
     w, h = parse_resolution(resolution)
     try:
@@ -430,7 +430,7 @@ def clip_to_mp4(clip, scene: Any = None, resolution: Any = DEFAULT_RESOLUTION, f
 def contact_sheet(clip, scene: Any = None, count: int = 8, resolution: Any = (320, 180), columns: int = 4,
                   fps: float = DEFAULT_FPS, quality: str = "fast") -> np.ndarray:
     """`count` evenly spaced frames of the video as one image (for looking at a clip)."""
-    from services.render import contact_sheet as sheet
+    from simulation.render import contact_sheet as sheet
 
     clip = check_clip(clip)
     n = len(output_times(clip, fps))

@@ -17,9 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
-from services import humanoid as H
-from services.motion import Motion, lowest_point, resample
-from services.observations import body_states
+from simulation import humanoid as H
+from simulation.motion import Motion, lowest_point, resample
+from simulation.observations import body_states
 from training.motions.deepmimic import load_deepmimic, pybullet_motion_dir
 from training.motions import generate as G
 from training.motions.generate import furniture_xml, idle_stand
@@ -282,7 +282,7 @@ LEGACY_PREVIEWS = ("walk", "turn_left0", "walk_slow", "idle_stand")
 def preview_sheet(motions: list[Motion], columns: int = 6, size: int = 240, azimuth: float = 90,
                   seat: bool = False, distance: float = 2.8, elevation: float = -12) -> np.ndarray:
     """Rows of evenly spaced frames, one row per clip, with the clip's furniture."""
-    from services.render import contact_sheet, render_frames
+    from simulation.render import contact_sheet, render_frames
 
     rows = []
     for m in motions:
@@ -308,7 +308,7 @@ def build(preview: bool = False) -> list[Path]:
         m.save(path)
         written.append(path)
     if preview:
-        from services.render import contact_sheet, render_frames, save_png
+        from simulation.render import contact_sheet, render_frames, save_png
 
         PREVIEW_DIR.mkdir(exist_ok=True)
         by_name = {m.name: m for m in motions}

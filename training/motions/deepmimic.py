@@ -14,9 +14,9 @@ from pathlib import Path
 
 import numpy as np
 
-from services import humanoid as H
-from services.motion import Motion, euler_xyz_from_matrix, lowest_point, resample
-from services.observations import quat_to_mat
+from simulation import humanoid as H
+from simulation.motion import Motion, euler_xyz_from_matrix, lowest_point, resample
+from simulation.observations import quat_to_mat
 
 # Frame layout after the leading frame duration: (clip joint, size) in file order.
 _LAYOUT = (("root_pos", 3), ("root_rot", 4), ("chest", 4), ("neck", 4),

@@ -15,7 +15,7 @@ turned into joint angles by inverse kinematics on the MuJoCo model (`ik.py`).
 - Sitting (`sit_down`, `seated_idle`, `get_up`): approach, turn around in front of a
   seat, lower onto it (hips back, trunk leaning until the buttocks land, hands to the
   thighs), sit, lean forward until the centre of mass is over the feet and rise. The
-  seat is a `services.furniture` object stored in the clip's `meta`.
+  seat is a `simulation.furniture` object stored in the clip's `meta`.
 
 Everything is deterministic: same arguments, same clip.
 """
@@ -28,8 +28,8 @@ import numpy as np
 from scipy.interpolate import PchipInterpolator
 from scipy.ndimage import gaussian_filter1d, maximum_filter1d
 
-from services import humanoid as H
-from services.motion import Motion, lowest_point
+from simulation import humanoid as H
+from simulation.motion import Motion, lowest_point
 from training.motions import ik
 
 FPS = 30.0
@@ -736,7 +736,7 @@ def walk_start_stop(lengths=(0.3, 0.5, 0.6, 0.6, 0.6, 0.6, 0.45), swing: float =
 def furniture_xml(meta: dict, margin: float = 0.0) -> str:
     """MJCF geoms (static, in the world) of the object a clip's meta describes;
     `margin` > 0 makes MuJoCo report contacts (distances) that far out."""
-    from services.furniture import FurnitureDims, build_furniture
+    from simulation.furniture import FurnitureDims, build_furniture
 
     obj = meta["object"]
     f = build_furniture(obj["kind"], FurnitureDims(**obj["dims"]))
@@ -826,7 +826,7 @@ class SeatLayout:
 
         seat: center [x, y, z] (seat-top centre, z = height), facing_yaw_deg (the way a
         seated person faces), height, front_offset (centre to front edge); object:
-        kind + dims (`services.furniture.FurnitureDims` fields) and the pose that
+        kind + dims (`simulation.furniture.FurnitureDims` fields) and the pose that
         places `build_furniture(kind, FurnitureDims(**dims))` under that seat:
         position [x, y, 0] (floor under the seat centre) and yaw_deg;
         seated_pelvis: the pelvis position once seated."""
@@ -1095,7 +1095,7 @@ def around_path(lay: SeatLayout) -> tuple[np.ndarray, np.ndarray]:
     round the front corner and along the front to where the quarter turn begins
     (the side sit-down's turn point, which `lay` puts at (sum(lengths), 0) heading
     +x). The side the walk passes follows `lay.facing` (+pi/2: the object's left)."""
-    from services.furniture import FurnitureDims, build_furniture
+    from simulation.furniture import FurnitureDims, build_furniture
 
     lo, hi = np.asarray(build_furniture(lay.kind, FurnitureDims(**lay.dims)).bounds())[:, :2]
     side = math.copysign(1.0, lay.facing)

@@ -27,8 +27,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from services import humanoid as H
-from services.observations import mat_to_quat, quat_to_mat
+from simulation import humanoid as H
+from simulation.observations import mat_to_quat, quat_to_mat
 
 SIDES = ("right", "left")
 FOOT_BOX = H.BODIES[H.BODY_NAMES.index("right_foot")].geoms[0]
@@ -320,7 +320,7 @@ _SOLE_CORNERS = np.array([[sx, sy, -1.0] for sx in (-1, 1) for sy in (-1, 1)])
 
 def sole_corners(qpos: np.ndarray) -> dict[str, np.ndarray]:
     """World positions (T, 4, 3) of each foot's four sole corners."""
-    from services.observations import body_states
+    from simulation.observations import body_states
 
     bs = body_states(qpos, np.zeros((len(qpos), H.QVEL_SIZE)))
     out = {}
@@ -339,7 +339,7 @@ def lock_feet(qpos: np.ndarray, solver: IKSolver | None = None, contact_height: 
     re-solving the legs by IK (root, spine and arms untouched). A foot rolling over
     its toe or heel keeps its roll: only the drift of the corners in contact is
     cancelled. After contact the correction fades out over `release_frames`."""
-    from services.observations import body_states
+    from simulation.observations import body_states
 
     qpos = np.asarray(qpos, float)
     t = len(qpos)

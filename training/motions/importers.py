@@ -1,5 +1,5 @@
 """Retarget licensed mocap onto the character: BVH files (CMU-style skeletons) and
-AMASS / SAMP SMPL-X npz files, both into `services.motion.Motion` clips at 30 fps.
+AMASS / SAMP SMPL-X npz files, both into `simulation.motion.Motion` clips at 30 fps.
 
 How a frame is retargeted (both formats):
 
@@ -34,9 +34,9 @@ from typing import Mapping
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from services import humanoid as H
-from services.motion import Motion, euler_xyz_from_matrix, lowest_point, resample
-from services.observations import body_states, mat_to_quat
+from simulation import humanoid as H
+from simulation.motion import Motion, euler_xyz_from_matrix, lowest_point, resample
+from simulation.observations import body_states, mat_to_quat
 
 # Our bodies' bone axes (in the body frame, zero pose): limbs hang along -z, the
 # spine and head rise along +z, the feet point along +x.

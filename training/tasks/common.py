@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from services import humanoid as H
-from services.motion import quat_mul
+from simulation import humanoid as H
+from simulation.motion import quat_mul
 
 HEAD = H.BODY_NAMES.index("head")
 PELVIS = 0
@@ -37,7 +37,7 @@ def pose_term(ref_joints: np.ndarray, qpos: np.ndarray) -> np.ndarray:
 def root_term(ref_root: np.ndarray, qpos: np.ndarray) -> np.ndarray:
     """Root reward exp(-5 |p_ref - p|^2 - 2 dyaw^2) against reference root positions
     and headings (n, 4); 0 where there is no reference (a NaN row)."""
-    from services.observations import heading_yaw, quat_to_mat
+    from simulation.observations import heading_yaw, quat_to_mat
 
     valid = ~np.isnan(ref_root[:, 0])
     ref = np.nan_to_num(ref_root)

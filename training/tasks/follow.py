@@ -11,10 +11,10 @@ from pathlib import Path
 
 import numpy as np
 
-from services import humanoid as H
-from services import observations as O
-from services.observations import TRAJ_DT, future_points, trajectory_at
-from services.humanoid import fallen_standing
+from simulation import humanoid as H
+from simulation import observations as O
+from simulation.observations import TRAJ_DT, future_points, trajectory_at
+from simulation.humanoid import fallen_standing
 from training.tasks.common import place_states, pose_term
 
 
@@ -72,7 +72,7 @@ def foot_slip_term(bs) -> np.ndarray:
     """(N,) in [0, 1): 1 - exp(-(s / SLIP_SCALE)^2), s the mean horizontal speed of
     the foot-box corners that touch the floor (0 when none does): the stance slip
     `training.gait` measures, from the bodies' velocities instead of frame steps."""
-    from services.motion_quality import foot_box_corners
+    from simulation.motion_quality import foot_box_corners
 
     feet = list(H.FOOT_BODY_IDS)
     arm = np.einsum("nfij,cj->nfci", bs.rot[:, feet], foot_box_corners())  # (N, 2, 8, 3)

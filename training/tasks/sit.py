@@ -18,10 +18,10 @@ from pathlib import Path
 
 import numpy as np
 
-from services import furniture as F
-from services import humanoid as H
-from services import observations as O
-from services.motion import Motion
+from simulation import furniture as F
+from simulation import humanoid as H
+from simulation import observations as O
+from simulation.motion import Motion
 from training.tasks.common import HEAD, PELVIS, place_states, pose_term, root_term
 
 SUCCESS_RADIUS = 0.2
@@ -511,7 +511,7 @@ class SitTask:
             xy[i] = (np.asarray(seat.front_center) + rng.uniform(*self.front_start_m) * facing
                      + rng.uniform(-0.15, 0.15) * across)
         # Turn the reference frame to a random heading about its own root.
-        from services.observations import body_states, heading_yaw
+        from simulation.observations import body_states, heading_yaw
 
         yaw_now = heading_yaw(body_states(qpos, qvel).rot[:, 0])
         qpos, qvel = place_states(qpos, qvel, xy, rng.uniform(-np.pi, np.pi, n) - yaw_now)
@@ -619,7 +619,7 @@ class SitTask:
         term: the frames of the sit clips aligned to every training object from the
         turn (`lowering_s` before the seat) on, seated frames included, each observed
         as the policy observes that state on that object (character state + object
-        goal from services.observations), labelled with the action whose PD target is
+        goal from simulation.observations), labelled with the action whose PD target is
         a little past the next frame's pose (training/bc.py)."""
         from training.bc import next_pose_actions
 
@@ -696,7 +696,7 @@ class GetUpTask(SitTask):
     database exists (training/seated_poses.py), the seated states are reference
     frames of the seated clips aligned to each seat, with penetrating frames
     skipped. The root target is fixed when the episode starts, from the feet
-    (`services.observations.getup_target`); the reward is r_near only.
+    (`simulation.observations.getup_target`); the reward is r_near only.
     """
 
     clip_init_prob: float = 1.0

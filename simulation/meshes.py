@@ -24,7 +24,7 @@ the mesh (and a given seat) so its lowest vertex is on the floor.
 
 Seats are searched relative to the floor (`find_seat`), and a seat is only
 accepted where the sit policy was trained (`seat_problem`: heights from
-services.furniture.TRAINED_SEAT_HEIGHTS; a backless top deeper and wider than any
+simulation.furniture.TRAINED_SEAT_HEIGHTS; a backless top deeper and wider than any
 trained seat is a table). Results are memoised in-process by mesh content and
 placement.
 
@@ -55,9 +55,9 @@ import numpy as np
 import trimesh
 from scipy import ndimage
 
-from services import furniture as F
+from simulation import furniture as F
 from services.errors import InputError
-from services.furniture import Seat
+from simulation.furniture import Seat
 
 FORMATS = ("obj", "glb", "stl")
 DEFAULT_MAX_BYTES = 20 * 1024 * 1024

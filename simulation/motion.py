@@ -2,7 +2,7 @@
 synthesized output.
 
 A clip is (fps, qpos (T,35)): root position, root quaternion (w,x,y,z), 28 hinge
-angles in `services.humanoid.JOINT_NAMES` order. Velocities are derived, never stored,
+angles in `simulation.humanoid.JOINT_NAMES` order. Velocities are derived, never stored,
 so a clip cannot disagree with itself.
 """
 from __future__ import annotations
@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from services import humanoid as H
-from services.observations import mat_to_quat, quat_to_mat
+from simulation import humanoid as H
+from simulation.observations import mat_to_quat, quat_to_mat
 
 
 @dataclass
@@ -101,7 +101,7 @@ def euler_xyz_from_matrix(r: np.ndarray) -> np.ndarray:
 
 def lowest_point(qpos: np.ndarray) -> np.ndarray:
     """Height of the lowest foot-box corner per frame (the soles touch the floor)."""
-    from services.observations import body_states
+    from simulation.observations import body_states
 
     bs = body_states(qpos, np.zeros((qpos.shape[0], H.QVEL_SIZE)))
     low = np.full(qpos.shape[0], np.inf)

@@ -2,7 +2,7 @@
 object as static world geoms.
 
 Furniture parts become box/cylinder primitives, boxes one box, user meshes one
-mesh geom per convex hull of their decomposition (services.meshes). All object geoms
+mesh geom per convex hull of their decomposition (simulation.meshes). All object geoms
 use friction 1 and condim 3, like the character, and are named
 `obj:<object id>:<part>` so contacts and penetrations can be attributed to objects.
 Object geoms sit directly in the worldbody, so MuJoCo body ids stay humanoid index + 1.
@@ -29,8 +29,8 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from services import furniture as F
-from services import humanoid as H
+from simulation import furniture as F
+from simulation import humanoid as H
 from services.errors import InputError
 
 OBJECT_FRICTION = "1 0.005 0.0001"
@@ -64,7 +64,7 @@ class SeatRecord:
     width: float
     depth: float
     height: float
-    seat: F.Seat  # the same seat as services.furniture's record, posed in the world
+    seat: F.Seat  # the same seat as simulation.furniture's record, posed in the world
 
     @property
     def facing(self) -> np.ndarray:
@@ -203,7 +203,7 @@ def scene_content_hash(scene) -> str:
         path = getattr(getattr(obj, "mesh", None), "path", None)
         if obj.kind == "mesh" and path is not None:
             try:
-                from services.meshes import resolve_mesh_path
+                from simulation.meshes import resolve_mesh_path
 
                 st = Path(resolve_mesh_path(path)).stat()
                 h.update(f"|{st.st_size}|{st.st_mtime_ns}".encode())
@@ -267,7 +267,7 @@ def _box(obj, i: int, xml: list[str]) -> _Pending:
 
 
 def _mesh(obj, i: int, loc: list, xml: list[str], assets: list[str]) -> _Pending:
-    from services import meshes as M
+    from simulation import meshes as M
 
     asset = M.load_mesh_object(obj, loc)
     pos = np.array(obj.pose.position, dtype=float)

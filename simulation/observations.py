@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from services import humanoid as H
+from simulation import humanoid as H
 
 CHARACTER_STATE_DIM = 1 + 14 * 3 + 15 * 6 + 15 * 3 + 15 * 3  # 223
 AMP_FRAME_DIM = 1 + 6 + 3 + 3 + H.NUM_DOF + H.NUM_DOF + len(H.KEY_BODIES) * 3  # 81
@@ -150,7 +150,7 @@ def body_states(qpos: np.ndarray, qvel: np.ndarray) -> BodyStates:
 # states) holds the two to the same numbers.
 
 class MujocoBodyStates:
-    """services.observations.BodyStates of the character (batch of one) from the
+    """simulation.observations.BodyStates of the character (batch of one) from the
     model's own kinematics, refreshed in place by `read()`.
 
     `pos`, `rot` and `angvel` are views into MjData (xpos, xmat, cvel), so they
@@ -196,7 +196,7 @@ class MujocoBodyStates:
 
 
 class NumpyBodyStates:
-    """The reference: services.observations.body_states from qpos/qvel."""
+    """The reference: simulation.observations.body_states from qpos/qvel."""
 
     def __init__(self, model, data):
         import mujoco
@@ -210,12 +210,12 @@ class NumpyBodyStates:
 
 
 def check_body_states(bs: BodyStates, qpos: np.ndarray, qvel: np.ndarray, tol: float = 1e-6) -> float:
-    """Largest difference between `bs` and services.observations.body_states;
+    """Largest difference between `bs` and simulation.observations.body_states;
     RuntimeError above `tol`."""
     ref = body_states(qpos[None, :H.QPOS_SIZE], qvel[None, :H.QVEL_SIZE])
     err = max(float(np.abs(getattr(bs, k) - getattr(ref, k)).max()) for k in ("pos", "rot", "linvel", "angvel"))
     if not err <= tol:
-        raise RuntimeError(f"body states from MuJoCo differ from services.observations.body_states by {err:.3g}")
+        raise RuntimeError(f"body states from MuJoCo differ from simulation.observations.body_states by {err:.3g}")
     return err
 
 

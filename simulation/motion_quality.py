@@ -28,8 +28,8 @@ from typing import Iterable
 
 import numpy as np
 
-from services import humanoid as H
-from services import observations as O
+from simulation import humanoid as H
+from simulation import observations as O
 
 CONTACT_M = 0.02  # a foot corner this close to the floor touches it
 SKATE_SPEED = 0.1  # m/s: a contact pair sliding faster than this skates

@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from services import humanoid as H
+from simulation import humanoid as H
 
 CLIP_VERSION = 1
 FPS = 1.0 / H.CONTROL_DT

@@ -74,7 +74,7 @@ RANGES: dict[str, dict[str, Any]] = {
 # What the sit policy was trained on (training/tasks/sit.py samples its seats from
 # RANGES through furniture_split): seat-top heights above the floor, the deepest
 # seat (sofas), and the widest seat made for one person (chairs, stools). User
-# meshes are held to these (services.meshes).
+# meshes are held to these (simulation.meshes).
 TRAINED_SEAT_HEIGHTS: tuple[float, float] = (min(r["seat_height"][0] for r in RANGES.values()),
                                              max(r["seat_height"][1] for r in RANGES.values()))
 TRAINED_SEAT_DEPTH_MAX: float = max(r["seat_depth"][1] for r in RANGES.values())
