@@ -85,6 +85,7 @@ def run_bare(sim, ctrls: np.ndarray) -> tuple[float, np.ndarray]:
     c0 = time.process_time()
     for u in ctrls:
         d.ctrl[:] = u
+        d.qacc_warmstart[:] = 0.0  # as simulation.control.control_step does (the training physics)
         mujoco.mj_step(m, d, n)
     return time.process_time() - c0, d.qpos.copy()
 
@@ -121,8 +122,9 @@ def profile_step(sim_factory, steps: int = 600) -> dict:
         a2 = pc()
         run()
         a3 = pc()
-        d.ctrl[:] = H.action_to_target(action[0])
+        H.action_to_target(action[0], out=d.ctrl)
         a4 = pc()
+        d.qacc_warmstart[:] = 0.0
         mujoco.mj_step(m, d, H.SUBSTEPS)
         a5 = pc()
         bs = sim.reader.read()

@@ -1,7 +1,4 @@
-"""Shared contracts of the InterScene server: schemas, queue, storage, config, the
-character, observations and motion clips."""
-import os
-
-# MuJoCo picks its OpenGL backend when first imported: choose headless EGL before
-# any module of ours imports it (override with MUJOCO_GL=osmesa where EGL is missing).
-os.environ.setdefault("MUJOCO_GL", "egl")
+"""Shared contracts of the InterScene server: schemas, config, errors, queue,
+storage, webhooks, quotas, batches and exports. The simulation itself (character,
+observations, geometry, scene model, clips) is in simulation/."""
+import simulation  # noqa: F401  (chooses MuJoCo's OpenGL backend before anything imports mujoco)

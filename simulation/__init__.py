@@ -7,3 +7,8 @@ the motion-quality figures (`motion_quality`) and the offscreen renderer (`rende
 `worker/`, `training/` and `bench/` import it; it imports nothing of ours but the two
 leaf contracts `services.errors` and `services.config`.
 """
+import os
+
+# MuJoCo picks its OpenGL backend when first imported: choose headless EGL before
+# any module of ours imports it (override with MUJOCO_GL=osmesa where EGL is missing).
+os.environ.setdefault("MUJOCO_GL", "egl")

@@ -170,9 +170,16 @@ def _action_offset_scale() -> tuple[np.ndarray, np.ndarray]:
 ACTION_OFFSET, ACTION_SCALE = _action_offset_scale()
 
 
-def action_to_target(action: np.ndarray) -> np.ndarray:
-    """PD joint targets (radians) from policy actions in [-1, 1]."""
-    return ACTION_OFFSET + ACTION_SCALE * np.clip(action, -1.0, 1.0)
+def action_to_target(action: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """PD joint targets (radians) from policy actions in [-1, 1]; with `out` (an
+    array of the targets' shape, e.g. a live view of MjData.ctrl) written in place
+    with no allocation, to the same bits."""
+    if out is None:
+        return ACTION_OFFSET + ACTION_SCALE * np.clip(action, -1.0, 1.0)
+    np.clip(action, -1.0, 1.0, out=out)
+    np.multiply(out, ACTION_SCALE, out=out)
+    np.add(out, ACTION_OFFSET, out=out)
+    return out
 
 
 def target_to_action(target: np.ndarray) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""Offscreen rendering of clips with MuJoCo (EGL by default, see services/__init__).
+"""Offscreen rendering of clips with MuJoCo (EGL by default, see simulation/__init__).
 
 `FrameRenderer` is the renderer of the MP4 export: one GL context, one mjrContext
 and one mjvScene for a whole clip, each frame read into one reused buffer. Its

@@ -168,14 +168,32 @@ def _seat_record(seat_obj: F.Seat, position: Sequence[float], yaw_deg: float) ->
                       width=float(w.width), depth=float(w.depth), height=float(c[2]), seat=w)
 
 
-def _geom_xml(name: str, attrs: dict, kind: str) -> str:
+def object_geom_xml(name: str, attrs: dict, kind: str, margin: float | None = None) -> str:
+    """The one MJCF writer of an object's static geom (training, serving and the
+    reference-motion tools all use it, so their contact settings cannot drift):
+    `attrs` as `furniture.Part.mjcf()` gives them (type, size, pos, quat) or a mesh
+    geom's (type "mesh", mesh, pos, quat); `margin` > 0 makes MuJoCo report contacts
+    that far out (distance queries; never in a simulated scene)."""
     extra = ""
     if "mesh" in attrs:
         extra = f' mesh="{attrs["mesh"]}"'
     size = f' size="{_fmt(attrs["size"])}"' if "size" in attrs else ""
+    margin_attr = f' margin="{margin:g}"' if margin else ""
     return (f'    <geom name="{name}" type="{attrs["type"]}"{size}{extra} pos="{_fmt(attrs["pos"])}" '
-            f'quat="{_fmt(attrs["quat"])}" condim="{OBJECT_CONDIM}" friction="{OBJECT_FRICTION}" '
+            f'quat="{_fmt(attrs["quat"])}" condim="{OBJECT_CONDIM}" friction="{OBJECT_FRICTION}"{margin_attr} '
             f'rgba="{COLORS.get(kind, COLORS["mesh"])}"/>')
+
+
+def furniture_geoms_xml(furn: F.Furniture, object_id: str, position: Sequence[float] = (0.0, 0.0, 0.0),
+                        yaw_deg: float = 0.0, margin: float | None = None) -> tuple[list[str], list[str]]:
+    """A parametric piece of furniture's parts as static world geoms named
+    `obj:<object_id>:<part>`, posed in the world: (geom lines, geom names)."""
+    lines, names = [], []
+    for part in furn.posed_parts(list(position), yaw_deg):
+        name = f"{GEOM_PREFIX}{object_id}:{part.name}"
+        lines.append(object_geom_xml(name, part.mjcf(), furn.kind, margin))
+        names.append(name)
+    return lines, names
 
 
 # ---------------------------------------------------------------------------
@@ -241,11 +259,8 @@ def _furniture(obj, i: int, loc: list, xml: list[str]) -> _Pending:
     pos = np.array(obj.pose.position, dtype=float)
     yaw_deg = float(obj.pose.yaw_deg)
     yaw = math.radians(yaw_deg)
-    names = []
-    for part in furn.posed_parts(list(pos), yaw_deg):
-        name = f"{GEOM_PREFIX}{obj.id}:{part.name}"
-        xml.append(_geom_xml(name, part.mjcf(), obj.kind))
-        names.append(name)
+    lines, names = furniture_geoms_xml(furn, obj.id, pos, yaw_deg)
+    xml.extend(lines)
     seat = _seat_record(furn.seat, pos, yaw_deg)
     low = [p for p in furn.parts if p.z_range[0] + pos[2] < FOOTPRINT_MAX_HEIGHT]
     fp_local = F.convex_hull_2d(np.concatenate([p.footprint() for p in (low or furn.parts)]))
@@ -259,7 +274,7 @@ def _box(obj, i: int, xml: list[str]) -> _Pending:
     yaw = math.radians(float(obj.pose.yaw_deg))
     sx, sy, sz = (float(v) for v in obj.size)
     name = f"{GEOM_PREFIX}{obj.id}:box"
-    xml.append(_geom_xml(name, {"type": "box", "size": (sx / 2, sy / 2, sz / 2),
+    xml.append(object_geom_xml(name, {"type": "box", "size": (sx / 2, sy / 2, sz / 2),
                                 "pos": (pos[0], pos[1], pos[2] + sz / 2), "quat": _yaw_quat(yaw)}, "box"))
     corners = _pose(box_corners((-sx / 2, -sy / 2, 0.0), (sx / 2, sy / 2, sz)), pos, yaw)
     fp = corners[[0, 1, 3, 2], :2]  # counter-clockwise
@@ -283,7 +298,7 @@ def _mesh(obj, i: int, loc: list, xml: list[str], assets: list[str]) -> _Pending
         assets.append(f'    <mesh name="{mesh_name}" vertex="{_fmt(v.ravel())}" face="{" ".join(map(str, f.ravel()))}" '
                       f'inertia="convex"/>')
         name = f"{GEOM_PREFIX}{obj.id}:hull{k}"
-        xml.append(_geom_xml(name, {"type": "mesh", "mesh": mesh_name, "pos": tuple(pos),
+        xml.append(object_geom_xml(name, {"type": "mesh", "mesh": mesh_name, "pos": tuple(pos),
                                     "quat": _yaw_quat(yaw)}, "mesh"))
         names.append(name)
         all_pts.append(v)

@@ -101,6 +101,14 @@ def test_the_simulation_core_imports_only_itself_and_two_leaf_contracts():
         assert not graph[leaf], f"{leaf} imports {sorted(graph[leaf])}"
 
 
+def test_nothing_but_the_analysis_scripts_and_tests_import_the_analysis_scripts():
+    graph = import_graph()
+    bad = {m: sorted(t for t in ts if t.startswith("training.analysis"))
+           for m, ts in graph.items() if not m.startswith("training.analysis")}
+    bad = {m: ts for m, ts in bad.items() if ts}
+    assert not bad, f"library modules importing training/analysis/: {bad}"
+
+
 def test_no_import_circles():
     found = cycles(import_graph())
     assert not found, f"modules importing each other in a circle: {found}"

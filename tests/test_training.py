@@ -121,7 +121,7 @@ def test_sit_actor_starts_from_a_follow_checkpoint(tmp_path):
 
 
 def test_render_policy_writes_a_contact_sheet(tmp_path):
-    from training.render_policy import render_policy
+    from training.analysis.render_policy import render_policy
     from worker.stub_policy import write_hold_policy
 
     models = write_hold_policy(tmp_path / "models")
@@ -231,7 +231,7 @@ def test_clip_starts_track_the_rest_of_their_clip(cls):
 
 
 def test_gait_figures_of_the_reference_walk():
-    from training.gait import gait_stats
+    from training.analysis.gait import gait_stats
 
     walk = next(m for m in MotionLibrary.from_dir(tags=("locomotion",)).motions if m.name == "walk_start_stop")
     g = gait_stats(walk.qpos[:, None], np.array([walk.num_frames]))
@@ -636,10 +636,11 @@ def test_centring_reward_tells_one_centimetre_from_three_near_the_seat_only():
 
 
 def test_clip_start_eval_bins_every_start():
-    from training.clip_starts import BINS_S, clip_start_eval
-    from training.evaluate import OnnxPolicy, _model_path
+    from training.analysis.clip_starts import BINS_S, clip_start_eval
+    from worker.policy import open_policy
+    from training.evaluate import _model_path
 
-    rows = clip_start_eval(OnnxPolicy(_model_path("sit", None)), starts=16, seconds=0.2)
+    rows = clip_start_eval(open_policy("sit", _model_path("sit", None)), starts=16, seconds=0.2)
     assert len(rows) == len(BINS_S) and sum(r["starts"] for r in rows) == 16
     assert all(r["reached"] is None or 0.0 <= r["reached"] <= 1.0 for r in rows)
 
@@ -750,14 +751,15 @@ def test_fill_database_tops_up_only_the_objects_short_of_the_quota():
     """`python -m training.seated_poses --fill`: objects already holding `per_object`
     states keep exactly those; the others get trials of the shipped sit policy of
     their own (front starts) and never more than the quota."""
-    from training.evaluate import OnnxPolicy, _model_path
+    from worker.policy import open_policy
+    from training.evaluate import _model_path
     from training.seated_poses import fill_database
 
     task = SitTask(split="test", objects_per_kind=1)
     task.build_models(1)
     full = (task._init_states[0][0][:3], task._init_states[0][1][:3])
     db = {0: full}
-    out = fill_database(db, OnnxPolicy(_model_path("sit", None)), per_object=3, num_objects=3, envs=16,
+    out = fill_database(db, open_policy("sit", _model_path("sit", None)), per_object=3, num_objects=3, envs=16,
                         split="test", objects_per_kind=1, front_start_share=1.0, max_rounds=1, seconds=6.0)
     assert out[0][0] is full[0] and out[0][1] is full[1]
     assert all(len(q) <= 3 and len(q) == len(v) for q, v in out.values())
@@ -765,10 +767,10 @@ def test_fill_database_tops_up_only_the_objects_short_of_the_quota():
 
 
 def test_clip_error_floor_is_the_aligned_clips_final_offset():
-    """training.error_floor: per kind, the reference clips' own final root error on
+    """training.analysis.error_floor: per kind, the reference clips' own final root error on
     the seats; the seated pelvis rests below the 10 cm target (thighs on the seat),
     never above it, and never more than 10 cm off."""
-    from training.error_floor import clip_error_floor
+    from training.analysis.error_floor import clip_error_floor
 
     floor = clip_error_floor(objects_per_kind=1)
     assert set(floor) == {"chair", "stool", "sofa", "all"} and floor["all"]["objects"] == 3
@@ -785,7 +787,7 @@ def test_clip_error_floor_is_the_aligned_clips_final_offset():
 def test_handover_eval_runs_sit_get_up_and_walk_away_through_the_pipeline():
     """Each trial is one pipeline job on a test-split seat; the report says which
     step failed and agrees with the trials it lists."""
-    from training.handover_eval import handover_eval, trial_job
+    from training.analysis.handover_eval import handover_eval, trial_job
 
     scene, instruction, kind = trial_job(1, 11)
     assert kind == "stool" and [a.do for a in instruction.actions] == ["sit", "walk_to"]
@@ -908,11 +910,12 @@ def test_follow_starts_from_handover_states(tmp_path):
 
 def test_handover_states_are_standing_after_the_shipped_getup():
     from simulation.observations import body_states
-    from training.evaluate import OnnxPolicy, _model_path
+    from worker.policy import open_policy
+    from training.evaluate import _model_path
     from training.handover_states import DEFAULT_SEATED_DB, collect_handover_states
     from simulation.humanoid import fallen_standing
 
-    got = collect_handover_states(OnnxPolicy(_model_path("getup", None)), DEFAULT_SEATED_DB, trials=6, seed=0)
+    got = collect_handover_states(open_policy("getup", _model_path("getup", None)), DEFAULT_SEATED_DB, trials=6, seed=0)
     assert 4 <= len(got["qpos"]) <= 6 and got["qvel"].shape == (len(got["qpos"]), 34)
     assert not fallen_standing(body_states(got["qpos"], got["qvel"])).any()
 

@@ -16,6 +16,7 @@ from mujoco import rollout
 
 from simulation import humanoid as H
 from simulation import observations as O
+from simulation.control import held_targets
 
 _STATE_SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
 _QPOS = slice(1, 1 + H.QPOS_SIZE)
@@ -142,20 +143,26 @@ class BatchedEnv:
         goal = self.task.goal(state.task, bs, state.steps)
         return np.concatenate([O.character_state(bs), goal], axis=1)
 
-    def step(self, rng: np.random.Generator, state: EnvState, action: np.ndarray
-             ) -> tuple[EnvState, StepOut]:
-        self._control[:] = H.action_to_target(action)[:, None, :]
+    def physics_step(self, physics: np.ndarray, action: np.ndarray) -> np.ndarray:
+        """One control step of every env's physics (the service's control step,
+        simulation.control, batched): the new (N, nstate) state; the substeps'
+        sensor readings are left in `self._sensors`."""
+        held_targets(action, out=self._control)
         if len(self._groups) == 1:
-            self._rollout.rollout(self._group_models[0], self._group_datas[0], state.physics,
+            self._rollout.rollout(self._group_models[0], self._group_datas[0], physics,
                                   self._control, state=self._out, sensordata=self._sensors)
         else:
             for g, models, datas, out, sensors in zip(self._groups, self._group_models, self._group_datas,
                                                       self._group_out, self._group_sensors):
-                self._rollout.rollout(models, datas, state.physics[g], self._control[g],
+                self._rollout.rollout(models, datas, physics[g], self._control[g],
                                       state=out, sensordata=sensors)
                 self._out[g] = out
                 self._sensors[g] = sensors
-        state.physics = self._out[:, -1].copy()
+        return self._out[:, -1].copy()
+
+    def step(self, rng: np.random.Generator, state: EnvState, action: np.ndarray
+             ) -> tuple[EnvState, StepOut]:
+        state.physics = self.physics_step(state.physics, action)
         state.steps += 1
         qpos, qvel = state.qpos, state.qvel
         bad = ~np.isfinite(state.physics).all(axis=1)

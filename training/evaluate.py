@@ -15,22 +15,11 @@ import numpy as np
 
 from simulation import humanoid as H
 from training.export import MODELS_DIR
+from worker.policy import open_policy
 
 # Seeds at or above this offset are never used for training episodes.
 EVAL_SEED_OFFSET = 1_000_003
 HANDOVER_EVAL_S = 8.0  # follow trials from a get-up hand-over: the stand and the walk away
-
-
-class OnnxPolicy:
-    def __init__(self, path: Path):
-        import onnxruntime as ort
-
-        opts = ort.SessionOptions()
-        opts.intra_op_num_threads = 2
-        self.session = ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
-
-    def __call__(self, obs: np.ndarray) -> np.ndarray:
-        return self.session.run(None, {"obs": obs.astype(np.float32)})[0].astype(np.float64)
 
 
 def _model_path(task: str, model: str | None) -> Path:
@@ -308,7 +297,7 @@ def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = Fals
     the sit policy after walking there; `handover_db` (follow only): from where the
     get-up hands over, walking away. All diagnostics beside the issues' figures."""
     path = _model_path(task, model)
-    policy = OnnxPolicy(path)
+    policy = open_policy(task, path, threads=2)
     t0 = time.time()
     if task == "follow":
         if handover_db:  # 8 s: the stand and the walk away (at most 1.5 s + 3.5 m from rest)

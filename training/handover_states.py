@@ -70,7 +70,8 @@ def collect_handover_states(policy, seated_db: Path, trials: int, seed: int,
 
 
 def main(argv: list[str] | None = None) -> int:
-    from training.evaluate import OnnxPolicy, _model_path
+    from worker.policy import open_policy
+    from training.evaluate import _model_path
 
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--trials", type=int, default=2048)
@@ -80,7 +81,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--split", choices=["train", "test"], default="train")
     p.add_argument("--out", default=None, help=f"default: {DEFAULT_OUT.name}, or {TEST_OUT.name} for the test split")
     a = p.parse_args(argv)
-    states = collect_handover_states(OnnxPolicy(_model_path("getup", a.model)), Path(a.seated_db), a.trials,
+    states = collect_handover_states(open_policy("getup", _model_path("getup", a.model), threads=2), Path(a.seated_db), a.trials,
                                      a.seed, a.split)
     out = Path(a.out) if a.out else (TEST_OUT if a.split == "test" else DEFAULT_OUT)
     out.parent.mkdir(parents=True, exist_ok=True)

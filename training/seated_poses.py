@@ -136,7 +136,7 @@ def fill_database(db: dict[int, tuple[np.ndarray, np.ndarray]], policy, per_obje
 
 
 def main() -> None:
-    from training.evaluate import OnnxPolicy
+    from worker.policy import open_policy
     from training.export import MODELS_DIR
 
     parser = argparse.ArgumentParser()
@@ -151,7 +151,7 @@ def main() -> None:
     parser.add_argument("--fill", action="store_true",
                         help="keep the states already in --out and sample only the objects short of --per-object")
     args = parser.parse_args()
-    policy = OnnxPolicy(Path(args.model))
+    policy = open_policy("sit", Path(args.model), threads=2)
     per_kind = split_objects_per_kind(args.split)
     options = dict(front_start_share=args.front_start_share, split=args.split, max_rounds=args.max_rounds,
                    objects_per_kind=per_kind)

@@ -131,11 +131,12 @@ def style_cli(task: str, policy_path, trials: int = 1024, seed: int = 11, as_jso
               seated_db: str | None = None) -> int:
     import time
 
-    from training.evaluate import REFERENCE_TAGS, OnnxPolicy, eval_follow, eval_interaction
+    from training.evaluate import REFERENCE_TAGS, eval_follow, eval_interaction
+    from worker.policy import open_policy
     from training.motion_lib import MotionLibrary
 
     t0 = time.time()
-    policy = OnnxPolicy(policy_path)
+    policy = open_policy(task, policy_path, threads=2)
     if task == "follow":
         result = eval_follow(policy, trials, seed, keep_sequences=True)
     else:

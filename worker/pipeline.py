@@ -362,6 +362,8 @@ class Simulation:
         self.mj.mj_forward(self.model, d)
 
     def run(self, limit_s: float, wall_s: float, progress, should_cancel, hooks: dict, t_wall0: float) -> Clip:
+        from simulation.control import control_step
+
         mj, m, d = self.mj, self.model, self.data
         sched, reader, probe = self.sched, self.reader, self.probe
         before_step = hooks.get("before_step")
@@ -373,9 +375,6 @@ class Simulation:
         expected = sum(_expected_seconds(s) for s in sched.steps) or 1.0
         est_frames = int(min(max_k, sum(s.timeout_s + 2.0 for s in sched.steps) / H.CONTROL_DT)) + 2
         rec = ClipRecorder(est_frames, list(self.sm.object_ids))
-        offset, scale = H.ACTION_OFFSET, H.ACTION_SCALE
-        clip_, mul, add = np.clip, np.multiply, np.add
-        act = np.zeros(H.NUM_DOF)
         warnings = [d.warning[i] for i in _bad_warning_ids()]  # live views of MuJoCo's counters
         w0, w1, w2, w3 = warnings
         n_bad0 = sum(w.number for w in warnings)
@@ -417,12 +416,8 @@ class Simulation:
             buf[0, :cs_dim] = character_state(bs)[0]
             buf[0, cs_dim:] = sched.goal(bs)[0]
             run_fn()
-            clip_(action_out[0], -1.0, 1.0, out=act)
-            mul(act, scale, out=act)
-            add(act, offset, out=ctrl_v)
-            if before_step is not None:
-                before_step(k, d)
-            mj.mj_step(m, d, substeps)
+            control_step(m, d, action_out[0], ctrl_v,
+                         None if before_step is None else (lambda data, k=k: before_step(k, data)))
             k += 1
             # MuJoCo resets the state (and counts a warning) when it meets NaN/Inf or
             # huge values; a non-finite state after the last substep shows in the sums.

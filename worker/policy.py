@@ -223,6 +223,10 @@ class Policy:
         self._feed[self.input_name] = obs
         return self._run(self.output_names, self._feed)[0]
 
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        """Actions as float64 for observations of any float dtype (the evals' use)."""
+        return self.act(np.asarray(obs, dtype=np.float32)).astype(np.float64)
+
     def describe(self) -> dict:
         return {"file": self.path.name, "sha256": self.entry.get("sha256"), "iteration": self.entry.get("iteration"),
                 "env_steps": self.entry.get("env_steps")}
@@ -237,11 +241,11 @@ def _label(d: Path) -> str:
         return str(d / MANIFEST_NAME)
 
 
-def _session(path: Path):
+def _session(path: Path, threads: int = 1):
     import onnxruntime as ort
 
     so = ort.SessionOptions()
-    so.intra_op_num_threads = 1
+    so.intra_op_num_threads = threads
     so.inter_op_num_threads = 1
     so.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
     so.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
@@ -324,6 +328,27 @@ class PolicySet:
         return ps
 
 
+def open_policy(task: str, path: str | Path, *, threads: int = 1) -> Policy:
+    """One ONNX file as a `Policy`, held to the service's checks: the entry of the
+    manifest beside it when that lists this file for `task` (sha256 included), else
+    the code's own entry for `task` (a checkpoint exported for one eval), so the
+    graph's input and output sizes are checked either way. The evals and analysis
+    scripts open policies here, the worker through `PolicySet`."""
+    path = Path(path).resolve()
+    if not path.is_file():
+        raise PolicyError(f"{task} policy: no file {path}", task, "file")
+    manifest_path = path.parent / MANIFEST_NAME
+    entry = None
+    if manifest_path.is_file():
+        listed = json.loads(manifest_path.read_text()).get("policies", {}).get(task)
+        if isinstance(listed, dict) and listed.get("file") == path.name:
+            validate_entry(task, listed, path.parent, _label(path.parent))
+            entry = listed
+    if entry is None:
+        entry = manifest_entry(task, path)
+    return Policy(task, path, entry, _session(path, threads))
+
+
 _LOCK = threading.Lock()
 _SETS: dict[str, tuple[tuple, PolicySet]] = {}
 
@@ -333,5 +358,5 @@ def clear_cache() -> None:
         _SETS.clear()
 
 
-__all__ = ["PolicySet", "Policy", "PolicyError", "TASK_GOALS", "validate_entry", "expected_layout",
+__all__ = ["PolicySet", "Policy", "PolicyError", "open_policy", "TASK_GOALS", "validate_entry", "expected_layout",
            "expected_obs_dim", "clear_cache"]

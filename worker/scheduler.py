@@ -74,7 +74,7 @@ HOLD_S = 0.5  # ... for this long
 # still sinking onto a sofa and did not stand up in 6 s (examples/living_room).
 SIT_SETTLE_S = 1.0
 # A get-up hands over to the walker after the root has held inside the radius this
-# long (training.handover_eval measures the walk that follows).
+# long (training.analysis.handover_eval measures the walk that follows).
 GETUP_SETTLE_S = 0.5
 # A get-up also ends when the character stands upright (root within GETUP_STOOD_DZ of
 # standing height, head GETUP_STOOD_HEAD above it) within GETUP_STOOD_RADIUS of the
@@ -87,7 +87,7 @@ SIT_TIMEOUT_S = 10.0
 GETUP_TIMEOUT_S = 6.0
 # After a get-up the character stands this long under the follow policy, target
 # fixed, before anything else: the follow policy took over a body just stood up
-# badly (training.handover_eval, seed 11, 150 trials of sit -> get up -> walk away:
+# badly (training.analysis.handover_eval, seed 11, 150 trials of sit -> get up -> walk away:
 # 0.71 of the chains succeeded with no stand, 0.81 / 0.91 / 0.93 with 0.5 / 1.0 / 1.5 s).
 STAND_SETTLE_S = 1.0
 FOLLOW_EXTRA_S = 5.0  # walk timeout = trajectory duration + this
@@ -99,7 +99,7 @@ BLOCK_LOOKAHEAD_S = 1.5
 # A walk whose path sets off more than TURN_START_DEG from the way the character
 # faces first steps TURN_STEP_M out at TURN_STEP_DEG to that side, then goes on
 # along a path planned from there: the follow policy was trained on paths that
-# start along the character's heading. training.handover_eval (seed 11, 150 chains
+# start along the character's heading. training.analysis.handover_eval (seed 11, 150 chains
 # of sit, get up, walk away) without the side step: the walk to the seat from
 # standing fell on 29 of the 49 paths that set off 120-180 degrees from the heading,
 # on 1 of 101 within 120; the walk away after the get-up and stand fell on 3 of 9 at

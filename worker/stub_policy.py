@@ -25,7 +25,7 @@ NOTE = "stub: holds the standing pose (worker.stub_policy); for tests and benchm
 def hold_action() -> np.ndarray:
     """The action in [-1, 1] whose PD targets are the standing pose's joint angles."""
     q = H.standing_qpos(0.0, 0.0, 0.0)[7:H.QPOS_SIZE]
-    return np.clip((q - H.ACTION_OFFSET) / H.ACTION_SCALE, -1.0, 1.0).astype(np.float32)
+    return np.clip(H.target_to_action(q), -1.0, 1.0).astype(np.float32)
 
 
 def write_hold_policy(models_dir: str | Path) -> Path:

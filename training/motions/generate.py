@@ -734,19 +734,15 @@ def walk_start_stop(lengths=(0.3, 0.5, 0.6, 0.6, 0.6, 0.6, 0.45), swing: float =
 
 
 def furniture_xml(meta: dict, margin: float = 0.0) -> str:
-    """MJCF geoms (static, in the world) of the object a clip's meta describes;
-    `margin` > 0 makes MuJoCo report contacts (distances) that far out."""
+    """MJCF geoms (static, in the world) of the object a clip's meta describes,
+    written as the service writes them; `margin` > 0 makes MuJoCo report contacts
+    (distances) that far out."""
     from simulation.furniture import FurnitureDims, build_furniture
+    from simulation.scene_model import furniture_geoms_xml
 
     obj = meta["object"]
     f = build_furniture(obj["kind"], FurnitureDims(**obj["dims"]))
-    lines = []
-    for k, part in enumerate(f.posed_parts(obj["position"], obj["yaw_deg"])):
-        g = part.mjcf()
-        fmt = lambda v: " ".join(f"{x:.6g}" for x in v)  # noqa: E731
-        lines.append(f'    <geom name="obj_{k}_{part.name}" type="{g["type"]}" size="{fmt(g["size"])}" '
-                     f'pos="{fmt(g["pos"])}" quat="{fmt(g["quat"])}" rgba="0.45 0.33 0.22 1" '
-                     f'condim="3" margin="{margin:g}"/>')
+    lines, _ = furniture_geoms_xml(f, "clip", obj["position"], obj["yaw_deg"], margin=margin)
     return "\n".join(lines)
 
 

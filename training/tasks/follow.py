@@ -71,7 +71,7 @@ CORNER_CONTACT = 0.01  # a foot-box corner this close to the floor counts for th
 def foot_slip_term(bs) -> np.ndarray:
     """(N,) in [0, 1): 1 - exp(-(s / SLIP_SCALE)^2), s the mean horizontal speed of
     the foot-box corners that touch the floor (0 when none does): the stance slip
-    `training.gait` measures, from the bodies' velocities instead of frame steps."""
+    `training.analysis.gait` measures, from the bodies' velocities instead of frame steps."""
     from simulation.motion_quality import foot_box_corners
 
     feet = list(H.FOOT_BODY_IDS)

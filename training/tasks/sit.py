@@ -21,6 +21,7 @@ import numpy as np
 from simulation import furniture as F
 from simulation import humanoid as H
 from simulation import observations as O
+from simulation import scene_model as SM
 from simulation.motion import Motion
 from training.tasks.common import HEAD, PELVIS, place_states, pose_term, root_term
 
@@ -39,27 +40,22 @@ STAND_CLEARANCE = 0.3  # metres a standing start's root keeps outside the object
 SLOTS = {"box": 14, "cylinder": 6}  # fixed geom slots: every env model has one size signature
 
 
-def furniture_geoms_xml(furniture: F.Furniture, prefix: str = "obj:seat") -> str:
-    """The object's parts as static world geoms, padded to the fixed slot counts with
-    disabled geoms far below the floor."""
+def furniture_geoms_xml(furniture: F.Furniture, object_id: str = "seat") -> str:
+    """The object's parts as the service writes them (simulation.scene_model's one
+    writer), padded to the fixed slot counts with disabled geoms far below the floor:
+    the pads never collide, so the physics is the service's (tests/test_parity.py)."""
+    lines, _ = SM.furniture_geoms_xml(furniture, object_id)
     used = {"box": 0, "cylinder": 0}
-    lines = []
     for part in furniture.parts:
-        g = part.mjcf()
-        used[g["type"]] += 1
-        if used[g["type"]] > SLOTS[g["type"]]:
-            raise ValueError(f"{furniture.kind} has more {g['type']} parts than slots")
-        lines.append(
-            f'<geom name="{prefix}:{part.name}" type="{g["type"]}" '
-            f'size="{" ".join(f"{v:.5f}" for v in g["size"])}" '
-            f'pos="{" ".join(f"{v:.5f}" for v in g["pos"])}" quat="{" ".join(f"{v:.6f}" for v in g["quat"])}" '
-            f'rgba="0.45 0.33 0.22 1" condim="3" friction="1 0.005 0.0001"/>')
+        used[part.shape] += 1
+        if used[part.shape] > SLOTS[part.shape]:
+            raise ValueError(f"{furniture.kind} has more {part.shape} parts than slots")
     for kind, count in SLOTS.items():
         for i in range(used[kind], count):
             size = "0.01 0.01 0.01" if kind == "box" else "0.01 0.01"
-            lines.append(f'<geom name="{prefix}:pad_{kind}{i}" type="{kind}" size="{size}" '
+            lines.append(f'    <geom name="{SM.GEOM_PREFIX}{object_id}:pad_{kind}{i}" type="{kind}" size="{size}" '
                          f'pos="0 0 -5" contype="0" conaffinity="0" rgba="0 0 0 0"/>')
-    return "\n    ".join(lines)
+    return "\n".join(lines)
 
 
 def object_contact_sensors_xml(geoms_xml: str) -> str:
@@ -441,15 +437,18 @@ class SitTask:
     def episode_steps(self) -> int:
         return int(round(self.episode_s / H.CONTROL_DT))
 
+    def model_xml(self, obj: SeatObject) -> str:
+        """The MJCF of one training object's env: the service's scene model of that
+        object at the origin (same writer), plus slot pads and, with a penetration
+        penalty, contact sensors (neither changes the physics)."""
+        geoms = furniture_geoms_xml(obj.furniture)
+        sensors = object_contact_sensors_xml(geoms) if self.penetration_penalty > 0 else ""
+        return H.humanoid_mjcf(geoms, sensor_extra=sensors)
+
     def build_models(self, num_envs: int):
         import mujoco
 
-        def model_xml(o: SeatObject) -> str:
-            geoms = furniture_geoms_xml(o.furniture)
-            sensors = object_contact_sensors_xml(geoms) if self.penetration_penalty > 0 else ""
-            return H.humanoid_mjcf(geoms, sensor_extra=sensors)
-
-        models = [mujoco.MjModel.from_xml_string(model_xml(o)) for o in self.objects]
+        models = [mujoco.MjModel.from_xml_string(self.model_xml(o)) for o in self.objects]
         valid = [self._valid_frames(m, k) for k, m in enumerate(models)]
         self._init_states = [(q, v) for q, v, _ in valid]
         self._init_refs = [r for _, _, r in valid]

@@ -3,7 +3,7 @@ and at 30, 60 and 90 steps, the same env-steps each, from one common checkpoint,
 then evaluated on the held-out trials (the issue's 1-5 m, and from in front of the
 seat).
 
-    python -m training.iet_ablation --from training/runs/sit/checkpoint.pt \\
+    python -m training.analysis.iet_ablation --from training/runs/sit/checkpoint.pt \\
         --env-steps 1000000 --trials 512 -- --lowering-share 0.5 ...
 
 Arguments after `--` go to every arm's `interscene train sit`. Each arm runs in
@@ -47,13 +47,14 @@ def run_arm(arm: str, source: Path, out: Path, iterations: int, train_args: list
 
 def evaluate_arm(run_dir: Path, trials: int, seed: int) -> dict:
     from training.distill import load_teacher
-    from training.evaluate import OnnxPolicy, eval_interaction
+    from worker.policy import open_policy
+    from training.evaluate import eval_interaction
     from training.export import export_actor
 
     actor = load_teacher(run_dir / "checkpoint.pt")
     onnx_path = run_dir / "sit.onnx"
     export_actor(actor, actor.net[0].weight.shape[1], onnx_path)
-    policy = OnnxPolicy(onnx_path)
+    policy = open_policy("sit", onnx_path, threads=2)
     ckpt = torch.load(run_dir / "checkpoint.pt", weights_only=False)
     return {"env_steps": ckpt["env_steps"], "iteration": ckpt["iteration"],
             "far": eval_interaction(policy, "sit", trials, seed),

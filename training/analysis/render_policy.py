@@ -1,6 +1,6 @@
 """Look at a policy: contact sheets of the exported ONNX policy on held-out trials.
 
-    python -m training.render_policy sit --trials 2 --out training/runs/sit/policy_frames.png
+    python -m training.analysis.render_policy sit --trials 2 --out training/runs/sit/policy_frames.png
 
 Each row is one trial (the same held-out starts as `interscene eval`), frames evenly
 spaced over the episode, the camera following the root (or fixed on the seat for the
@@ -15,7 +15,8 @@ import numpy as np
 
 from simulation import humanoid as H
 from simulation.render import contact_sheet, render_frames, save_png
-from training.evaluate import OnnxPolicy, _model_path, _start_trials, follow_task, interaction_task
+from worker.policy import open_policy
+from training.evaluate import _model_path, _start_trials, follow_task, interaction_task
 
 
 def rollout_qpos(task_name: str, policy, trials: int, seed: int, seconds: float,
@@ -49,7 +50,7 @@ def render_policy(task_name: str, out: Path, trials: int = 2, seed: int = 11, se
     breakdown names them): only trials of that object kind and start side, picked
     from 16 times as many held-out trials."""
     seconds = seconds or (12.0 if task_name == "follow" else 6.0)
-    policy = OnnxPolicy(_model_path(task_name, model))
+    policy = open_policy(task_name, _model_path(task_name, model), threads=2)
     picky = task_name != "follow" and (kind or start)
     env, qpos, end = rollout_qpos(task_name, policy, trials * 16 if picky else trials, seed, seconds,
                                   front_start, seated_db, handover_db)

@@ -1,6 +1,6 @@
 """Where a sit policy fails along the sit-down: trials started from sit-clip frames.
 
-    python -m training.clip_starts --model models/sit.onnx --starts 384
+    python -m training.analysis.clip_starts --model models/sit.onnx --starts 384
 
 Each start is a frame of the sit clips aligned to a training object (as reference
 state init makes them), binned by how long before the clip's pelvis rests on the
@@ -61,7 +61,8 @@ def clip_start_eval(policy, starts: int = 384, seconds: float = 6.0, seed: int =
 
 
 def main(argv: list[str] | None = None) -> int:
-    from training.evaluate import OnnxPolicy, _model_path
+    from worker.policy import open_policy
+    from training.evaluate import _model_path
 
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--model", default=None, help="ONNX file (default: the manifest's sit policy)")
@@ -69,7 +70,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seconds", type=float, default=6.0)
     p.add_argument("--seed", type=int, default=3)
     a = p.parse_args(argv)
-    rows = clip_start_eval(OnnxPolicy(_model_path("sit", a.model)), a.starts, a.seconds, a.seed)
+    rows = clip_start_eval(open_policy("sit", _model_path("sit", a.model), threads=2), a.starts, a.seconds, a.seed)
     for r in rows:
         span = f"{r['from_s'] if r['from_s'] is not None else '':>5} .. {r['to_s'] if r['to_s'] is not None else '':<5}"
         print(f"start {span} s from seated: {r['starts']:4d} starts, reached {r['reached']}, fell {r['fell']}")

@@ -1,6 +1,6 @@
 """Gait figures of a walking policy: does it step, shuffle or hop?
 
-    python -m training.gait [--trials 64] [--seconds 10] [--model models/follow.onnx]
+    python -m training.analysis.gait [--trials 64] [--seconds 10] [--model models/follow.onnx]
 
 Runs the follow policy on the eval's held-out trajectories and measures, from the
 feet's soles (ankle height less the 5 cm ankle-to-sole offset):
@@ -85,8 +85,9 @@ def gait_stats(qpos: np.ndarray, end: np.ndarray) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from training.evaluate import OnnxPolicy, _model_path
-    from training.render_policy import rollout_qpos
+    from worker.policy import open_policy
+    from training.evaluate import _model_path
+    from training.analysis.render_policy import rollout_qpos
 
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--trials", type=int, default=64)
@@ -94,7 +95,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=11)
     p.add_argument("--model", default=None)
     a = p.parse_args(argv)
-    policy = OnnxPolicy(_model_path("follow", a.model))
+    policy = open_policy("follow", _model_path("follow", a.model), threads=2)
     _, qpos, end = rollout_qpos("follow", policy, a.trials, a.seed, a.seconds)
     print(json.dumps(gait_stats(qpos, end)))
     return 0

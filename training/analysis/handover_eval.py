@@ -1,6 +1,6 @@
 """Sit, get up and walk away, through the service's own pipeline.
 
-    python -m training.handover_eval --trials 150 --seed 11 [--models DIR] [--getup-settle S] [--json]
+    python -m training.analysis.handover_eval --trials 150 --seed 11 [--models DIR] [--getup-settle S] [--json]
 
 The policy evals (training.evaluate) score each policy alone; the service chains
 them, and a chain fails where one policy hands the character to the next in a

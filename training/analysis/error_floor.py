@@ -1,6 +1,6 @@
 """The sit error a policy would have if it ended exactly as its reference clips do.
 
-`python -m training.error_floor`: on each held-out test object, the final seated
+`python -m training.analysis.error_floor`: on each held-out test object, the final seated
 root of every sit clip that fits the seat (aligned to it as for reference state
 init, `training.tasks.sit.aligned_clips`) against the eval's target, 10 cm above
 the seat-top centre. The thighs (capsules of radius 5.5 cm through the hips) hold
