@@ -68,20 +68,23 @@ SLIP_SCALE = 0.25
 CORNER_CONTACT = 0.01  # a foot-box corner this close to the floor counts for the slip term
 
 
-def foot_slip_term(bs) -> np.ndarray:
-    """(N,) in [0, 1): 1 - exp(-(s / SLIP_SCALE)^2), s the mean horizontal speed of
-    the foot-box corners that touch the floor (0 when none does): the stance slip
-    `training.analysis.gait` measures, from the bodies' velocities instead of frame steps."""
+def foot_slip_term(bs, contact_m: float = CORNER_CONTACT, scale: float = SLIP_SCALE) -> np.ndarray:
+    """(N,) in [0, 1): 1 - exp(-(s / scale)^2), s the mean horizontal speed of the
+    foot-box corners within `contact_m` of the floor (0 when none is): the stance
+    slip simulation.motion_quality measures, from the bodies' velocities instead of
+    frame steps. Its skating figure counts corners within 2 cm sliding faster than
+    0.1 m/s, so `contact_m` 0.02 and `scale` 0.1 penalise exactly that (the defaults
+    are the shipped policy's term)."""
     from simulation.motion_quality import foot_box_corners
 
     feet = list(H.FOOT_BODY_IDS)
     arm = np.einsum("nfij,cj->nfci", bs.rot[:, feet], foot_box_corners())  # (N, 2, 8, 3)
     height = bs.pos[:, feet][:, :, None, 2] + arm[..., 2]
     vel = bs.linvel[:, feet][:, :, None, :] + np.cross(bs.angvel[:, feet][:, :, None, :], arm)
-    on = height < CORNER_CONTACT
+    on = height < contact_m
     speed = np.linalg.norm(vel[..., :2], axis=-1)
     s = (speed * on).sum(axis=(1, 2)) / np.maximum(on.sum(axis=(1, 2)), 1)
-    return 1.0 - np.exp(-(s / SLIP_SCALE) ** 2)
+    return 1.0 - np.exp(-(s / scale) ** 2)
 
 
 def walk_away_paths(rng: np.random.Generator, start_xy: np.ndarray, heading: np.ndarray,
@@ -154,6 +157,8 @@ class FollowTask:
     handover_share: float = 0.0
     # Weight of a penalty on feet sliding on the floor (foot_slip_term); 0: the paper's reward.
     slip_penalty: float = 0.0
+    slip_contact_m: float = CORNER_CONTACT  # corners this near the floor count as touching it
+    slip_scale: float = SLIP_SCALE  # m/s where the penalty reaches 1 - 1/e
 
     @property
     def episode_steps(self) -> int:
@@ -229,7 +234,7 @@ class FollowTask:
             ref = task["ref_joints"][np.arange(len(steps)), np.minimum(steps, task["ref_joints"].shape[1] - 1)]
             reward = reward + self.imitation_weight * pose_term(ref, qpos)
         if self.slip_penalty > 0.0:
-            reward = reward - self.slip_penalty * foot_slip_term(bs)
+            reward = reward - self.slip_penalty * foot_slip_term(bs, self.slip_contact_m, self.slip_scale)
         fail = err > self.fail_distance
         return reward, err < 0.5, fail, np.zeros_like(fail)
 
