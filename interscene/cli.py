@@ -68,89 +68,17 @@ def _export(args: argparse.Namespace) -> int:
                       resolution=args.resolution, fps=args.fps, quiet=args.quiet, quality=args.quality)
 
 
-def _config_value(item: str) -> tuple[str, object]:
-    """`--config KEY=VALUE`: a field of training.ppo_amp.AmpPpoConfig, VALUE parsed
-    as the field's default is typed (tuples comma-separated)."""
-    import dataclasses
-
-    from training.ppo_amp import AmpPpoConfig
-
-    key, sep, raw = item.partition("=")
-    fields = {f.name: f for f in dataclasses.fields(AmpPpoConfig)}
-    if not sep or key not in fields:
-        raise SystemExit(f"--config {item!r}: expected KEY=VALUE with KEY one of {', '.join(fields)}")
-    default = getattr(AmpPpoConfig(), key)
-    try:
-        if isinstance(default, bool):
-            if raw.lower() not in ("true", "false", "1", "0"):
-                raise ValueError(raw)
-            return key, raw.lower() in ("true", "1")
-        if isinstance(default, tuple):
-            return key, tuple(type(default[0])(v) for v in raw.split(","))
-        return key, type(default)(raw)
-    except ValueError:
-        raise SystemExit(f"--config {item!r}: {raw!r} is not a valid {type(default).__name__}") from None
-
-
-def _config_overrides(args: argparse.Namespace) -> dict | None:
-    out = dict(_config_value(item) for item in (args.config or []))
-    if args.std_max:
-        out["std_bounds"] = (0.005, args.std_max)
-    if args.desired_kl:
-        out["desired_kl"] = args.desired_kl
-    return out or None
-
-
 def _train(args: argparse.Namespace) -> int:
+    from training.recipes import RecipeError
     from training.train import train_cli
 
-    options = {}
-    if args.iet is not None:
-        options["iet_steps"] = None if args.iet == "off" else int(args.iet)
-    if args.seated_db:
-        options["seated_db"] = args.seated_db
-    if args.seated_db_share is not None:
-        options["seated_db_share"] = args.seated_db_share
-    if args.start_distance:
-        options["start_distance"] = tuple(args.start_distance)
-    if args.lowering_share is not None:
-        options["lowering_share"] = args.lowering_share
-    if args.hold_seated_starts:
-        options["hold_seated_starts"] = True
-    if args.root_tracking:
-        options["root_tracking"] = True
-    if args.front_start_share is not None:
-        options["front_start_share"] = args.front_start_share
-    if args.clip_init_prob is not None:
-        options["clip_init_prob"] = args.clip_init_prob
-    if args.behind_start_share is not None:
-        options["behind_start_share"] = args.behind_start_share
-    if args.around_share is not None:
-        options["around_share"] = args.around_share
-    if args.route_reward:
-        options["route_reward"] = True
-    if args.precision_reward is not None:
-        options["precision_reward"] = args.precision_reward
-    if args.precision_vertical:
-        options["precision_vertical"] = True
-    if args.centring_reward is not None:
-        options["centring_reward"] = args.centring_reward
-    if args.iet_settle_speed is not None:
-        options["iet_settle_speed"] = args.iet_settle_speed
-    if args.penetration_penalty is not None:
-        options["penetration_penalty"] = args.penetration_penalty
-    if args.handover_db:
-        options["handover_db"] = args.handover_db
-    if args.handover_share is not None:
-        options["handover_share"] = args.handover_share
-    if args.slip_penalty is not None:
-        options["slip_penalty"] = args.slip_penalty
-    return train_cli(task=args.task, resume=args.resume, hours=args.hours,
-                     iterations=args.iterations, run_dir=args.run_dir, seed=args.seed,
-                     export=not args.no_export, task_options=options, init_from=args.init_from,
-                     distill=args.distill, bc=args.bc, bc_steps=args.bc_steps,
-                     config_overrides=_config_overrides(args),
-                     new_discriminator=args.new_discriminator)
+    overrides = [*args.overrides, *([f"ppo.seed={args.seed}"] if args.seed is not None else [])]
+    try:
+        return train_cli(task=args.task, recipe=args.recipe, overrides=overrides, resume=args.resume,
+                         hours=args.hours, iterations=args.iterations, run_dir=args.run_dir,
+                         export=not args.no_export)
+    except RecipeError as exc:  # raised while the recipe is checked, before anything is built
+        raise SystemExit(f"train {args.task}: {exc}") from None
 
 
 def _ship(args: argparse.Namespace) -> int:
@@ -261,80 +189,24 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-q", "--quiet", action="store_true")
     p.set_defaults(func=_export)
 
-    p = sub.add_parser("train", help="train a policy (follow, sit, getup)")
+    p = sub.add_parser("train", help="train a policy (follow, sit, getup) from a recipe")
     p.add_argument("task", choices=["follow", "sit", "getup"])
-    p.add_argument("--resume", action="store_true")
+    p.add_argument("--recipe", default=None,
+                   help="TOML file with the run's warm start, task options and hyperparameters "
+                        "(training/recipes/TASK.toml: the shipped policy's; default: every default)")
+    p.add_argument("--set", action="append", default=[], dest="overrides", metavar="SECTION.KEY=VALUE",
+                   help="override one recipe value (repeatable): a field of [start] (training.train.WarmStart), "
+                        "[task] (the task dataclass) or [ppo] (training.ppo_amp.AmpPpoConfig); VALUE a TOML "
+                        "literal, a bare word a string, 'none' for None; e.g. --set task.precision_reward=0.5 "
+                        "--set ppo.std_bounds=[0.005,0.04] --set start.init_from=training/runs/follow/checkpoint.pt")
+    p.add_argument("--resume", action="store_true",
+                   help="continue the run dir's checkpoint as it stands, when it has one, in place of the "
+                        "recipe's [start]")
     p.add_argument("--hours", type=float, default=None)
     p.add_argument("--iterations", type=int, default=None)
-    p.add_argument("--run-dir", default=None)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--iet", default=None, help="sit/getup: interaction early termination steps, or 'off'")
-    p.add_argument("--seated-db", default=None, help="getup: seated states from training/seated_poses.py")
-    p.add_argument("--seated-db-share", type=float, default=None,
-                   help="getup: share of starts from the database on the objects it covers (default 1; "
-                        "the rest from the aligned seated clip frames)")
+    p.add_argument("--run-dir", default=None, help="default: training/runs/TASK")
+    p.add_argument("--seed", type=int, default=None, help="the same as --set ppo.seed=N")
     p.add_argument("--no-export", action="store_true", help="don't refresh models/ (ablation runs)")
-    p.add_argument("--start-distance", type=float, nargs=2, default=None, metavar=("MIN", "MAX"),
-                   help="sit: standing starts this far from the object (default 1 5; the eval's range)")
-    p.add_argument("--lowering-share", type=float, default=None,
-                   help="sit: share of clip starts drawn from the turn and lowering onto the seat (default 0: uniform)")
-    p.add_argument("--hold-seated-starts", action="store_true",
-                   help="sit: episodes that start seated run to their end without IET (they teach holding the seat)")
-    p.add_argument("--root-tracking", action="store_true",
-                   help="sit/getup: the imitation reward of clip starts also tracks the aligned clip's root")
-    p.add_argument("--front-start-share", type=float, default=None,
-                   help="sit: share of standing starts just in front of the seat, any heading (default 0)")
-    p.add_argument("--clip-init-prob", type=float, default=None,
-                   help="sit/getup: share of resets from the reference clips aligned to the seat (sit default 0.7; "
-                        "the rest stand, 1-5 m away or in front of the seat)")
-    p.add_argument("--behind-start-share", type=float, default=None,
-                   help="sit: share of the 1-5 m standing starts placed behind the seat, within 60 degrees "
-                        "of its back (default 0: uniform bearing)")
-    p.add_argument("--around-share", type=float, default=None,
-                   help="sit: share of the clip starts outside the lowering drawn from the walk round the "
-                        "object of the around clips (default 0: uniform over the clips' frames)")
-    p.add_argument("--route-reward", action="store_true",
-                   help="sit: r_far and the near bonus follow the way round a chair's or sofa's back to "
-                        "its front, not the straight line to the seat")
-    p.add_argument("--precision-reward", type=float, default=None,
-                   help="sit: weight of a horizontal precision term, exp(-200 |target_xy - root_xy|^2), "
-                        "added within sqrt(0.5) m of the seat (default 0: the paper's reward)")
-    p.add_argument("--precision-vertical", action="store_true",
-                   help="sit: the precision term measures the 3D error to the target, not the horizontal")
-    p.add_argument("--centring-reward", type=float, default=None,
-                   help="sit: weight of a sharp horizontal term, exp(-2000 |target_xy - root_xy|^2), added "
-                        "within sqrt(0.5) m of the seat (default 0)")
-    p.add_argument("--iet-settle-speed", type=float, default=None,
-                   help="sit: IET counts only steps within the radius where the root moves slower than "
-                        "this (m/s), so training episodes reach the settled seat (default: the paper's count)")
-    p.add_argument("--penetration-penalty", type=float, default=None,
-                   help="sit: weight of a penalty on contact with the object deeper than 1 cm, full at 3 cm "
-                        "(default 0: the paper's reward)")
-    p.add_argument("--handover-db", default=None,
-                   help="follow: get-up hand-over states from training/handover_states.py")
-    p.add_argument("--handover-share", type=float, default=None,
-                   help="follow: share of episodes that start from --handover-db, stand, and walk away "
-                        "as the service does after a get-up (default 0)")
-    p.add_argument("--slip-penalty", type=float, default=None,
-                   help="follow: weight of a penalty on foot-box corners sliding on the floor "
-                        "(training/tasks/follow.py:foot_slip_term; default 0)")
-    p.add_argument("--init-from", default=None,
-                   help="fresh run: start the actor from another task's checkpoint "
-                        "(e.g. training/runs/follow/checkpoint.pt for sit)")
-    p.add_argument("--distill", action="store_true",
-                   help="sit, with --init-from a follow checkpoint: that policy also teaches the approach")
-    p.add_argument("--std-max", type=float, default=None,
-                   help="cap on the exploration noise (action units); a resumed run keeps its own")
-    p.add_argument("--desired-kl", type=float, default=None,
-                   help="KL step the learning rate is adapted to (a smaller noise makes the same step a larger KL)")
-    p.add_argument("--config", action="append", metavar="KEY=VALUE",
-                   help="set a hyperparameter of training.ppo_amp.AmpPpoConfig (repeatable; a resumed run keeps "
-                        "its own otherwise), e.g. --config disc_grad_penalty=50")
-    p.add_argument("--bc", action="store_true",
-                   help="with --init-from (or --resume): then behaviour-clone the task's reference clips")
-    p.add_argument("--bc-steps", type=int, default=1500, help="regression steps of --bc")
-    p.add_argument("--new-discriminator", action="store_true",
-                   help="with --resume: start a fresh discriminator (the reference transitions changed)")
     p.set_defaults(func=_train)
 
     p = sub.add_parser("ship", help="export a training checkpoint to models/ and register it in the manifest")

@@ -297,16 +297,17 @@ def test_front_start_sit_trials_stand_just_in_front_of_the_seat():
 def test_a_resumed_run_keeps_its_hyperparameters(tmp_path):
     from training.train import run_config
 
-    assert run_config(tmp_path / "fresh") == AmpPpoConfig()
+    assert run_config(None) == AmpPpoConfig()
     task = FollowTask()
     lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
     env = BatchedEnv(task, lib, SMALL["num_envs"], nthread=1)
     trainer = AmpPpo(AmpPpoConfig(**SMALL, std_bounds=(0.005, 0.015)), env, lib.amp_transitions(), tmp_path / "run")
     trainer.save()
     env.close()
-    cfg = run_config(tmp_path / "run")
+    cfg = run_config(tmp_path / "run" / "checkpoint.pt")
     assert cfg.std_bounds == (0.005, 0.015) and cfg.actor_hidden == SMALL["actor_hidden"]
-    assert run_config(tmp_path / "run", overrides={"std_bounds": (0.005, 0.01)}).std_bounds == (0.005, 0.01)
+    assert run_config(tmp_path / "run" / "checkpoint.pt",
+                      overrides={"std_bounds": (0.005, 0.01)}).std_bounds == (0.005, 0.01)
 
 
 @pytest.mark.parametrize("cls", [SitTask, GetUpTask])
@@ -365,18 +366,6 @@ def test_hold_seated_starts_run_past_the_iet():
     info["near_steps"][:] = 5  # past the IET threshold for all
     _, success, _, trunc = task.evaluate(info, bs, np.zeros(len(qpos), dtype=int))
     assert not trunc[seated].any() and trunc[~seated].all()
-
-
-def test_config_flag_sets_typed_hyperparameters_and_names_bad_ones():
-    from interscene.cli import _config_value
-
-    assert _config_value("disc_grad_penalty=50") == ("disc_grad_penalty", 50.0)
-    assert _config_value("std_bounds=0.005,0.03") == ("std_bounds", (0.005, 0.03))
-    assert _config_value("disc_bf16=false") == ("disc_bf16", False)
-    with pytest.raises(SystemExit, match="nope"):
-        _config_value("nope=1")
-    with pytest.raises(SystemExit, match="num_envs"):
-        _config_value("num_envs=many")
 
 
 def test_sit_discriminator_demos_include_walks_under_standing_start_placements():

@@ -51,14 +51,17 @@ def export_actor(actor, obs_dim: int, path: Path, check_samples: int = 256) -> f
 
 def export_checkpoint(checkpoint: Path, path: Path) -> dict:
     """Write the actor of a run's checkpoint as ONNX at `path`; returns the manifest
-    info of that training state (iteration, env-steps, hours, export check)."""
+    info of that training state (iteration, env-steps, hours, export check, and the
+    recipe file the run came from when its checkpoint names one)."""
     from training.distill import load_teacher
 
     actor = load_teacher(checkpoint)
     diff = export_actor(actor, actor.net[0].weight.shape[1], path)
     ckpt = torch.load(checkpoint, weights_only=False)
+    source = ckpt.get("recipe", {}).get("source")  # checkpoints from before recipes have none
     return {"iteration": ckpt["iteration"], "env_steps": ckpt["env_steps"],
-            "train_hours": round(ckpt["train_seconds"] / 3600, 3), "onnx_max_abs_diff": diff}
+            "train_hours": round(ckpt["train_seconds"] / 3600, 3), "onnx_max_abs_diff": diff,
+            **({"recipe": source} if source else {})}
 
 
 def ship_checkpoint(task: str, checkpoint: Path, models_dir: Path = MODELS_DIR) -> dict:

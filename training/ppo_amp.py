@@ -212,6 +212,9 @@ class AmpPpo:
         self.cfg = cfg
         self.env = env
         self.run_dir = Path(run_dir)
+        # Stored with every checkpoint as it stands (the trainer's caller sets it:
+        # the run's resolved recipe, training/recipes).
+        self.checkpoint_extra: dict = {}
         self.run_dir.mkdir(parents=True, exist_ok=True)
         torch.manual_seed(cfg.seed)
         torch.set_num_threads(cfg.torch_threads)
@@ -490,7 +493,7 @@ class AmpPpo:
             "config": asdict(self.cfg), "iteration": self.iteration, "env_steps": self.env_steps,
             "train_seconds": self.train_seconds, "lr": self.lr,
             "actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
-            "disc": self.disc.state_dict(),
+            "disc": self.disc.state_dict(), **self.checkpoint_extra,
         }, tmp)
         tmp.replace(path)
         return path

@@ -4,7 +4,7 @@ then evaluated on the held-out trials (the issue's 1-5 m, and from in front of t
 seat).
 
     python -m training.analysis.iet_ablation --from training/runs/sit/checkpoint.pt \\
-        --env-steps 1000000 --trials 512 -- --lowering-share 0.5 ...
+        --env-steps 1000000 --trials 512 -- --recipe training/recipes/sit.toml ...
 
 Arguments after `--` go to every arm's `interscene train sit`. Each arm runs in
 training/runs/iet_ablation/<arm>/ (its log.jsonl and stdout.log stay; the
@@ -37,7 +37,7 @@ def run_arm(arm: str, source: Path, out: Path, iterations: int, train_args: list
     for name in ("log.jsonl", "stdout.log"):
         (run_dir / name).unlink(missing_ok=True)
     cmd = [sys.executable, "-m", "interscene.cli", "train", "sit", "--resume", "--run-dir", str(run_dir),
-           "--iet", "off" if ARMS[arm] is None else str(ARMS[arm]), "--iterations", str(iterations),
+           "--set", f"task.iet_steps={'none' if ARMS[arm] is None else ARMS[arm]}", "--iterations", str(iterations),
            "--no-export", *train_args]
     log = open(run_dir / "stdout.log", "w")
     log.write(" ".join(cmd[1:]) + "\n")
