@@ -245,6 +245,30 @@ TRAIN_OBJECTS_PER_KIND = 30
 TEST_OBJECTS_PER_KIND = 10
 
 
+def sit_reward_terms(root, root_vel_xy, direction, d_obj, target, err, precision_vertical: bool,
+                     penetration) -> dict[str, np.ndarray]:
+    """The sit reward's terms, each (N,), combined by SitTask.evaluate's weights table:
+    `near` r_near = exp(-10 err^2); `far` r_far (speed toward the seat, or the route
+    round it) while farther than NEAR_DISTANCE, 1 within it (the paper's reward is
+    0.7 near + 0.3 far); `precision` and `centring` sharper kernels of the error,
+    within NEAR_DISTANCE only; `penetration` the deepest contact past
+    PENETRATION_FREE_M, ramped to 1 at PENETRATION_FULL_M (None: no sensors)."""
+    far = d_obj > NEAR_DISTANCE
+    speed_toward = np.sum(direction * root_vel_xy, axis=1)
+    r_far = np.exp(-2.0 * np.maximum(TARGET_SPEED - speed_toward, 0.0) ** 2)
+    err_p = err if precision_vertical else np.linalg.norm(target[:, :2] - root[:, :2], axis=1)
+    terms = {
+        "near": np.exp(-10.0 * err ** 2),
+        "far": np.where(far, r_far, 1.0),
+        "precision": np.where(far, 0.0, np.exp(-PRECISION_SCALE * err_p ** 2)),
+        "centring": np.where(far, 0.0, np.exp(-CENTRING_SCALE * np.sum((target[:, :2] - root[:, :2]) ** 2, axis=1))),
+    }
+    if penetration is not None:
+        over = (penetration - PENETRATION_FREE_M) / (PENETRATION_FULL_M - PENETRATION_FREE_M)
+        terms["penetration"] = np.clip(over, 0.0, 1.0)
+    return terms
+
+
 def split_objects_per_kind(split: str) -> int:
     return TRAIN_OBJECTS_PER_KIND if split == "train" else TEST_OBJECTS_PER_KIND
 
@@ -658,21 +682,16 @@ class SitTask:
             d_obj = np.linalg.norm(heading_to - root[:, :2], axis=1)
         to_next = heading_to - root[:, :2]
         direction = to_next / np.maximum(np.linalg.norm(to_next, axis=1), 1e-6)[:, None]
-        speed_toward = np.sum(direction * bs.linvel[:, PELVIS, :2], axis=1)
-        r_far = np.exp(-2.0 * np.maximum(TARGET_SPEED - speed_toward, 0.0) ** 2)
         err = np.linalg.norm(target - root, axis=1)
-        r_near = np.exp(-10.0 * err ** 2)
-        reward = np.where(d_obj > NEAR_DISTANCE, 0.7 * r_near + 0.3 * r_far, 0.7 * r_near + 0.3)
-        if self.precision_reward > 0.0:
-            err_p = err if self.precision_vertical else np.linalg.norm(target[:, :2] - root[:, :2], axis=1)
-            precise = np.exp(-PRECISION_SCALE * err_p ** 2)
-            reward = reward + np.where(d_obj > NEAR_DISTANCE, 0.0, self.precision_reward * precise)
-        if self.centring_reward > 0.0:
-            centred = np.exp(-CENTRING_SCALE * np.sum((target[:, :2] - root[:, :2]) ** 2, axis=1))
-            reward = reward + np.where(d_obj > NEAR_DISTANCE, 0.0, self.centring_reward * centred)
-        if self.penetration_penalty > 0.0:
-            over = (object_penetration(sensordata) - PENETRATION_FREE_M) / (PENETRATION_FULL_M - PENETRATION_FREE_M)
-            reward = reward - self.penetration_penalty * np.clip(over, 0.0, 1.0)
+        terms = sit_reward_terms(root, bs.linvel[:, PELVIS, :2], direction, d_obj, target, err,
+                                 self.precision_vertical,
+                                 object_penetration(sensordata) if self.penetration_penalty > 0.0 else None)
+        weights = {"near": 0.7, "far": 0.3, "precision": self.precision_reward,  # the paper's 0.7 / 0.3
+                   "centring": self.centring_reward, "penetration": -self.penetration_penalty}
+        reward = terms["near"] * weights["near"] + terms["far"] * weights["far"]
+        for name in ("precision", "centring", "penetration"):
+            if weights[name]:
+                reward = reward + weights[name] * terms[name]
         reward = reward + self._imitation(task, steps, qpos)
         success = err < SUCCESS_RADIUS
         counted = success if self.iet_settle_speed is None else \
