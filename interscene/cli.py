@@ -114,7 +114,8 @@ def _eval(args: argparse.Namespace) -> int:
                              as_json=args.json, seated_db=args.seated_db)
         return eval_cli(task=args.task, trials=args.trials, seed=args.seed,
                         as_json=args.json, model=model, start_distance=args.start_distance,
-                        front_start=args.front, seated_db=args.seated_db, handover_db=args.handover_db)
+                        front_start=args.front, seated_db=args.seated_db, handover_db=args.handover_db,
+                        seat_places=args.seat_places)
 
     if not args.checkpoint:
         return run(args.model)
@@ -232,6 +233,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seated-db", default=None,
                    help="getup: start from the sit policy's seated states on the test objects "
                         "(python -m training.seated_poses --split test) instead of seated clip frames")
+    p.add_argument("--seat-places", action="store_true",
+                   help="sit, getup: every place of a held-out sofa (its cushions) is a trial object, "
+                        "measured against that place")
     p.add_argument("--handover-db", default=None,
                    help="follow: start where the get-up hands over on the test objects (python -m "
                         "training.handover_states --split test), stand and walk away as the service does")

@@ -278,8 +278,11 @@ class Furniture:
     kind: str
     dims: FurnitureDims
     parts: tuple[Part, ...]
-    seat: Seat
+    seat: Seat  # the whole seat (a sofa's middle): what the shipped sit policy was trained on
     visual: trimesh.Trimesh = field(repr=False, compare=False)
+    # The places one person sits, numbered from the sitter's left to right: a chair's
+    # or stool's one seat; a sofa's cushions (seat_positions).
+    seats: tuple[Seat, ...] = ()
 
     def bounds(self) -> np.ndarray:
         """Axis-aligned bounds (2, 3) of all parts in the object frame."""
@@ -439,7 +442,26 @@ def build_furniture(kind: str, dims: FurnitureDims | None = None) -> Furniture:
     seat = Seat(center=(0.0, 0.0, d.seat_height), facing_yaw_deg=0.0, height=d.seat_height,
                 depth=d.seat_depth, width=d.seat_width, front_offset=d.seat_depth / 2)
     visual = trimesh.util.concatenate([p.mesh() for p in parts])
-    return Furniture(kind=kind, dims=d, parts=tuple(parts), seat=seat, visual=visual)
+    seats = seat_positions(seat) if kind == "sofa" else (seat,)
+    return Furniture(kind=kind, dims=d, parts=tuple(parts), seat=seat, visual=visual, seats=seats)
+
+
+SEAT_PLACE_WIDTH = 0.6  # m of a sofa's seat one sitter takes (a cushion: 0.55-0.65 m)
+
+
+def seat_positions(seat: Seat, place_width: float = SEAT_PLACE_WIDTH) -> tuple[Seat, ...]:
+    """A long seat split into places for one sitter each: round(width / place_width)
+    equal places (at least one), numbered from the sitter's left (the seat frame's
+    +y when facing +x) to right, each facing the way the seat does."""
+    n = max(1, int(round(seat.width / place_width)))
+    fx, fy = seat.facing
+    left = (-fy, fx)  # the sitter's left
+    places = []
+    for k in range(n):
+        along = seat.width / 2 - (k + 0.5) * seat.width / n
+        c = (seat.center[0] + along * left[0], seat.center[1] + along * left[1], seat.center[2])
+        places.append(replace(seat, center=c, width=seat.width / n))
+    return tuple(places)
 
 
 # ---------------------------------------------------------------------------

@@ -81,8 +81,9 @@ class SceneObjectInfo:
     bbox_corners: np.ndarray  # (8, 3) world, x fastest then y then z (bottom four first)
     footprint: np.ndarray  # (N, 2) counter-clockwise convex floor polygon, world
     geom_ids: tuple[int, ...]
-    seat: SeatRecord | None = None
+    seat: SeatRecord | None = None  # the whole seat (a sofa's middle)
     seat_error: InputError | None = None  # a mesh whose seat could not be found
+    seats: tuple[SeatRecord, ...] = ()  # the places one person sits, from the sitter's left
     goal_pos: np.ndarray | None = None  # (3,) the object position the interaction goal uses
     goal_yaw: float = 0.0  # the object yaw the interaction goal uses (the seat's facing)
 
@@ -90,10 +91,17 @@ class SceneObjectInfo:
     def seatable(self) -> bool:
         return self.kind in ("chair", "stool", "sofa", "mesh")
 
-    def require_seat(self, loc: Sequence | None = None) -> SeatRecord:
-        """The seat, or the InputError explaining why the object has none."""
+    def require_seat(self, loc: Sequence | None = None, place: int | None = None) -> SeatRecord:
+        """The seat (or its place `place`, one of `seats`), or the InputError explaining
+        why the object has none."""
         if self.seat is not None:
-            return self.seat
+            if place is None:
+                return self.seat
+            if not 0 <= place < len(self.seats):
+                raise InputError(list(loc) if loc is not None else ["scene", "objects", self.index],
+                                 f"object {self.id!r} has {len(self.seats)} seat(s), numbered 0-{len(self.seats) - 1} "
+                                 f"from the sitter's left; there is no seat {place}")
+            return self.seats[place]
         if self.seat_error is not None:
             raise self.seat_error
         raise InputError(list(loc) if loc is not None else ["scene", "objects", self.index],
@@ -196,6 +204,13 @@ def furniture_geoms_xml(furn: F.Furniture, object_id: str, position: Sequence[fl
     return lines, names
 
 
+def _places(places: Sequence[F.Seat], whole: SeatRecord, position, yaw_deg: float) -> tuple[SeatRecord, ...]:
+    """World records of an object's seat places; a single place is the whole seat."""
+    if len(places) <= 1:
+        return (whole,)
+    return tuple(_seat_record(place, position, yaw_deg) for place in places)
+
+
 # ---------------------------------------------------------------------------
 # Content hash
 # ---------------------------------------------------------------------------
@@ -249,6 +264,7 @@ class _Pending:
     geom_names: list[str]
     seat: SeatRecord | None = None
     seat_error: InputError | None = None
+    seats: tuple[SeatRecord, ...] = ()
     goal_pos: np.ndarray | None = None
     goal_yaw: float = 0.0
 
@@ -262,11 +278,12 @@ def _furniture(obj, i: int, loc: list, xml: list[str]) -> _Pending:
     lines, names = furniture_geoms_xml(furn, obj.id, pos, yaw_deg)
     xml.extend(lines)
     seat = _seat_record(furn.seat, pos, yaw_deg)
+    seats = _places(furn.seats, seat, pos, yaw_deg)
     low = [p for p in furn.parts if p.z_range[0] + pos[2] < FOOTPRINT_MAX_HEIGHT]
     fp_local = F.convex_hull_2d(np.concatenate([p.footprint() for p in (low or furn.parts)]))
     fp = _pose(np.column_stack([fp_local, np.zeros(len(fp_local))]), pos, yaw)[:, :2]
     return _Pending(obj.id, obj.kind, i, pos, yaw, _pose(furn.bounding_box_corners(), pos, yaw), fp, names,
-                    seat=seat, goal_pos=pos.copy(), goal_yaw=seat.facing_yaw)
+                    seat=seat, seats=seats, goal_pos=pos.copy(), goal_yaw=seat.facing_yaw)
 
 
 def _box(obj, i: int, xml: list[str]) -> _Pending:
@@ -312,8 +329,11 @@ def _mesh(obj, i: int, loc: list, xml: list[str], assets: list[str]) -> _Pending
     fp_local = F.convex_hull_2d(pts[:, :2])
     fp = _pose(np.column_stack([fp_local, np.zeros(len(fp_local))]), pos, yaw)[:, :2]
     seat = err = None
+    seats: tuple[SeatRecord, ...] = ()
     try:
-        seat = _seat_record(asset.seat(), pos, yaw_deg)
+        found = asset.seat()
+        seat = _seat_record(found, pos, yaw_deg)
+        seats = _places(F.seat_positions(found), seat, pos, yaw_deg)
     except InputError as exc:
         err = exc
     if seat is not None:
@@ -322,7 +342,7 @@ def _mesh(obj, i: int, loc: list, xml: list[str], assets: list[str]) -> _Pending
     else:
         goal_pos = np.array([corners[:, 0].mean(), corners[:, 1].mean(), corners[:, 2].min()])
         goal_yaw = yaw
-    return _Pending(obj.id, "mesh", i, pos, yaw, corners, fp, names, seat=seat, seat_error=err,
+    return _Pending(obj.id, "mesh", i, pos, yaw, corners, fp, names, seat=seat, seat_error=err, seats=seats,
                     goal_pos=goal_pos, goal_yaw=goal_yaw)
 
 
@@ -364,7 +384,7 @@ def _compile(scene, loc_prefix: Sequence = ("scene",)) -> SceneModel:
         objects[p.id] = SceneObjectInfo(
             id=p.id, kind=p.kind, index=p.index, position=p.position, yaw=p.yaw, bbox_corners=p.bbox,
             footprint=p.footprint, geom_ids=ids, seat=p.seat, seat_error=p.seat_error,
-            goal_pos=p.goal_pos, goal_yaw=p.goal_yaw)
+            seats=p.seats or ((p.seat,) if p.seat is not None else ()), goal_pos=p.goal_pos, goal_yaw=p.goal_yaw)
     floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "floor")
     return SceneModel(model=model, xml=xml, content_hash="", objects=objects, floor_geom=int(floor),
                       geom_object=geom_object, object_ids=tuple(o.id for o in scene.objects),

@@ -187,3 +187,18 @@ def test_cache_by_content_not_by_start():
     assert c is not a and c.content_hash != a.content_hash
     info = SM.cache_info()
     assert info["hits"] == 1 and info["misses"] == 2 and info["size"] == 2
+
+
+def test_a_sofa_has_one_seat_per_place_numbered_from_the_sitter_s_left():
+    sm = SM.build_scene_model(scene({"id": "sofa_1", "kind": "sofa", "dims": {"seat_width": 1.8},
+                                     "pose": {"position": [1.0, 2.0, 0.0], "yaw_deg": 90.0}}), use_cache=False)
+    info = sm.objects["sofa_1"]
+    assert len(info.seats) == 3 and info.require_seat(place=1).center == pytest.approx(info.seat.center)
+    # facing +y (yaw 90): the sitter's left is -x, so seat 0 is at the -x end
+    xs = [s.center[0] for s in info.seats]
+    assert xs == pytest.approx([0.4, 1.0, 1.6]) and all(s.facing_yaw == pytest.approx(math.pi / 2) for s in info.seats)
+    assert all(s.width == pytest.approx(0.6) for s in info.seats)
+    with pytest.raises(InputError, match="no seat 3"):
+        info.require_seat(place=3)
+    chair_info = SM.build_scene_model(scene(chair()), use_cache=False).objects["chair_1"]
+    assert len(chair_info.seats) == 1 and chair_info.require_seat(place=0) is chair_info.seat

@@ -90,11 +90,12 @@ def follow_task(seconds: float, handover_db: str | None = None):
 
 
 def interaction_task(task_name: str, seconds: float, start_distance: tuple[float, float] = (1.0, 5.0),
-                     front_start: bool = False, seated_db: str | None = None):
+                     front_start: bool = False, seated_db: str | None = None, seat_places: bool = False):
     """Held-out sit / get-up trials: each a random test object (never trained on);
     sit trials start standing `start_distance` m from it (the issue's 1-5 m), or with
     `front_start` just in front of its seat at any heading (SitTask.front_start_m),
-    where the service's walk hands over to the sit policy. Get-up trials start from
+    where the service's walk hands over to the sit policy; with `seat_places` every
+    place of a sofa is a trial object of its own, measured against that place. Get-up trials start from
     the seated clip frames aligned to the object or, with `seated_db`, from the sit
     policy's seated states on it (`python -m training.seated_poses --split test`)."""
     from training.tasks.sit import TEST_OBJECTS_PER_KIND, GetUpTask, SitTask
@@ -102,10 +103,10 @@ def interaction_task(task_name: str, seconds: float, start_distance: tuple[float
     if task_name == "sit":
         task = SitTask(split="test", objects_per_kind=TEST_OBJECTS_PER_KIND, iet_steps=None, clip_init_prob=0.0,
                        episode_s=seconds + 1.0, start_distance=tuple(start_distance),
-                       front_start_share=1.0 if front_start else 0.0)
+                       front_start_share=1.0 if front_start else 0.0, seat_places=seat_places)
     else:
         task = GetUpTask(split="test", objects_per_kind=TEST_OBJECTS_PER_KIND, iet_steps=None, episode_s=seconds + 1.0,
-                         seated_db=seated_db)
+                         seated_db=seated_db, seat_places=seat_places)
     task.assignment_seed = EVAL_SEED_OFFSET  # the trial -> object draw
     return task
 
@@ -166,7 +167,7 @@ def _max_object_penetration(env, state) -> np.ndarray:
 def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: float = 10.0,
                      penetration_every: int = 5, start_distance: tuple[float, float] = (1.0, 5.0),
                      front_start: bool = False, seated_db: str | None = None,
-                     keep_sequences: bool = False) -> dict:
+                     keep_sequences: bool = False, seat_places: bool = False) -> dict:
     """Sit: a random test object 1-5 m away at a random orientation, character standing.
     Get-up: a seated start on a test object. Success: root within 20 cm of the target,
     without a fall. A sit trial runs its full time (in the service the sit policy also
@@ -175,7 +176,7 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
     from training.tasks.sit import SUCCESS_RADIUS
     from worker import scheduler
 
-    task = interaction_task(task_name, seconds, start_distance, front_start, seated_db)
+    task = interaction_task(task_name, seconds, start_distance, front_start, seated_db, seat_places)
     task.assignment_seed = EVAL_SEED_OFFSET + seed  # each trial: a random test object
     env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
     start_xy = state.qpos[:, :2].copy()
@@ -243,7 +244,7 @@ def _rates(mask: np.ndarray, success: np.ndarray, fell: np.ndarray, first_succes
 
 def _posed_seat(task, k: int):
     obj = task.objects[k]
-    return obj.furniture.seat.posed(obj.position, np.degrees(obj.yaw))
+    return obj.seat.posed(obj.position, np.degrees(obj.yaw))
 
 
 def start_sides(task, obj_index: np.ndarray, start_xy: np.ndarray) -> np.ndarray:
@@ -291,8 +292,10 @@ def _breakdown(task, obj_index, start_xy, final_offset, success, fell, first_suc
 
 def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = False,
              model: str | None = None, start_distance: tuple[float, float] | None = None,
-             front_start: bool = False, seated_db: str | None = None, handover_db: str | None = None) -> int:
+             front_start: bool = False, seated_db: str | None = None, handover_db: str | None = None,
+             seat_places: bool = False) -> int:
     """`start_distance` (sit only): other standing distances than the issue's 1-5 m;
+    `seat_places` (sit, get-up): every place of a sofa a trial object of its own;
     `front_start` (sit only): just in front of the seat, where the service starts
     the sit policy after walking there; `handover_db` (follow only): from where the
     get-up hands over, walking away. All diagnostics beside the issues' figures."""
@@ -309,7 +312,9 @@ def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = Fals
         result = eval_interaction(policy, task, trials, seed,
                                   start_distance=tuple(start_distance or (1.0, 5.0)),
                                   front_start=front_start and task == "sit",
-                                  seated_db=seated_db if task == "getup" else None)
+                                  seated_db=seated_db if task == "getup" else None, seat_places=seat_places)
+        if seat_places:
+            result["seat_places"] = True
         if start_distance:
             result["start_distance_m"] = list(start_distance)
         if front_start and task == "sit":

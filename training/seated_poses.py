@@ -104,7 +104,7 @@ def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8,
                 data.qpos[:] = state.qpos[i]
                 data.qvel[:] = state.qvel[i]
                 mujoco.mj_forward(model, data)
-                if seated_checks(model, data, task.objects[o].furniture.seat, obj_geoms):
+                if seated_checks(model, data, task.objects[o].seat, obj_geoms):
                     kept[o].append((state.qpos[i].copy(), state.qvel[i].copy()))
         counts = [len(v) for v in kept.values()]
         print(f"round {_r + 1}: {sum(counts)} seated states, {sum(c >= per_object for c in counts)} of "

@@ -59,9 +59,9 @@ def clip_error_floor(objects_per_kind: int = 10, split: str = "test", physical: 
     task = SitTask(split=split, objects_per_kind=objects_per_kind, clip_init_prob=0.0)
     rows: dict[str, list[tuple[float, float, float]]] = {}
     for obj in task.objects:
-        facing = np.asarray(obj.furniture.seat.facing)
+        facing = np.asarray(obj.seat.facing)
         finals = [q[seated_frames(m)][-1]
-                  for m, q, _v in aligned_clips(task.clips, obj.furniture.seat) if seated_frames(m).any()]
+                  for m, q, _v in aligned_clips(task.clips, obj.seat) if seated_frames(m).any()]
         model = object_model(obj) if physical else None
         ends = [(held_root(model, q) if physical else q[:3]) - obj.target for q in finals]
         off = np.array(ends)

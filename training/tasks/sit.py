@@ -84,11 +84,18 @@ class SeatObject:
     yaw: float  # radians
     bbox_corners: np.ndarray  # (8, 3) world
     target: np.ndarray  # (3,) sit target, 10 cm above the seat-top centre
+    place: F.Seat | None = None  # one of furniture.seats (object frame); None: the whole seat
+
+    @property
+    def seat(self) -> F.Seat:
+        """The seat sat on, in the object frame: a place of a sofa, or the whole seat."""
+        return self.place if self.place is not None else self.furniture.seat
 
     @staticmethod
-    def at_origin(furniture: F.Furniture) -> "SeatObject":
+    def at_origin(furniture: F.Furniture, place: F.Seat | None = None) -> "SeatObject":
+        seat = place if place is not None else furniture.seat
         return SeatObject(furniture, np.zeros(3), 0.0, furniture.bounding_box_corners(),
-                          np.asarray(furniture.seat.sit_target(), dtype=float))
+                          np.asarray(seat.sit_target(), dtype=float), place)
 
     @staticmethod
     def from_clip_meta(meta: dict) -> "SeatObject":
@@ -119,7 +126,7 @@ def seat_frame_box(obj: SeatObject) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     """(seat-top centre xy, facing xy, footprint box) of `obj`: the box is (u_min,
     u_max, v_min, v_max) of its bounding box in the seat's frame, u along the facing
     and v to its left, both from the seat centre."""
-    seat = obj.furniture.seat.posed(obj.position, np.degrees(obj.yaw))
+    seat = obj.seat.posed(obj.position, np.degrees(obj.yaw))
     centre, facing = np.asarray(seat.center[:2]), np.asarray(seat.facing)
     rel = obj.bbox_corners[:, :2] - centre
     u, v = rel @ facing, rel @ np.array([-facing[1], facing[0]])
@@ -340,6 +347,12 @@ class SitTask:
     # training models then carry): the paper has none, and one start in ~1000
     # behind a sofa leaned over its back 5 cm into it. 0: no penalty, no sensors.
     penetration_penalty: float = 0.0
+    # Sit on each place of a sofa (simulation.furniture.seat_positions: its cushions,
+    # numbered from the sitter's left) instead of its middle only: the shipped policy,
+    # trained on the middle, sits on an end place of a held-out sofa in 0 of 120
+    # trials (success 0.99 on chairs and stools in the same run). The objects list
+    # then holds one entry per place, so object indices differ from the default's.
+    seat_places: bool = False
     walk_demos: bool = True  # the discriminator's demos include the library's walks
     root_tracking: bool = False  # the imitation reward also tracks the aligned clip's root
     walk_demo_share: float = 0.3
@@ -356,7 +369,12 @@ class SitTask:
         if not self.objects:
             samples = [s for kind in F.KINDS
                        for s in F.furniture_split(self.split, self.objects_per_kind, kind=kind)]
-            self.objects = [SeatObject.at_origin(s.build()) for s in samples]
+            pieces = [s.build() for s in samples]
+            if self.seat_places:  # every place of a sofa is an object of its own (same geometry)
+                self.objects = [SeatObject.at_origin(f, place if len(f.seats) > 1 else None)
+                                for f in pieces for place in f.seats]
+            else:
+                self.objects = [SeatObject.at_origin(f) for f in pieces]
         self.clips = sit_clips("sit")
         self._init_states: list[tuple[np.ndarray, np.ndarray]] = []
         self._set_reference_clips(self.clips)
@@ -408,7 +426,7 @@ class SitTask:
         if not self.clips:
             return np.zeros((0, H.QPOS_SIZE)), np.zeros((0, H.QVEL_SIZE)), np.zeros(0, np.int64)
         qs, vs, refs = [], [], []
-        for m, q, v in aligned_clips(self.clips, obj.furniture.seat):
+        for m, q, v in aligned_clips(self.clips, obj.seat):
             qs.append(q)
             vs.append(v)
             refs.append(self._ref_index(m, np.arange(m.num_frames)))
@@ -522,14 +540,14 @@ class SitTask:
         behind = rng.random(n) < self.behind_start_share if self.behind_start_share > 0 else np.zeros(n, bool)
         for i in np.flatnonzero(behind):
             o = self.objects[obj_index[i]]
-            back = o.yaw + np.radians(o.furniture.seat.facing_yaw_deg) + np.pi
+            back = o.yaw + np.radians(o.seat.facing_yaw_deg) + np.pi
             bearing[i] = back + rng.uniform(-np.pi / 3, np.pi / 3)
         obj_pos, *_ = self.object_arrays(obj_index)
         xy = self._clear_starts(obj_index, obj_pos[:, :2], bearing, dist)
         front = rng.random(n) < self.front_start_share
         for i in np.flatnonzero(front):
             o = self.objects[obj_index[i]]
-            seat = o.furniture.seat.posed(o.position, np.degrees(o.yaw))
+            seat = o.seat.posed(o.position, np.degrees(o.yaw))
             facing, across = np.asarray(seat.facing), np.array([-seat.facing[1], seat.facing[0]])
             xy[i] = (np.asarray(seat.front_center) + rng.uniform(*self.front_start_m) * facing
                      + rng.uniform(-0.15, 0.15) * across)
@@ -589,7 +607,7 @@ class SitTask:
         `walk_demos`, the motion library's walks join them (see _walk_demos)."""
         out = []
         for obj in self.objects:
-            for m, qpos, qvel in aligned_clips(self.clips, obj.furniture.seat):
+            for m, qpos, qvel in aligned_clips(self.clips, obj.seat):
                 bs = O.body_states(qpos, qvel)
                 frame = O.amp_frame(bs, qpos, qvel)
                 cond = obj.features(bs)[:, :O.OBJECT_FEATURE_DIM]
@@ -648,7 +666,7 @@ class SitTask:
 
         obs, act = [], []
         for obj in self.objects:
-            for m, qpos, qvel in aligned_clips(self.clips, obj.furniture.seat):
+            for m, qpos, qvel in aligned_clips(self.clips, obj.seat):
                 seated = seated_frames(m)
                 keep = (self._lowering_frames(m) | seated)[:-1] & (seated[1:] == seated[:-1])
                 if not keep.any():
@@ -737,7 +755,7 @@ class GetUpTask(SitTask):
     def _clip_frames_for(self, obj: SeatObject) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Seated frames only: seated idle clips, and get-up clips before the seat-off."""
         qs, vs, refs = [], [], []
-        for m, q, v in aligned_clips(self.init_clips, obj.furniture.seat):
+        for m, q, v in aligned_clips(self.init_clips, obj.seat):
             seated = seated_frames(m)
             qs.append(q[seated])
             vs.append(v[seated])
@@ -772,7 +790,7 @@ class GetUpTask(SitTask):
             f = rng.integers(len(frames_q))
             qpos[i], qvel[i] = frames_q[f], frames_v[f]
             ref_start[i] = self._init_refs[o][f]
-        facing = np.array([self.objects[o].furniture.seat.facing for o in obj_index])
+        facing = np.array([self.objects[o].seat.facing for o in obj_index])
         target = O.getup_target(O.body_states(qpos, qvel), facing)
         return qpos, qvel, {"obj_index": obj_index, "near_steps": np.zeros(n, dtype=np.int64),
                             "target": target, "ref_start": ref_start}
