@@ -2,8 +2,16 @@
 seats), A* + smoothing + corner rounding, and the timed trajectory.
 
 Grid-level functions (`plan_path`, `plan_to_point`, `plan_to_seat`,
-`standing_spot`) take an `OccupancyGrid` and plain values; `ScenePlanner` builds
-the grid from a scene (dict or `services.schemas.Scene`) once and plans legs on it.
+`standing_spot`, `path_through`, `varied_path`) take an `OccupancyGrid` and plain
+values; `ScenePlanner` builds the grid from a scene (dict or
+`services.schemas.Scene`) once and plans legs on it.
+
+Seeded variety (issue 23): given a `numpy.random.Generator`, `ScenePlanner.plan`
+draws, per walk, a standing spot round a seat's facing (up to APPROACH_MAX_DEG
+to either side, STAND_DISTANCE_SPREAD nearer or farther) and a via point beside
+the shortest path (`varied_path`): the walk bows out through it, still collision
+free and at most DEFAULT_MAX_DETOUR longer than the shortest path. A replan
+passes the chosen `via` back (`PlanResult.via`) to keep the same line.
 """
 from __future__ import annotations
 
@@ -15,7 +23,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from planner.astar import (DEFAULT_CLEARANCE_WEIGHT, DEFAULT_SMOOTH_TOLERANCE, astar, line_of_sight,
-                           round_corners, smooth_path)
+                           polyline_free, round_corners, smooth_path)
 from planner.errors import PlanningError
 from planner.grid import (DEFAULT_BAND, DEFAULT_CELL, DEFAULT_MARGIN, DEFAULT_RADIUS, GridTooLarge,
                           OccupancyGrid, auto_bounds, build_grid)
@@ -28,6 +36,23 @@ DEFAULT_SNAP_RADIUS = 0.5  # how far a blocked start may be moved to the nearest
 DEFAULT_STAND_DISTANCE = 0.55  # standing spot: this far in front of the seat's front edge
 DEFAULT_STAND_SEARCH = 0.8
 DEFAULT_ROUND_RADIUS = 0.35
+# Seeded variety (see the module docstring).
+DEFAULT_MAX_DETOUR = 0.12  # a varied walk is at most this much longer than the shortest (the issue allows 15 %)
+VARIED_MIN_LENGTH = 1.0  # m: a shorter walk keeps its shortest path (no room to bow out)
+VIA_SPAN = (0.3, 0.7)  # the via point sits beside this share of the way along the shortest path ...
+VIA_OFFSET_MAX = 0.6  # ... up to this far to either side (m) ...
+VIA_OFFSET_SHARE = 0.25  # ... and at most this share of the walk's length
+VIA_TRIES = 3  # a via point that is blocked or too long a way round is tried again at half the offset
+VIA_ROUND_RADIUS = 2.0  # the turn at the via point is rounded this wide: a bow, not a kink
+# A via point keeps the planner's full comfort clearance (wall penalty 0: the body radius
+# plus DEFAULT_COMFORT from every obstacle), so a bow crosses open floor: one drawn onto the
+# inflated edge of a bookshelf (examples/reading_room, brisk, seed 14) had the arms hit it
+# at 1.4 m/s and the character fell.
+VIA_MAX_PENALTY = 0.0
+# The sit policy was trained from starts at any bearing 1-5 m away and from 0.25-0.7 m
+# ahead of the front edge (training.tasks.sit): spots within this of the ideal stay inside that.
+APPROACH_MAX_DEG = 20.0
+STAND_DISTANCE_SPREAD = 0.1
 
 
 def _xy(p: Sequence[float]) -> tuple[float, float]:
@@ -118,10 +143,11 @@ def plan_to_point(grid: OccupancyGrid, start: Sequence[float], goal: Sequence[fl
 def standing_spot(seat_xy: Sequence[float], facing_yaw_deg: float, front_offset: float = 0.0, *,
                   grid: OccupancyGrid | None = None, distance: float = DEFAULT_STAND_DISTANCE,
                   search_radius: float = DEFAULT_STAND_SEARCH, region: int | None = None,
-                  approach_grid: OccupancyGrid | None = None, max_angle_deg: float = 70.0
-                  ) -> tuple[float, float]:
+                  approach_grid: OccupancyGrid | None = None, max_angle_deg: float = 70.0,
+                  approach_deg: float = 0.0) -> tuple[float, float]:
     """Where to stand before sitting: `distance` in front of the seat's front edge
-    (seat centre + facing * (front_offset + distance)).
+    (seat centre + facing * (front_offset + distance)), turned `approach_deg` about
+    the seat centre (a seeded walk's approach side).
 
     With a grid the spot must be free (and in connected `region`, when given);
     with `approach_grid` (the same scene without the seat's own object) it must
@@ -133,7 +159,8 @@ def standing_spot(seat_xy: Sequence[float], facing_yaw_deg: float, front_offset:
     a = math.radians(facing_yaw_deg)
     f = np.array([math.cos(a), math.sin(a)])
     c = np.asarray(seat_xy[:2], dtype=float)
-    ideal = c + f * (front_offset + distance)
+    b = a + math.radians(approach_deg)
+    ideal = c + np.array([math.cos(b), math.sin(b)]) * (front_offset + distance)
     spot = (float(ideal[0]), float(ideal[1]))
     if grid is None:
         return spot
@@ -176,13 +203,75 @@ def standing_spot(seat_xy: Sequence[float], facing_yaw_deg: float, front_offset:
 
 def plan_to_seat(grid: OccupancyGrid, start: Sequence[float], seat: Seat, *,
                  distance: float = DEFAULT_STAND_DISTANCE, search_radius: float = DEFAULT_STAND_SEARCH,
-                 approach_grid: OccupancyGrid | None = None, **kw: Any) -> PlannedPath:
+                 approach_grid: OccupancyGrid | None = None, approach_deg: float = 0.0, **kw: Any) -> PlannedPath:
     """A path to the standing spot in front of a (world-space) seat; see
-    `standing_spot` for `approach_grid`."""
+    `standing_spot` for `approach_grid` and `approach_deg`."""
     s, _ = snap_start(grid, start, kw.get("snap_radius", DEFAULT_SNAP_RADIUS))
     goal = standing_spot(seat.center, seat.facing_yaw_deg, seat.front_offset, grid=grid, distance=distance,
-                         search_radius=search_radius, region=grid.region_of(s), approach_grid=approach_grid)
+                         search_radius=search_radius, region=grid.region_of(s), approach_grid=approach_grid,
+                         approach_deg=approach_deg)
     return plan_path(grid, start, goal, **kw)
+
+
+def path_through(grid: OccupancyGrid, shortest: PlannedPath, via: Sequence[float], *,
+                 max_detour: float = DEFAULT_MAX_DETOUR, **kw: Any) -> PlannedPath | None:
+    """The walk of `shortest` (a `plan_path` result) bowed out through the point
+    `via`: a search from its start to `via` and one on to its goal, the turn at
+    `via` rounded VIA_ROUND_RADIUS wide; None when `via` is blocked, nearer an
+    obstacle than VIA_MAX_PENALTY allows or in another free area, or the way through
+    it is more than `max_detour` longer or not free."""
+    v = _xy(via)
+    s, g = shortest.start, shortest.goal
+    if not (grid.contains(v) and grid.is_free(v)) or grid.region_of(v) != grid.region_of(s):
+        return None
+    if grid.penalty[grid.cell_of(v)] > VIA_MAX_PENALTY:
+        return None
+    try:
+        first = plan_path(grid, s, v, **kw)
+        second = plan_path(grid, v, g, **kw)
+    except PlanningError:
+        return None
+    pts = np.concatenate([first.waypoints[:-1], second.waypoints])
+    k = len(first.waypoints) - 1  # the via point's index
+    if 0 < k < len(pts) - 1:
+        bow = round_corners(grid, pts[k - 1:k + 2], VIA_ROUND_RADIUS)
+        pts = np.concatenate([pts[:k - 1], bow, pts[k + 2:]])
+    path = PlannedPath(waypoints=pts, start=s, requested_start=shortest.requested_start, goal=g,
+                       start_snapped=shortest.start_snapped, expanded=first.expanded + second.expanded,
+                       raw_cells=first.raw_cells + second.raw_cells, plan_ms=first.plan_ms + second.plan_ms)
+    if path.length > (1.0 + max_detour) * shortest.length + 1e-9 or not polyline_free(grid, pts):
+        return None
+    return path
+
+
+def varied_path(grid: OccupancyGrid, shortest: PlannedPath, rng: np.random.Generator, *,
+                max_detour: float = DEFAULT_MAX_DETOUR, **kw: Any) -> tuple[PlannedPath, tuple[float, float] | None]:
+    """A seeded near-shortest alternative to `shortest` and its via point: through a
+    point beside it (VIA_SPAN of the way along, offset sideways up to VIA_OFFSET_MAX
+    or VIA_OFFSET_SHARE of the length), see `path_through`; a blocked or too long
+    way round is tried at half the offset, VIA_TRIES times. `shortest` itself (via
+    None) when none qualifies or the walk is shorter than VARIED_MIN_LENGTH. Every
+    call draws the same two numbers, so the walks after it draw the same whatever
+    happens here."""
+    along, side = rng.uniform(*VIA_SPAN), rng.uniform(-1.0, 1.0)
+    length = shortest.length
+    if length < VARIED_MIN_LENGTH:
+        return shortest, None
+    way = shortest.waypoints
+    seg = np.linalg.norm(np.diff(way, axis=0), axis=1)
+    cum = np.r_[0.0, np.cumsum(seg)]
+    i = int(np.clip(np.searchsorted(cum, along * length, side="right") - 1, 0, len(seg) - 1))
+    t = (way[i + 1] - way[i]) / max(seg[i], 1e-12)
+    point = way[i] + t * (along * length - cum[i])
+    normal = np.array([-t[1], t[0]])
+    offset = side * min(VIA_OFFSET_MAX, VIA_OFFSET_SHARE * length)
+    for _ in range(VIA_TRIES):
+        via = point + offset * normal
+        path = path_through(grid, shortest, via, max_detour=max_detour, **kw)
+        if path is not None:
+            return path, _xy(via)
+        offset *= 0.5
+    return shortest, None
 
 
 # ---------------------------------------------------------------------------
@@ -237,6 +326,7 @@ class PlanResult:
     waypoints: np.ndarray
     trajectory: Trajectory
     timing_ms: dict = field(default_factory=dict)
+    via: tuple[float, float] | None = None  # the point a varied walk bows out through (None: shortest)
 
     @property
     def length(self) -> float:
@@ -250,7 +340,8 @@ class PlanResult:
                 "face_yaw_deg": None if self.face_yaw_deg is None else round(self.face_yaw_deg, 3),
                 "waypoints": [r(p) for p in self.waypoints], "length": round(self.length, 4),
                 "trajectory": self.trajectory.to_dict(),
-                "timing_ms": {k: round(v, 3) for k, v in self.timing_ms.items()}}
+                "timing_ms": {k: round(v, 3) for k, v in self.timing_ms.items()},
+                "via": None if self.via is None else r(self.via)}
 
     @classmethod
     def from_dict(cls, d: dict) -> "PlanResult":
@@ -258,7 +349,8 @@ class PlanResult:
                    start_snapped=bool(d["start_snapped"]), goal=_xy(d["goal"]), goal_object=d.get("goal_object"),
                    goal_kind=d.get("goal_kind", "point"), face_yaw_deg=d.get("face_yaw_deg"),
                    waypoints=np.asarray(d["waypoints"], float).reshape(-1, 2),
-                   trajectory=Trajectory.from_dict(d["trajectory"]), timing_ms=dict(d.get("timing_ms", {})))
+                   trajectory=Trajectory.from_dict(d["trajectory"]), timing_ms=dict(d.get("timing_ms", {})),
+                   via=None if d.get("via") is None else _xy(d["via"]))
 
 
 def _objects(scene: Any) -> list:
@@ -343,11 +435,14 @@ class ScenePlanner:
         i, obj = self.object(object_id)
         return object_seat(obj, self.loc + ["objects", i])
 
-    def plan(self, goal: Any, start: Sequence[float] | None = None, *, goal_loc: Sequence = ("goal",)) -> PlanResult:
+    def plan(self, goal: Any, start: Sequence[float] | None = None, *, goal_loc: Sequence = ("goal",),
+             rng: np.random.Generator | None = None, via: Sequence[float] | None = None) -> PlanResult:
         """goal: [x, y], {"point": [x, y]}, an object id, {"object": id}, or
         {"path": [[x, y], ...]} (see `plan_through`). An object with a seat is
         approached at its standing spot; other objects at the nearest reachable
-        free point to them."""
+        free point to them. With `rng` the standing spot and the path are drawn
+        (see the module docstring); with `via` the walk bows out through that point
+        when `path_through` allows it; else the shortest path."""
         if hasattr(goal, "model_dump"):
             goal = goal.model_dump(exclude_none=True)
         if isinstance(goal, dict) and goal.get("path") is not None:
@@ -380,10 +475,15 @@ class ScenePlanner:
                         raise
                     seat = None  # no seat surface found on a mesh: approach it like a box
             if seat is not None:
-                probe = standing_spot(seat.center, seat.facing_yaw_deg, seat.front_offset, distance=o.stand_distance)
+                approach, distance = 0.0, o.stand_distance
+                if rng is not None:
+                    approach = rng.uniform(-APPROACH_MAX_DEG, APPROACH_MAX_DEG)
+                    distance += rng.uniform(-STAND_DISTANCE_SPREAD, STAND_DISTANCE_SPREAD)
+                probe = standing_spot(seat.center, seat.facing_yaw_deg, seat.front_offset, distance=distance,
+                                      approach_deg=approach)
                 grid = self.grid([start, probe])
-                path = plan_to_seat(grid, start, seat, distance=o.stand_distance,
-                                    approach_grid=self.grid_without(i), **kw)
+                path = plan_to_seat(grid, start, seat, distance=distance, approach_grid=self.grid_without(i),
+                                    approach_deg=approach, **kw)
                 dx, dy = seat.center[0] - path.goal[0], seat.center[1] - path.goal[1]
                 face = math.degrees(math.atan2(dy, dx))
                 kind = "seat"
@@ -392,6 +492,12 @@ class ScenePlanner:
                 grid = self.grid([start] + [tuple(p) for poly in polys for p in poly])
                 path = self._approach(grid, start, obj, polys, kw)
                 kind = "object"
+        chosen = None
+        if via is not None:
+            through = path_through(grid, path, via, **kw)
+            path, chosen = (path, None) if through is None else (through, _xy(via))
+        elif rng is not None:
+            path, chosen = varied_path(grid, path, rng, **kw)
         t1 = time.perf_counter()
         way = _from_requested_start(path.waypoints, path.requested_start, path.start_snapped)
         traj = timed_trajectory(way, o.speed, o.accel, o.dt)
@@ -401,7 +507,7 @@ class ScenePlanner:
                           waypoints=way, trajectory=traj,
                           timing_ms={"footprints": self.footprint_ms, "grid": self.grid_ms,
                                      "search": path.plan_ms, "plan_total": (t1 - t0) * 1e3,
-                                     "trajectory": (t2 - t1) * 1e3})
+                                     "trajectory": (t2 - t1) * 1e3}, via=chosen)
 
     def plan_through(self, points: Sequence[Sequence[float]], start: Sequence[float] | None = None,
                      *, loc: Sequence = ("path",)) -> PlanResult:
@@ -511,4 +617,4 @@ def plan(scene: Any, goal: Any, start: Sequence[float] | None = None, options: A
 
 
 __all__ = ["PlannedPath", "PlanOptions", "PlanResult", "ScenePlanner", "snap_start", "plan_path",
-           "plan_to_point", "plan_to_seat", "standing_spot", "plan"]
+           "plan_to_point", "plan_to_seat", "standing_spot", "path_through", "varied_path", "plan"]

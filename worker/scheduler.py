@@ -9,8 +9,9 @@ point, or seated on an object) and inserts what the user left out:
   above the seat-top centre). Sitting on the seat one already sits on is a no-op.
 - `get_up`: the get-up policy towards simulation.observations.getup_target (fixed
   when the step starts: standing root height just ahead of the feet along the
-  seat's facing); a no-op when standing. Every get-up is followed by a 1 s stand
-  (STAND_SETTLE_S) before what comes next.
+  seat's facing); a no-op when standing. Every get-up is preceded by the job's
+  seated pause (when it has one) and followed by its stand (at least
+  STAND_SETTLE_S) before what comes next.
 - `walk_to object`: get up if seated; walk to the object's standing spot (seats) or
   the nearest reachable free point beside it. `walk_to position`: walk there.
 - `follow path`: get up if seated; walk to the path's start if it is more than
@@ -24,6 +25,13 @@ failures surface as InputError at the action before any simulation; a walk is
 planned again at its start if the character is not where expansion predicted, and
 one that sets off more than 80 degrees from the character's heading starts with a
 side step (TURN_START_DEG).
+
+Variety (issue 23): the planner carries the job's `JobVariety`, the choices its seed
+makes (see there): the walking speed and acceleration of every walk and follow,
+the line of each planned walk and its standing spot at a seat (planner.plan,
+drawn at expansion; a replan at a walk's start keeps the line through the same
+via point, one off the trajectory takes the shortest), and the pauses expansion
+inserts. Seed 0 is the style's reference character: the service before issue 23.
 
 Running (`Scheduler`): each step has a `Phase`; `update(k, bs)` is called once per
 control step with the character's body states and fires the triggers of the
@@ -51,6 +59,7 @@ get-up / seated idle -> object_goal(bs, object, bbox corners, target).
 """
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass, field
 from enum import Enum
@@ -64,7 +73,7 @@ from services.errors import InputError
 from simulation.humanoid import fallen_standing  # the fall rule training uses too
 
 # --- tunables ------------------------------------------------------------------
-WALK_SPEED = 1.0  # m/s, the planner's default
+WALK_SPEED = 1.0  # m/s, the planner's default: the reference character's
 OBJECT_RADIUS = 0.2  # sit / get-up: root within this of the target
 FOLLOW_END_RADIUS = 0.3  # walks: root within this of the end point
 HOLD_S = 0.5  # ... for this long
@@ -127,18 +136,139 @@ POLICY_OF_KIND = {"walk": "follow", "follow": "follow", "idle": "follow", "sit":
 @dataclass
 class Leg:
     """A planned walk: waypoints (M, 2), the timed trajectory (K, 2) at TRAJ_DT and
-    the time it reaches its end."""
+    the time it reaches its end; `via`, the point a varied walk bows out through
+    (None: the shortest path), and the walking speed it was timed at."""
 
     waypoints: np.ndarray
     trajectory: np.ndarray
     duration: float
     goal: np.ndarray  # (2,)
+    via: np.ndarray | None = None
+    speed: float = WALK_SPEED
+
+
+# ---------------------------------------------------------------------------
+# Variety: the choices a job's seed makes (issue 23)
+# ---------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Span:
+    """A range a seed draws uniformly from, and the reference character's value."""
+
+    lo: float
+    hi: float
+    reference: float
+
+    def draw(self, rng: np.random.Generator) -> float:
+        return float(rng.uniform(self.lo, self.hi))
+
+
+@dataclass(frozen=True)
+class StyleRanges:
+    """What one `options.style` draws from."""
+
+    speed: Span  # m/s of every planned walk and follow (within services.schemas.WALK_SPEED_RANGE)
+    stand_s: Span  # the stand after each get-up (at least STAND_SETTLE_S: see there)
+    seated_pause_s: Span  # seated, before each get-up (0: none)
+
+
+# The speeds stay inside the range the follow policy tracks (WALK_SPEED_RANGE); the
+# stands never go below STAND_SETTLE_S, which the get-up -> walk hand-over needs.
+STYLES: dict[str, StyleRanges] = {
+    "default": StyleRanges(speed=Span(0.6, 1.4, WALK_SPEED), stand_s=Span(STAND_SETTLE_S, 1.6, STAND_SETTLE_S),
+                           seated_pause_s=Span(0.0, 2.0, 0.0)),
+    "brisk": StyleRanges(speed=Span(1.15, 1.5, 1.3), stand_s=Span(STAND_SETTLE_S, 1.2, STAND_SETTLE_S),
+                         seated_pause_s=Span(0.0, 0.5, 0.0)),
+    "relaxed": StyleRanges(speed=Span(0.5, 0.8, 0.65), stand_s=Span(1.3, 2.0, 1.5),
+                           seated_pause_s=Span(1.0, 3.0, 2.0)),
+}
+# A walk's acceleration rises with its speed (a brisk walker also starts and stops
+# sooner): the planner's 0.8 m/s^2 at 1 m/s, within what the follow policy was
+# trained on (training.tasks.follow.TrajectoryStyle.accel: 1.0 m/s^2).
+ACCEL_PER_SPEED = 0.8  # 1/s
+ACCEL_RANGE = (0.5, 1.0)  # m/s^2
+
+
+def walk_accel(speed: float) -> float:
+    """The acceleration (m/s^2) of walks at `speed` (see ACCEL_PER_SPEED)."""
+    return float(min(max(ACCEL_PER_SPEED * speed, ACCEL_RANGE[0]), ACCEL_RANGE[1]))
+
+
+class JobVariety:
+    """The choices one job's seed makes: who walks, how and along which line.
+
+    One numpy SeedSequence per job, `SeedSequence(seed)`, spawns three streams
+    (numpy Generators), each drawn in a fixed order, so a draw added to one leaves
+    the others as they were:
+
+    - `walk` (spawn key 0): the walking speed, once per job, from the style's speed
+      span, unless `speed` is given (options.speed); the acceleration follows
+      from the speed (`walk_accel`).
+    - `pauses` (1): per get-up, in expansion order, a seated pause before it
+      (`seated_pause_seconds`) and the stand after it (`stand_seconds`).
+    - `paths` (2): per planned walk, in expansion order, its standing spot when it
+      goes to a seat and its via point (planner.plan.ScenePlanner.plan); replans
+      draw nothing.
+
+    The initial joint noise (worker.pipeline, INIT_NOISE_RAD) is drawn from
+    `default_rng(seed)` itself, apart from these. With `drawn` False (default:
+    seed 0) every choice is the style's reference value, the shortest path and
+    the standing spot straight in front of a seat: seed 0 with the default style
+    is the service before issue 23."""
+
+    def __init__(self, seed: int = 0, style: str = "default", speed: float | None = None, *,
+                 drawn: bool | None = None):
+        if style not in STYLES:
+            raise ValueError(f"unknown style {style!r} (one of {', '.join(STYLES)})")
+        self.seed, self.style, self.ranges = int(seed), style, STYLES[style]
+        self.drawn = self.seed != 0 if drawn is None else bool(drawn)
+        walk, self._pauses, paths = (np.random.default_rng(s) for s in np.random.SeedSequence(self.seed).spawn(3))
+        self.paths: np.random.Generator | None = paths if self.drawn else None
+        if speed is not None:
+            self.speed = float(speed)
+        else:
+            self.speed = round(self.ranges.speed.draw(walk), 3) if self.drawn else self.ranges.speed.reference
+        self.accel = walk_accel(self.speed)
+
+    @classmethod
+    def from_options(cls, options: Any) -> "JobVariety":
+        """The variety of a job with these services.schemas.JobOptions."""
+        return cls(options.seed, options.style, options.speed)
+
+    @classmethod
+    def reference(cls, style: str = "default", speed: float | None = None) -> "JobVariety":
+        return cls(0, style, speed, drawn=False)
+
+    def _pause(self, span: Span) -> float:
+        value = round(span.draw(self._pauses), 2)  # drawn either way: later pauses keep their draws
+        return value if self.drawn else span.reference
+
+    def seated_pause_seconds(self) -> float:
+        """The next seated pause before a get-up (0: none)."""
+        return self._pause(self.ranges.seated_pause_s)
+
+    def stand_seconds(self) -> float:
+        """The next stand after a get-up."""
+        return self._pause(self.ranges.stand_s)
+
+    def describe(self) -> dict:
+        return {"seed": self.seed, "style": self.style, "drawn": self.drawn, "speed_mps": self.speed,
+                "accel_mps2": round(self.accel, 4)}
+
+
+# ---------------------------------------------------------------------------
+# The planner, as the scheduler uses it
+# ---------------------------------------------------------------------------
 
 
 class PathPlanner(Protocol):
-    def to_point(self, start: Sequence[float], goal: Sequence[float]) -> Leg: ...
+    variety: JobVariety  # the job's choices: its walks' speed and lines, the pauses expansion inserts
 
-    def to_object(self, start: Sequence[float], object_id: str) -> Leg: ...
+    def to_point(self, start: Sequence[float], goal: Sequence[float], *, via: Sequence[float] | None = None,
+                 varied: bool = False) -> Leg: ...
+
+    def to_object(self, start: Sequence[float], object_id: str, *, varied: bool = False) -> Leg: ...
 
     def along(self, waypoints: np.ndarray) -> Leg: ...
 
@@ -146,40 +276,56 @@ class PathPlanner(Protocol):
 
 
 class ScenePathPlanner:
-    """The project's planner (planner.plan.ScenePlanner: the grid is built once per
-    scene and shared by every leg and replan of a job; trajectories from
-    planner.trajectory.timed_trajectory at TRAJ_DT)."""
+    """The project's planner for one job (planner.plan.ScenePlanner: the grid is
+    built once per scene and shared by every leg and replan, and by the jobs that
+    `for_job` gives a planner of their own); trajectories from
+    planner.trajectory.timed_trajectory at TRAJ_DT, at the job's speed and
+    acceleration. `varied` walks (expansion's) draw their line and standing spot
+    from the job's path stream; a replan goes through a given `via` point when
+    that is still near the shortest way, else the shortest way."""
 
-    def __init__(self, scene: Any, speed: float = WALK_SPEED):
+    def __init__(self, scene: Any, variety: JobVariety | None = None):
         import threading
 
         from planner.plan import PlanOptions, ScenePlanner
 
-        self.speed = speed
-        self.options = PlanOptions(speed=speed, dt=O.TRAJ_DT)
-        self._sp = ScenePlanner(scene, self.options)
+        self.variety = variety if variety is not None else JobVariety.reference()
+        self._sp = ScenePlanner(scene, PlanOptions(dt=O.TRAJ_DT))
         self._lock = threading.RLock()  # the grid may be rebuilt larger by a plan
 
-    @staticmethod
-    def _leg(res) -> Leg:
-        tr = res.trajectory
-        return Leg(np.asarray(res.waypoints, float).reshape(-1, 2), _two_points(tr.positions), float(tr.duration),
-                   np.asarray(res.goal, float))
+    def for_job(self, variety: JobVariety) -> "ScenePathPlanner":
+        """This planner (its grid and lock shared) for a job with `variety`."""
+        job = copy.copy(self)
+        job.variety = variety
+        return job
 
-    def to_point(self, start, goal) -> Leg:
-        with self._lock:
-            return self._leg(self._sp.plan([float(goal[0]), float(goal[1])], [float(start[0]), float(start[1])]))
+    def _leg(self, res) -> Leg:
+        # the scene planner times at its default speed; the job's is applied here
+        leg = self.along(res.waypoints)
+        leg.goal = np.asarray(res.goal, float)
+        leg.via = None if res.via is None else np.asarray(res.via, float)
+        return leg
 
-    def to_object(self, start, object_id: str) -> Leg:
+    def _rng(self, varied: bool) -> np.random.Generator | None:
+        return self.variety.paths if varied else None
+
+    def to_point(self, start, goal, *, via=None, varied: bool = False) -> Leg:
         with self._lock:
-            return self._leg(self._sp.plan({"object": object_id}, [float(start[0]), float(start[1])]))
+            return self._leg(self._sp.plan([float(goal[0]), float(goal[1])], [float(start[0]), float(start[1])],
+                                           rng=self._rng(varied), via=via))
+
+    def to_object(self, start, object_id: str, *, varied: bool = False) -> Leg:
+        with self._lock:
+            return self._leg(self._sp.plan({"object": object_id}, [float(start[0]), float(start[1])],
+                                           rng=self._rng(varied)))
 
     def along(self, waypoints: np.ndarray) -> Leg:
         from planner.trajectory import timed_trajectory
 
         w = np.asarray(waypoints, float).reshape(-1, 2)
-        tr = timed_trajectory(w, self.options.speed, self.options.accel, O.TRAJ_DT)
-        return Leg(w, _two_points(tr.positions), float(tr.duration), w[-1].copy())
+        v = self.variety
+        tr = timed_trajectory(w, v.speed, v.accel, O.TRAJ_DT)
+        return Leg(w, _two_points(tr.positions), float(tr.duration), w[-1].copy(), speed=v.speed)
 
     def path_free(self, points: np.ndarray) -> bool:
         from planner.astar import polyline_free
@@ -237,6 +383,8 @@ class Step:
                 "label": self.label, "inserted": self.inserted, "object": self.object_id,
                 "timeout_s": round(self.timeout_s, 3),
                 "planned_duration_s": None if self.leg is None else round(self.leg.duration, 3),
+                "speed_mps": None if self.leg is None else self.leg.speed,
+                "via": None if self.leg is None or self.leg.via is None else [round(float(c), 4) for c in self.leg.via],
                 "seconds": self.seconds if self.kind == "idle" else None}
 
 
@@ -284,6 +432,7 @@ def expand_actions(actions: Sequence[Any], scene_model, planner: PathPlanner, st
     Raises InputError with loc [*loc_prefix, "actions", j, ...] when an action
     cannot be carried out in this scene (unknown object, no seat, no path)."""
     plan_errors = planning_error_types()
+    variety = planner.variety
     steps: list[Step] = []
     pos = np.asarray(start_xy, float)[:2].copy()
     seated_on: str | None = None
@@ -313,7 +462,7 @@ def expand_actions(actions: Sequence[Any], scene_model, planner: PathPlanner, st
 
     def plan(j: int, what: str, fn, *args, loc_tail: Sequence = ()) -> Leg:
         try:
-            return fn(*args)
+            return fn(*args, varied=True)  # the job's line (replans keep or straighten it)
         except plan_errors as exc:
             raise InputError(list(loc_prefix) + ["actions", j] + list(loc_tail),
                              f"cannot plan the walk {what}: {exc.msg}") from None
@@ -333,11 +482,16 @@ def expand_actions(actions: Sequence[Any], scene_model, planner: PathPlanner, st
         if seated_on is None:
             return None
         seat = scene_model.objects[seated_on].seat
+        loc = list(loc_prefix) + ["actions", j]
+        pause, stand = variety.seated_pause_seconds(), variety.stand_seconds()
+        if pause >= DT:
+            add("idle", j, f"pause {pause:g} s on {seated_on}", inserted=True, object_id=seated_on, seconds=pause,
+                seated=True, timeout_s=pause, loc=loc)
         getup = add("getup", j, f"get up from {seated_on}", inserted=True, object_id=seated_on,
-                    timeout_s=GETUP_TIMEOUT_S, loc=list(loc_prefix) + ["actions", j])
+                    timeout_s=GETUP_TIMEOUT_S, loc=loc)
         pos = predicted_standing_spot(seat)
-        add("idle", j, f"stand {STAND_SETTLE_S:g} s", inserted=True, seconds=STAND_SETTLE_S, plan_start=pos.copy(),
-            timeout_s=STAND_SETTLE_S, loc=list(loc_prefix) + ["actions", j])
+        add("idle", j, f"stand {stand:g} s", inserted=True, seconds=stand, plan_start=pos.copy(), timeout_s=stand,
+            loc=loc)
         seated_on = None
         return getup
 
@@ -618,7 +772,7 @@ class Scheduler:
             leg = s.leg
             if (s.plan_start is not None and self.planner is not None
                     and math.hypot(root[0] - s.plan_start[0], root[1] - s.plan_start[1]) > START_REPLAN_DISTANCE):
-                new = self._replan_leg(run, root[:2])
+                new = self._replan_leg(run, root[:2], keep_line=True)
                 if new is not None:
                     leg = new
                     run.start_replans += 1
@@ -671,7 +825,7 @@ class Scheduler:
         if not self.planner.path_free(np.stack([root_xy, step])):
             return None
         try:
-            on = self.planner.to_point(step, leg.goal)
+            on = self.planner.to_point(step, leg.goal, via=leg.via)
         except planning_error_types() + (InputError, ValueError):
             return None
         return self.planner.along(np.concatenate([root_xy[None], on.waypoints]))
@@ -689,14 +843,18 @@ class Scheduler:
                            "trajectory": np.asarray(leg.trajectory, float).copy(),
                            "duration": round(float(leg.duration), 4)})
 
-    def _replan_leg(self, run: StepRun, root_xy: np.ndarray, *, blocked_from: float | None = None) -> Leg | None:
+    def _replan_leg(self, run: StepRun, root_xy: np.ndarray, *, blocked_from: float | None = None,
+                    keep_line: bool = False) -> Leg | None:
         """A new leg from the root to the step's goal: walks go to the same end
-        point; a follow rejoins the user's path ahead (past `blocked_from` seconds of
-        the current trajectory when the path ahead is blocked) and goes on along it."""
+        point (through the planned leg's via point with `keep_line`, at the start;
+        the shortest way when off the trajectory); a follow rejoins the user's path
+        ahead (past `blocked_from` seconds of the current trajectory when the path
+        ahead is blocked) and goes on along it."""
         s = run.step
         try:
             if s.kind == "walk":
-                return self.planner.to_point(root_xy, run.traj[0, -1] if run.traj is not None else s.leg.goal)
+                return self.planner.to_point(root_xy, run.traj[0, -1] if run.traj is not None else s.leg.goal,
+                                             via=s.leg.via if keep_line else None)
             traj = s.leg.trajectory if run.traj is None else run.traj[0]
             t_rel = (self.k - run.k_traj0) * DT if run.traj is not None else 0.0
             i_now = int(min(max(t_rel / O.TRAJ_DT, 0), len(traj) - 1))
@@ -892,5 +1050,5 @@ class Scheduler:
 __all__ = [
     "Step", "Leg", "PathPlanner", "ScenePathPlanner", "StepRun", "Scheduler", "Phase", "Trigger", "TRANSITIONS",
     "JobState", "TransitionError", "expand_actions", "required_policies", "describe_action",
-    "predicted_standing_spot",
+    "predicted_standing_spot", "JobVariety", "STYLES", "StyleRanges", "Span", "walk_accel",
 ]

@@ -274,6 +274,11 @@ function options() {
   if (seed !== '') o.seed = Number(seed);
   const ms = $('#opt-max-seconds').value;
   if (ms !== '') o.max_seconds = Number(ms);
+  // the seed draws the character (speed, paths, pauses); speed and style narrow it
+  const speed = $('#opt-speed').value;
+  if (speed !== '') o.speed = Number(speed);
+  const style = $('#opt-style').value;
+  if (style !== 'default') o.style = style;
   return o;
 }
 
@@ -457,7 +462,9 @@ function showResult(rec, clip) {
   const parts = [`${rec.status}`];
   if (m.duration_s != null) parts.push(`${m.duration_s.toFixed(2)} s simulated`);
   if (m.frames != null) parts.push(`${m.frames} frames`);
-  if (m.realtime_factor != null) parts.push(`${m.realtime_factor}× real time`);
+  // a wall-clock figure: the job's metrics carry it (a clip keeps only what its seed decides)
+  const rtf = (rec.metrics || {}).realtime_factor ?? m.realtime_factor;
+  if (rtf != null) parts.push(`${rtf}× real time`);
   if (m.replans) parts.push(`${m.replans} replans`);
   if (m.max_penetration_m) parts.push(`max penetration ${(100 * m.max_penetration_m).toFixed(1)} cm (${m.max_penetration_object})`);
   const sum = $('#result-summary');
