@@ -353,14 +353,44 @@ class Instruction(_Strict):
 # Jobs
 # ---------------------------------------------------------------------------
 
-ResultFormat = Literal["npz", "json"]
+# The clip (npz, json) and the exports the worker makes beside it when asked for at
+# submit (bvh, glb, mp4: services/exports; the API then serves the stored file).
+ResultFormat = Literal["npz", "json", "bvh", "glb", "mp4"]
+# Walking speeds (m/s) the shipped follow policy tracks: trained on timed paths of up
+# to 1.5 m/s (training.tasks.follow.TrajectoryStyle); through the service (issue 23:
+# straight, round-a-box and sit-to-sit walks at fixed speeds) it keeps 0.5-1.5 m/s at
+# 2-5 cm mean error with every job ending, and cruises at the asked speed.
+WALK_SPEED_RANGE = (0.5, 1.5)
+# options.style: the ranges each one draws from are worker.scheduler.STYLES.
+WalkStyle = Literal["default", "brisk", "relaxed"]
 
 
 class JobOptions(_Strict):
-    seed: Annotated[int, Field(strict=True, ge=0, le=2**32 - 1)] = 0
+    seed: Annotated[int, Field(strict=True, ge=0, le=2**32 - 1)] = Field(
+        0, description="the character: walking speed, paths, approach to seats and pauses are drawn from it "
+                       "(seed 0: the style's reference character); the same seed gives the same clip")
     max_seconds: Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0.0)] | None = Field(
         None, description="cap on simulated seconds (bounded by the server's limit)")
-    formats: list[ResultFormat] = Field(default_factory=lambda: ["npz", "json"], min_length=1)
+    formats: list[ResultFormat] = Field(
+        default_factory=lambda: ["npz", "json"], min_length=1,
+        description="files the worker stores: the clip as npz and/or json, and bvh, glb, mp4 made from it with "
+                    "the scene (without npz or json the clip is kept as npz too)")
+    speed: Annotated[float, Field(strict=True, allow_inf_nan=False)] | None = Field(
+        None, description=f"walking speed of every planned walk, m/s ({WALK_SPEED_RANGE[0]:g}-"
+                          f"{WALK_SPEED_RANGE[1]:g}, the speeds the walking policy tracks); default: drawn from "
+                          "the seed within the style's range",
+        json_schema_extra={"minimum": WALK_SPEED_RANGE[0], "maximum": WALK_SPEED_RANGE[1]})
+    style: WalkStyle = Field(
+        "default", description="the ranges the seed draws from: default, brisk (faster walks, shorter pauses) "
+                               "or relaxed (slower walks, longer pauses); README, \"Job options\"")
+
+    @field_validator("speed")
+    @classmethod
+    def _trained_speed(cls, v: float | None) -> float | None:
+        lo, hi = WALK_SPEED_RANGE
+        if v is not None and not lo <= v <= hi:
+            raise ValueError(f"must be within {lo:g}-{hi:g} m/s, the walking speeds the walking policy tracks")
+        return v
 
     @field_validator("max_seconds")
     @classmethod
@@ -924,7 +954,8 @@ __all__ = [
     "Pose", "FurnitureDims", "Furniture", "Box", "MeshPath", "MeshData", "MeshSeat", "MeshObject",
     "SceneObject", "Character", "Bounds", "Scene", "SEATABLE_KINDS",
     "Sit", "GetUp", "WalkTo", "Follow", "Idle", "Action", "Instruction",
-    "JobOptions", "JobRequest", "JobStatus", "JobRecord", "JobSubmitted", "JobList", "JobResult", "RunJob",
+    "JobOptions", "WALK_SPEED_RANGE", "WalkStyle", "JobRequest", "JobStatus", "JobRecord", "JobSubmitted",
+    "JobList", "JobResult", "RunJob",
     "SeedRange", "BatchRequest", "BatchStatus", "BatchRecord", "UsageRecord", "parse_batch_request",
     "FieldError", "SceneValidationError", "InputError",
     "Footprint", "object_footprint", "footprint_fn", "validate_job", "check_job",

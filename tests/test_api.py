@@ -73,7 +73,7 @@ def test_submit_and_get(client):
     (lambda b: b["scene"]["objects"][0].update(colour="red"), ["scene", "objects", 0, "colour"], "unknown field"),
     (lambda b: b["scene"].pop("character"), ["scene", "character"], "required"),
     (lambda b: b["instruction"]["actions"].append({"do": "fly"}), ["instruction", "actions", 1], "does not match"),
-    (lambda b: b.update(options={"formats": ["bvh"]}), ["options", "formats", 0], "npz"),
+    (lambda b: b.update(options={"formats": ["fbx"]}), ["options", "formats", 0], "npz"),
     (lambda b: b["scene"]["character"].update(position=[2, 0]), ["scene", "character", "position"], "inside object"),
 ])
 def test_bad_input_is_a_422_naming_the_field(client, mutate, loc, needle):

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import threading
 import time
+from pathlib import Path
 
 import pytest
 
@@ -65,3 +66,38 @@ def test_a_sit_job_s_glb_has_the_chair_and_an_mp4_does_not_block_status_reads(st
         assert len(times) >= 3, "the MP4 was made too fast to time anything beside it"
         times.sort()
         assert times[len(times) // 2] < 0.05 and times[int(0.9 * (len(times) - 1))] < 0.1, times
+
+
+def test_exports_asked_for_at_submit_are_made_by_the_worker(stack):
+    """options.formats with glb and bvh: the worker stores them beside the clip, so the
+    API serves the stored files (no conversion in the API process)."""
+    from services.exports.gltf import read_glb
+
+    with stack.http(timeout=120.0) as http:
+        r = http.post("/v1/jobs", json={"scene": SCENE, "instruction": SIT,
+                                        "options": {"seed": 1, "formats": ["npz", "glb", "bvh"]}})
+        assert r.status_code == 202, r.text
+        job_id = r.json()["id"]
+        rec = _wait(http, job_id)
+        assert rec["status"] == "succeeded", rec
+        stored = {p.name: p for p in (Path(stack.env["INTERSCENE_STORAGE_DIR"])).rglob("clip.*")
+                  if job_id in p.parts}
+        assert {"clip.npz", "clip.glb", "clip.bvh"} <= set(stored), sorted(stored)  # before any GET of them
+        made = stored["clip.glb"].stat().st_mtime_ns
+        glb = http.get(f"/v1/jobs/{job_id}/clip?format=glb")
+        assert glb.status_code == 200 and glb.headers["x-export-scene"] == "included"
+        assert glb.content == stored["clip.glb"].read_bytes()
+        assert stored["clip.glb"].stat().st_mtime_ns == made  # served as stored, not converted again
+        doc, _ = read_glb(glb.content)
+        assert "chair1" in {n.get("name") for n in doc["nodes"]}
+        assert http.get(f"/v1/jobs/{job_id}/clip?format=bvh").text.startswith("HIERARCHY")
+
+
+def test_an_export_alone_keeps_the_clip_too(stack):
+    with stack.http(timeout=120.0) as http:
+        r = http.post("/v1/jobs", json={"scene": SCENE, "instruction": SIT,
+                                        "options": {"seed": 2, "formats": ["bvh"]}})
+        assert r.status_code == 202, r.text
+        rec = _wait(http, r.json()["id"])
+        assert rec["status"] == "succeeded", rec
+        assert http.get(f"/v1/jobs/{rec['id']}/clip?format=npz").status_code == 200

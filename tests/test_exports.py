@@ -822,7 +822,7 @@ def test_cli_export_mp4_quality(tmp_path, has_ffmpeg):
 
 def test_synthesize_formats_writes_exports(tmp_path, monkeypatch):
     """`interscene synthesize --formats json,bvh,glb`: the job makes the clip (a stand-in
-    run_job here: no trained policy needed), the CLI converts it."""
+    simulation here: no trained policy needed) and, as in the worker, the exports."""
     from interscene.cli import main
     from services.schemas import JobResult
     from worker import pipeline as PL
@@ -832,8 +832,7 @@ def test_synthesize_formats_writes_exports(tmp_path, monkeypatch):
     def fake_run_job(scene, instruction, options, progress, should_cancel):
         seen["formats"] = list(options.formats)
         clip = walking_clip(15)
-        files = {f: clip.to_npz_bytes() if f == "npz" else clip.to_json_bytes() for f in options.formats}
-        return JobResult(files=files, metrics={"status": "succeeded"})
+        return JobResult(files=PL.result_files(clip, scene, options.formats), metrics={"status": "succeeded"})
 
     monkeypatch.setattr(PL, "run_job", fake_run_job)
     out = tmp_path / "out"
@@ -841,7 +840,7 @@ def test_synthesize_formats_writes_exports(tmp_path, monkeypatch):
     rc = main(["synthesize", str(ex / "scene.json"), str(ex / "instruction.json"), "-o", str(out),
                "--formats", "json,bvh,glb", "-q"])
     assert rc == 0
-    assert seen["formats"] == ["json", "npz"]  # npz is what the exports are made from
+    assert seen["formats"] == ["json", "bvh", "glb"]
     assert sorted(p.name for p in out.iterdir()) == ["clip.bvh", "clip.glb", "clip.json", "metrics.json"]
     doc, _ = read_glb((out / "clip.glb").read_bytes())
     scene = json.loads((ex / "scene.json").read_text())

@@ -52,7 +52,7 @@ from simulation.scene_model import SceneModel, build_scene_model, point_polygon_
 from simulation.scene_model import cache_info as scene_cache_info
 from services.schemas import Instruction, JobOptions, JobResult, Scene, validate_job
 from worker.policy import PolicyError, PolicySet
-from worker.scheduler import (JobState, Scheduler, ScenePathPlanner, describe_action, expand_actions,
+from worker.scheduler import (JobState, JobVariety, Scheduler, ScenePathPlanner, describe_action, expand_actions,
                               required_policies)
 
 PROGRESS_INTERVAL_S = 0.25  # at most four progress calls a second
@@ -229,8 +229,10 @@ class Prepared:
 
 
 def prepare(scene: Scene, instruction: Instruction, *, policies: PolicySet | None = None, planner: Any = None,
-            models_dir: str | Path | None = None) -> Prepared:
-    """Everything before the simulation; raises InputError for bad input."""
+            models_dir: str | Path | None = None, options: JobOptions | None = None) -> Prepared:
+    """Everything before the simulation; raises InputError for bad input. Without a
+    `planner`, the scene's shared one with the choices the seed of `options` makes
+    (worker.scheduler.JobVariety)."""
     t0 = time.perf_counter()
     errors = validate_job(scene, instruction)
     if errors:
@@ -243,7 +245,8 @@ def prepare(scene: Scene, instruction: Instruction, *, policies: PolicySet | Non
         validate_geometry(scene, sm)
         sm.extra[start_key] = True
     t1 = time.perf_counter()
-    planner = planner if planner is not None else scene_planner(scene, sm)
+    if planner is None:
+        planner = scene_planner(scene, sm).for_job(JobVariety.from_options(options or JobOptions()))
     start = scene.character.position
     steps = expand_actions(instruction.actions, sm, planner, start)
     t2 = time.perf_counter()
@@ -307,21 +310,41 @@ def run_job(scene: Scene, instruction: Instruction, options: JobOptions | None,
     settings = get_settings()
     progress = progress or (lambda f: None)
     should_cancel = should_cancel or (lambda: False)
-    prep = prepare(scene, instruction, policies=policies, planner=planner, models_dir=models_dir)
+    prep = prepare(scene, instruction, policies=policies, planner=planner, models_dir=models_dir, options=options)
     sim = Simulation(prep, scene, instruction, options, exact_observations=exact_observations)
     limit_s = float(options.max_seconds) if options.max_seconds is not None else float(settings.max_sim_seconds)
     wall = float(wall_clock_s) if wall_clock_s is not None else float(settings.job_wall_clock_s)
     clip = sim.run(limit_s, wall, progress, should_cancel, hooks or {}, t_wall0)
-    metrics = clip.metrics
+    # wall-clock figures go to the job's metrics only: a seed's clip is the same bytes on every run
+    metrics = dict(clip.metrics)
+    metrics["realtime_factor"] = sim.realtime_factor
     metrics["wall_s"] = round(time.perf_counter() - t_wall0, 4)
     metrics["cpu_s"] = round(time.process_time() - cpu0, 4)
     metrics["timings"] = {k: round(v, 4) for k, v in {**prep.timings, **sim.timings}.items()}
     metrics["scene_cache"] = "miss" if prep.scene_built else "hit"
-    files: dict[str, bytes] = {}
-    for fmt in options.formats:
-        files[fmt] = clip.to_npz_bytes() if fmt == "npz" else clip.to_json_bytes()
+    files = result_files(clip, scene, options.formats)
     progress(1.0)
     return JobResult(files=files, metrics=_json_safe(metrics), error=metrics.get("failure"))
+
+
+def result_files(clip: Clip, scene: Scene, formats: Sequence[str]) -> dict[str, bytes]:
+    """The job's files: the clip as npz and/or JSON, and the exports asked for at
+    submit (bvh, glb, mp4), made here in the worker with the scene's furniture, so
+    the API serves them as stored files. Exports without a clip format keep the clip
+    as npz too: other formats can still be made from it later."""
+    from services.exports import CLIP_FORMATS
+
+    files: dict[str, bytes] = {}
+    for fmt in [f for f in formats if f in CLIP_FORMATS] or ["npz"]:
+        files[fmt] = clip.to_npz_bytes() if fmt == "npz" else clip.to_json_bytes()
+    exports = [f for f in formats if f not in CLIP_FORMATS]
+    if exports:
+        from services.exports import export_bytes, load_clip
+
+        stored = load_clip(files.get("npz") or files["json"])  # the clip as a reader of the file sees it
+        for fmt in exports:
+            files[fmt] = export_bytes(stored, scene, fmt)
+    return files
 
 
 class Simulation:
@@ -457,7 +480,8 @@ class Simulation:
                 sched.runs[s].max_penetration = float(depth[f])
                 sched.runs[s].penetration_object = self.sm.object_ids[pen_obj[f]]
         self.timings.update({"setup_s": t_loop - t_setup, "loop_s": t_end - t_loop})
-        return self._clip(rec, k, diverged, t_end - t_loop, contacts)
+        self.realtime_factor = round(k * H.CONTROL_DT / (t_end - t_loop), 2) if t_end > t_loop else None
+        return self._clip(rec, k, diverged, contacts)
 
     def _fraction(self, expected: float) -> float:
         sched = self.sched
@@ -468,7 +492,7 @@ class Simulation:
             cur = min((sched.k - run.k_start) * H.CONTROL_DT, _expected_seconds(run.step))
         return (done + cur) / expected
 
-    def _clip(self, rec: ClipRecorder, k: int, diverged: bool, loop_s: float, contacts: np.ndarray) -> Clip:
+    def _clip(self, rec: ClipRecorder, k: int, diverged: bool, contacts: np.ndarray) -> Clip:
         sched = self.sched
         steps = sched.step_metrics()
         actions = sched.action_metrics(self.instruction.actions)
@@ -495,7 +519,7 @@ class Simulation:
             "max_penetration_object": pen_obj,
             "replans": sched.replans,
             "start_replans": sum(r.start_replans for r in sched.runs),
-            "realtime_factor": round(sim_s / loop_s, 2) if loop_s > 0 else None,
+            "variety": self.prep.planner.variety.describe(),
             "motion": motion_quality([qpos], H.CONTROL_DT, walking=True),
             "actions": actions,
             "steps": steps,
@@ -565,14 +589,12 @@ def synthesize_cli(scene_path: str, instruction_path: str, out_dir: str, seed: i
     failed (files still written), 2 bad input, 3 a server-side problem (policies)."""
     from pydantic import ValidationError
 
+    from services.exports import ExportError
     from services.schemas import field_errors_from_pydantic
 
     err = sys.stderr
     fmts = [f.strip() for f in formats.split(",")] if isinstance(formats, str) else list(formats)
     fmts = [f for f in fmts if f]
-    # bvh / glb / mp4 are made here from the clip (services.exports), not by the job.
-    exports = [f for f in fmts if f in ("bvh", "glb", "mp4")]
-    job_fmts = [f for f in fmts if f not in exports] + (["npz"] if exports and "npz" not in fmts else [])
     try:
         scene_raw = _load_json(scene_path, "scene")
         instr_raw = _load_json(instruction_path, "instruction")
@@ -589,7 +611,7 @@ def synthesize_cli(scene_path: str, instruction_path: str, out_dir: str, seed: i
             else:
                 instruction = obj
         try:
-            options = JobOptions(seed=seed, max_seconds=max_seconds, formats=job_fmts)
+            options = JobOptions(seed=seed, max_seconds=max_seconds, formats=fmts)
         except ValidationError as exc:
             problems += field_errors_from_pydantic(exc, ["options"])
         if problems:
@@ -608,6 +630,9 @@ def synthesize_cli(scene_path: str, instruction_path: str, out_dir: str, seed: i
     except PolicyError as exc:
         print(f"error: {exc}", file=err)
         return 3
+    except ExportError as exc:
+        print(f"error: export: {exc}", file=err)
+        return 3
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     for fmt, data in result.files.items():
@@ -615,14 +640,6 @@ def synthesize_cli(scene_path: str, instruction_path: str, out_dir: str, seed: i
             (out / f"clip.{fmt}").write_bytes(data)
     m = result.metrics
     (out / "metrics.json").write_text(json.dumps(_json_safe(m), indent=2) + "\n")
-    if exports:
-        from services.exports import ExportError, write_formats
-
-        try:
-            write_formats(Clip.from_npz_bytes(result.files["npz"]), scene, out, exports)
-        except ExportError as exc:
-            print(f"error: export: {exc}", file=err)
-            return 3
     if result.error:
         print(f"reason: {result.error}", file=err)
     print(f"{m.get('status')}: {m.get('duration_s')} s simulated in {m.get('wall_s')} s "
