@@ -960,3 +960,12 @@ def test_envs_of_different_mjdata_layouts_step_as_if_each_were_alone():
         mujoco.mj_getState(model, data, alone, spec)
         np.testing.assert_allclose(after[i], alone, rtol=0, atol=1e-9, err_msg=f"env {i}")
     env.close()
+
+
+def test_the_posture_term_s_height_is_the_walk_clips_root_height():
+    from training.motion_lib import MotionLibrary
+    from training.tasks.follow import REFERENCE_WALK_HEIGHT
+
+    clips = MotionLibrary.from_dir(tags=("locomotion",)).motions
+    height = np.concatenate([m.qpos[:, 2] for m in clips]).mean()
+    assert abs(height - REFERENCE_WALK_HEIGHT) < 0.005, height

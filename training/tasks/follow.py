@@ -65,6 +65,10 @@ def generate_trajectories(rng: np.random.Generator, start_xy: np.ndarray, start_
 # lift-offs included) is about 0.16 m/s: the term is 0.34 there, so it still has a
 # slope (at 0.1 m/s the term was 0.92 on average in training: saturated).
 SLIP_SCALE = 0.25
+# m: the mean root height of the locomotion reference clips (tests/test_training.py
+# checks it against them); POSTURE_SCALE the posture term's width.
+REFERENCE_WALK_HEIGHT = 0.873
+POSTURE_SCALE = 0.02
 CORNER_CONTACT = 0.01  # a foot-box corner this close to the floor counts for the slip term
 
 
@@ -159,6 +163,13 @@ class FollowTask:
     slip_penalty: float = 0.0
     slip_contact_m: float = CORNER_CONTACT  # corners this near the floor count as touching it
     slip_scale: float = SLIP_SCALE  # m/s where the penalty reaches 1 - 1/e
+    # Weight of a root-height term exp(-((h - posture_height) / POSTURE_SCALE)^2): the
+    # shipped policy walks 2.7 cm lower than the walk clips (0.846 against 0.873 m,
+    # clips' std 0.009), knees 12-18 degrees more bent, and its root height alone
+    # tells it from the clips at AUC 0.82 (training.analysis.style_features); the
+    # motion prior sees it and does not fix it. 0: no such term.
+    posture_reward: float = 0.0
+    posture_height: float = REFERENCE_WALK_HEIGHT
 
     @property
     def episode_steps(self) -> int:
@@ -235,6 +246,8 @@ class FollowTask:
             reward = reward + self.imitation_weight * pose_term(ref, qpos)
         if self.slip_penalty > 0.0:
             reward = reward - self.slip_penalty * foot_slip_term(bs, self.slip_contact_m, self.slip_scale)
+        if self.posture_reward > 0.0:
+            reward = reward + self.posture_reward * np.exp(-((bs.pos[:, 0, 2] - self.posture_height) / POSTURE_SCALE) ** 2)
         fail = err > self.fail_distance
         return reward, err < 0.5, fail, np.zeros_like(fail)
 
