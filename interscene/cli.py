@@ -115,7 +115,7 @@ def _eval(args: argparse.Namespace) -> int:
         return eval_cli(task=args.task, trials=args.trials, seed=args.seed,
                         as_json=args.json, model=model, start_distance=args.start_distance,
                         front_start=args.front, seated_db=args.seated_db, handover_db=args.handover_db,
-                        seat_places=args.seat_places)
+                        seat_places=args.seat_places, family=args.family)
 
     if not args.checkpoint:
         return run(args.model)
@@ -236,6 +236,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seat-places", action="store_true",
                    help="sit, getup: every place of a held-out sofa (its cushions) is a trial object, "
                         "measured against that place")
+    p.add_argument("--family", default=None, metavar="FAMILY",
+                   help="sit, getup: only this family's held-out objects: chair, stool or sofa (today's objects "
+                        "of that kind), or an upholstered family of simulation.upholstered (cushion_sofa, loveseat, "
+                        "chaise_sofa, corner_sofa, club_armchair, ottoman, dining_chair), every place of each "
+                        "test piece a trial object measured against that place")
     p.add_argument("--handover-db", default=None,
                    help="follow: start where the get-up hands over on the test objects (python -m "
                         "training.handover_states --split test), stand and walk away as the service does")

@@ -22,11 +22,12 @@ is at z = -pose z in the mesh's frame. A mesh reaching more than FLOOR_TOLERANCE
 below the floor is refused unless the object says `"ground": true`, which moves
 the mesh (and a given seat) so its lowest vertex is on the floor.
 
-Seats are searched relative to the floor (`find_seat`), and a seat is only
-accepted where the sit policy was trained (`seat_problem`: heights from
-simulation.furniture.TRAINED_SEAT_HEIGHTS; a backless top deeper and wider than any
-trained seat is a table). Results are memoised in-process by mesh content and
-placement.
+Seats are searched relative to the floor (`find_seat_layout`: the whole seat and
+every place on it, one per cushion of a sofa, each facing its own way on an
+L-shaped one), and a seat is only accepted where the sit policy was trained
+(`seat_problem`: heights from simulation.furniture.TRAINED_SEAT_HEIGHTS; a backless
+top deeper and wider than any trained seat is a table). Results are memoised
+in-process by mesh content and placement.
 
 Collision geometry is a list of convex hulls: connected pieces that are already
 convex become their own hull; the others go through CoACD. Results are cached on
@@ -47,7 +48,7 @@ import re
 import struct
 import threading
 from collections import OrderedDict
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -89,6 +90,13 @@ SEAT_FLAT_TOL = 0.025  # +- height variation allowed within one seat surface
 SEAT_HEADROOM = 0.30  # free height above a seat surface (an overhang higher than this is fine)
 BACK_MIN_RISE = 0.12  # geometry this far above the seat counts as back/arms
 BACK_SEARCH_RADIUS = 0.8
+# Seats of several places (find_seat_layout): read in the mesh's own square axes when
+# its vertical faces agree on them this well (0: no agreement, 1: a box).
+AXES_MIN_COHERENCE = 0.3
+SIDE_STRIP = 0.30  # metres beyond a cushion's edge looked at to tell its front from its back and sides
+LEG_ROOM_DROP = 0.08  # in front of a place the surface lies this far below the seat, or is the floor
+PLACE_MAX_DEPTH = 0.9  # a cushion deeper than this along its facing is for lying on (a chaise)
+RUN_FRONT_TOL = 0.08  # places whose front edges line up within this, facing one way, are one run
 
 # CoACD, kept modest so a chair decomposes in seconds
 # ("preprocess_mode" "auto" here means: off for a watertight piece, on otherwise.)
@@ -546,30 +554,212 @@ def seat_problem(seat: Seat, floor_z: float = 0.0, *, backed: bool | None = None
     return None
 
 
+@dataclass(frozen=True)
+class SeatLayout:
+    """What a mesh offers to sit on: `seat`, the whole seat (a sofa's main run, as
+    simulation.furniture's sofa seat), and `places`, one per person, numbered from
+    the sitter's left (and, over several runs, from one end of the chain to the other)."""
+
+    seat: Seat
+    places: tuple[Seat, ...]
+
+
 def find_seat(mesh: trimesh.Trimesh, loc: Sequence = ("seat",), *, floor_z: float = 0.0,
-              band: tuple[float, float] = SEAT_BAND, min_size: float = SEAT_MIN_SIZE,
-              hf: HeightField | None = None) -> Seat:
-    """The seat of a mesh in its own frame, where the floor is at z = `floor_z`: of
-    the flat, upward patches with headroom whose top lies `band` above the floor
-    and that fit a `min_size` circle, the largest the sit policy can use
-    (`seat_problem`), facing away from the backrest. Raises InputError at `loc`
-    when there is none: why the largest patch was refused, or that none was found."""
+              band: tuple[float, float] = SEAT_BAND, min_size: float = SEAT_MIN_SIZE) -> Seat:
+    """The whole seat of a mesh (`find_seat_layout`)."""
+    return find_seat_layout(mesh, loc, floor_z=floor_z, band=band, min_size=min_size).seat
+
+
+def find_seat_layout(mesh: trimesh.Trimesh, loc: Sequence = ("seat",), *, floor_z: float = 0.0,
+                     band: tuple[float, float] = SEAT_BAND, min_size: float = SEAT_MIN_SIZE) -> SeatLayout:
+    """The seats of a mesh in its own frame, where the floor is at z = `floor_z`.
+
+    The seat height is that of the largest flat, upward patch with headroom whose
+    top lies `band` above the floor, that fits a `min_size` circle and that the sit
+    policy can use (`seat_problem`). Every cushion at that height is then a
+    candidate place, read in the mesh's own square axes (`mesh_axes`: sofas are
+    built square, so one cushion's shape cannot skew the facing): its front is the
+    side with room for the legs, its back the side with a backrest rising behind
+    (`_place_facing`). A corner cushion (no room in front) and a chaise (deeper than
+    PLACE_MAX_DEPTH) are no places; a cushion wide enough for two or more is split
+    (simulation.furniture.seat_positions: a place per 0.6 m). Places facing one way with their fronts
+    in line are a run; the whole seat spans the run with the most places. A mesh
+    without square axes, or without a place found so, has the largest patch as its
+    whole seat, facing away from the tall geometry around it, split into places.
+
+    Raises InputError at `loc` when there is no seat: why the largest patch was
+    refused, or that none was found."""
     mesh_band = (floor_z + band[0], floor_z + band[1])
-    hf = hf if hf is not None else height_field(mesh, mesh_band)
+    axes_yaw, coherence = mesh_axes(mesh)
+    square = coherence >= AXES_MIN_COHERENCE
+    turn = -axes_yaw if square and abs(axes_yaw) > 1e-9 else 0.0
+    level = mesh if not turn else mesh.copy().apply_transform(
+        trimesh.transformations.rotation_matrix(math.radians(turn), [0.0, 0.0, 1.0]))
+    hf = height_field(level, mesh_band)
     refused = None
     for comp, dist in _flat_patches(hf, mesh_band, min_size):
         seat, backed = _seat_on_patch(hf, comp, dist)
         why = seat_problem(seat, floor_z, backed=backed)
         if why is None:
-            return seat
+            break
         refused = refused or why
-    if refused is not None:
-        raise InputError(list(loc), refused)
-    raise InputError(list(loc), "no seat surface found: no flat, upward-facing area of at least "
-                                f"{min_size:.2f} m across with its top {band[0]:.2f}-{band[1]:.2f} m "
-                                f"above the floor (the floor is at z = {floor_z:.2f} m in the mesh's frame: "
-                                "-pose z; OBJ/STL are read z-up unless up_axis is \"y\", GLB y-up as glTF "
-                                "defines); give \"seat\" explicitly")
+    else:
+        if refused is not None:
+            raise InputError(list(loc), refused)
+        raise InputError(list(loc), "no seat surface found: no flat, upward-facing area of at least "
+                                    f"{min_size:.2f} m across with its top {band[0]:.2f}-{band[1]:.2f} m "
+                                    f"above the floor (the floor is at z = {floor_z:.2f} m in the mesh's frame: "
+                                    "-pose z; OBJ/STL are read z-up unless up_axis is \"y\", GLB y-up as glTF "
+                                    "defines); give \"seat\" explicitly")
+    runs = _runs(hf, seat.height, min_size) if square else []
+    if runs:
+        # the most places, then the widest, then facing nearest the mesh's own +x
+        main = max(runs, key=lambda run: (len(run), round(sum(p.width for p in run), 2),
+                                          -abs(_wrap_deg(run[0].facing_yaw_deg - turn))))
+        layout = SeatLayout(_whole_run_seat(main), tuple(p for run in runs for p in run))
+    else:
+        layout = SeatLayout(seat, F.seat_positions(seat))
+    if not turn:
+        return layout
+    return SeatLayout(layout.seat.posed((0.0, 0.0, 0.0), -turn),
+                      tuple(p.posed((0.0, 0.0, 0.0), -turn) for p in layout.places))
+
+
+def mesh_axes(mesh: trimesh.Trimesh) -> tuple[float, float]:
+    """(yaw in degrees within (-45, 45], coherence 0-1) of the mesh's square
+    horizontal axes: the mean direction of its faces' horizontal normals on the
+    circle of 4x the angle (so the four sides of a box agree), weighted by area."""
+    n = np.asarray(mesh.face_normals, dtype=float)
+    w = np.asarray(mesh.area_faces, dtype=float) * np.hypot(n[:, 0], n[:, 1])
+    total = float(w.sum())
+    if total <= 0:
+        return 0.0, 0.0
+    c = np.sum(w * np.exp(4j * np.arctan2(n[:, 1], n[:, 0]))) / total
+    return math.degrees(np.angle(c) / 4.0), float(abs(c))
+
+
+_SIDES = ((1, 0), (0, 1), (-1, 0), (0, -1))  # +x, +y, -x, -y
+_SIDE_YAWS = (0.0, 90.0, 180.0, -90.0)
+
+
+def _side_strip(hf: HeightField, box: tuple[int, int, int, int], side: tuple[int, int]) -> np.ndarray:
+    """top_z of the cells just beyond one side of a cell box (i0, i1, j0, j1), SIDE_STRIP
+    deep, over the middle 70 % of that side: (columns along the side, cells outward);
+    NaN where nothing is (the floor, or past the grid)."""
+    i0, i1, j0, j1 = box
+    deep = max(2, int(round(SIDE_STRIP / hf.spacing)))
+    a0, a1 = (j0, j1) if side[0] else (i0, i1)
+    trim = int(round(0.15 * (a1 - a0)))
+    along = np.arange(a0 + trim, a1 - trim + 1)
+    out = np.arange(1, deep + 1)
+    if side[0]:
+        ii = (i1 + out if side[0] > 0 else i0 - out)[None, :].repeat(len(along), 0)
+        jj = along[:, None].repeat(deep, 1)
+    else:
+        jj = (j1 + out if side[1] > 0 else j0 - out)[None, :].repeat(len(along), 0)
+        ii = along[:, None].repeat(deep, 1)
+    inside = (ii >= 0) & (ii < hf.top_z.shape[0]) & (jj >= 0) & (jj < hf.top_z.shape[1])
+    top = np.full(ii.shape, np.nan)
+    top[inside] = hf.top_z[ii[inside], jj[inside]]
+    return top
+
+
+def _place_facing(hf: HeightField, box: tuple[int, int, int, int], seat_h: float) -> tuple[int, bool]:
+    """(index into _SIDES of the way a person sits on the cushion in `box`, whether
+    there is room for the legs that way). Per side: the share of its columns that
+    meet a backrest or arm (geometry BACK_MIN_RISE above the seat) within SIDE_STRIP,
+    and the share that are open (mostly floor or LEG_ROOM_DROP below the seat, and
+    nothing tall). A person faces an open side with something tall behind; between
+    sides equally good, across the cushion's shorter extent, then the first side."""
+    tall, open_ = [], []
+    for side in _SIDES:
+        top = _side_strip(hf, box, side)
+        high = np.nan_to_num(top, nan=-np.inf) > seat_h + BACK_MIN_RISE
+        low = ~(np.nan_to_num(top, nan=-np.inf) >= seat_h - LEG_ROOM_DROP)
+        tall.append(float(high.any(axis=1).mean()) if len(top) else 0.0)
+        open_.append(float(((low.mean(axis=1) >= 0.7) & ~high.any(axis=1)).mean()) if len(top) else 1.0)
+    i0, i1, j0, j1 = box
+    shorter = 0 if (i1 - i0) <= (j1 - j0) else 1  # facing across x (sides 0, 2) or across y (1, 3)
+    score = [round(open_[k] + tall[(k + 2) % 4], 2) for k in range(4)]
+    best = max(range(4), key=lambda k: (score[k], k % 2 == shorter, -k))
+    return best, open_[best] >= 0.5
+
+
+def _runs(hf: HeightField, seat_h: float, min_size: float) -> list[list[Seat]]:
+    """The places on the cushions at `seat_h` (see find_seat_layout), grouped in runs,
+    each run from its sitter's left, the runs chained end to end."""
+    H = hf.seat_z
+    mask = np.isfinite(H) & (np.abs(np.where(np.isfinite(H), H, -10.0) - seat_h) <= SEAT_FLAT_TOL)
+    labels, n = ndimage.label(mask, structure=np.ones((3, 3)))
+    dist = ndimage.distance_transform_edt(np.pad(mask, 1))[1:-1, 1:-1]
+    need = (min_size / 2) / hf.spacing + 0.5
+    places: list[tuple[int, Seat]] = []
+    for k in range(1, n + 1):
+        comp = labels == k
+        if dist[comp].max() < need:
+            continue
+        ii, jj = np.nonzero(comp)
+        box = (int(ii.min()), int(ii.max()), int(jj.min()), int(jj.max()))
+        if comp.sum() < 0.75 * (box[1] - box[0] + 1) * (box[3] - box[2] + 1):
+            continue  # not a cushion's rectangle (an L of cushions merged into one surface)
+        side, room = _place_facing(hf, box, seat_h)
+        if not room:
+            continue  # a corner cushion: nowhere for the legs
+        lo = hf.xy(np.array(box[0]), np.array(box[2])) - hf.spacing / 2
+        hi = hf.xy(np.array(box[1]), np.array(box[3])) + hf.spacing / 2
+        depth, width = (hi - lo) if side % 2 == 0 else (hi - lo)[::-1]
+        if depth > PLACE_MAX_DEPTH:
+            continue  # a chaise
+        c = (lo + hi) / 2
+        top = float(np.median(H[comp]))
+        seat = Seat(center=(float(c[0]), float(c[1]), top), facing_yaw_deg=_SIDE_YAWS[side], height=top,
+                    depth=float(depth), width=float(width), front_offset=float(depth / 2))
+        places += [(side, p) for p in F.seat_positions(seat)]  # a bench cushion seats several
+    runs: list[list[Seat]] = []
+    for side in range(4):
+        f = np.array(_SIDES[side], dtype=float)
+        left = np.array([-f[1], f[0]])
+        mine: list[list[Seat]] = []
+        for p in sorted((p for s, p in places if s == side), key=lambda p: float(np.dot(p.front_center, f))):
+            run = next((r for r in mine if abs(np.dot(np.subtract(r[0].front_center, p.front_center), f))
+                        <= RUN_FRONT_TOL), None)  # fronts in line: one run
+            if run is None:
+                mine.append([p])
+            else:
+                run.append(p)
+        runs += [sorted(r, key=lambda p: -float(np.dot(p.center[:2], left))) for r in mine]
+    return _chained(runs)
+
+
+def _chained(runs: list[list[Seat]]) -> list[list[Seat]]:
+    """Runs in the order that walks from one end of the seating to the other (the
+    shortest total step from each run's last place to the next run's first)."""
+    if len(runs) <= 1 or len(runs) > 5:
+        return runs
+    from itertools import permutations
+
+    def step(a: list[Seat], b: list[Seat]) -> float:
+        return float(np.hypot(a[-1].center[0] - b[0].center[0], a[-1].center[1] - b[0].center[1]))
+
+    best = min(permutations(range(len(runs))), key=lambda order: (
+        sum(step(runs[a], runs[b]) for a, b in zip(order, order[1:])), order))
+    return [runs[k] for k in best]
+
+
+def _whole_run_seat(run: list[Seat]) -> Seat:
+    """The seat spanning a run's places (all facing one way)."""
+    if len(run) == 1:
+        return run[0]
+    f = np.array(run[0].facing)
+    left = np.array([-f[1], f[0]])
+    along = [float(np.dot(p.center[:2], left)) for p in run]
+    lo = min(a - p.width / 2 for a, p in zip(along, run))
+    hi = max(a + p.width / 2 for a, p in zip(along, run))
+    depth = max(p.depth for p in run)
+    front = max(float(np.dot(p.front_center, f)) for p in run)
+    c = (lo + hi) / 2 * left + (front - depth / 2) * f
+    return replace(run[0], center=(float(c[0]), float(c[1]), float(np.mean([p.center[2] for p in run]))),
+                   width=float(hi - lo), depth=float(depth), front_offset=float(depth / 2))
 
 
 def _in_mask(hf: HeightField, mask: np.ndarray, p: np.ndarray) -> bool:
@@ -887,7 +1077,7 @@ class MeshAsset:
     loc: list = field(default_factory=list)
     pose_z: float = 0.0
     z_shift: float = 0.0
-    _seat: Seat | None = field(default=None, repr=False)
+    _layout: SeatLayout | None = field(default=None, repr=False)
 
     @property
     def mesh(self) -> trimesh.Trimesh:
@@ -912,10 +1102,20 @@ class MeshAsset:
         return cached_hull_count(self.loaded.mesh)
 
     def seat(self) -> Seat:
-        """The seat (object frame, as placed): the user's if given, else found.
-        InputError (under this object's loc) if there is none or the sit policy
-        cannot use it (`seat_problem`). Memoised by content and placement."""
-        if self._seat is None:
+        """The whole seat (object frame, as placed): the user's if given, else found
+        (`find_seat_layout`). InputError (under this object's loc) if there is none
+        or the sit policy cannot use it (`seat_problem`). Memoised by content and
+        placement."""
+        return self._seat_layout().seat
+
+    def seats(self) -> tuple[Seat, ...]:
+        """The places one person sits (object frame, as placed), from the sitter's
+        left: the found cushions, or a given seat split by
+        simulation.furniture.seat_positions. InputError as for `seat()`."""
+        return self._seat_layout().places
+
+    def _seat_layout(self) -> SeatLayout:
+        if self._layout is None:
             spec = json.dumps(self.seat_spec, sort_keys=True, default=str)
             key = (self.content_hash, self.z_shift, self.floor_z, spec)
             with _SEATS_LOCK:
@@ -931,15 +1131,15 @@ class MeshAsset:
                     _SEATS[key] = hit
                     while len(_SEATS) > _SEATS_MAX:
                         _SEATS.popitem(last=False)
-            seat, rel_loc, msg = hit
-            if seat is None:
+            layout, rel_loc, msg = hit
+            if layout is None:
                 raise InputError(self.loc + rel_loc, msg)
-            self._seat = seat
-        return self._seat
+            self._layout = layout
+        return self._layout
 
-    def _search_seat(self) -> Seat:
+    def _search_seat(self) -> SeatLayout:
         if self.seat_spec is None:
-            return find_seat(self.mesh, self.loc + ["mesh"], floor_z=self.floor_z)
+            return find_seat_layout(self.mesh, self.loc + ["mesh"], floor_z=self.floor_z)
         spec = dict(self.seat_spec)
         if self.z_shift and spec.get("position") is not None:
             p = list(spec["position"])
@@ -948,7 +1148,7 @@ class MeshAsset:
         why = seat_problem(seat, self.floor_z)
         if why is not None:
             raise InputError(self.loc + ["seat", "position"], why)
-        return seat
+        return SeatLayout(seat, F.seat_positions(seat))
 
 
 _LOADED: "OrderedDict[tuple, _Loaded]" = OrderedDict()
@@ -1106,6 +1306,7 @@ def inspect_scene_meshes(scene: Any, instructions: Sequence = (), *, all_seats: 
 __all__ = [
     "FORMATS", "UP_AXES", "COACD_PARAMS", "SEAT_BAND", "MAX_OBJECT_HEIGHT", "FLOOR_TOLERANCE", "MeshAsset",
     "HeightField", "mesh_root", "cache_dir", "max_bytes", "max_faces", "resolve_mesh_path", "load_mesh",
-    "content_hash", "likely_unit", "height_field", "find_seat", "seat_problem", "seat_from_spec", "convex_hulls",
+    "content_hash", "likely_unit", "height_field", "find_seat", "find_seat_layout", "SeatLayout", "mesh_axes",
+    "seat_problem", "seat_from_spec", "convex_hulls",
     "cached_hull_count", "use_shared_hull_store", "load_mesh_object", "mesh_object_report", "inspect_scene_meshes",
 ]

@@ -9,7 +9,8 @@ Object geoms sit directly in the worldbody, so MuJoCo body ids stay humanoid ind
 
 Per object a `SceneObjectInfo` records the world pose, the 8 world bounding-box
 corners, the floor footprint (for blocked-path checks) and, for seatable objects, the
-world seat record with the sit target 10 cm above the seat-top centre.
+world seat record with the sit target 10 cm above the seat-top centre and the
+records of its places (a sofa's cushions; a mesh's as simulation.meshes finds them).
 
 Built models are cached in-process by the content hash of the scene's objects (the
 character's start does not change the model), so a batch of jobs on one scene builds
@@ -204,6 +205,27 @@ def furniture_geoms_xml(furn: F.Furniture, object_id: str, position: Sequence[fl
     return lines, names
 
 
+def hull_geoms_xml(hulls: Sequence[Any], object_id: str, position: Sequence[float] = (0.0, 0.0, 0.0),
+                   yaw_deg: float = 0.0) -> tuple[list[str], list[str], list[str]]:
+    """A mesh object's convex hulls (simulation.meshes, object frame) as mesh assets
+    `objmesh:<object_id>:<k>` and static world geoms `obj:<object_id>:hull<k>` posed in
+    the world: (asset lines, geom lines, geom names). Serving's mesh objects and the
+    training envs of mesh pieces (simulation.upholstered) both write them here."""
+    assets, lines, names = [], [], []
+    quat = _yaw_quat(math.radians(float(yaw_deg)))
+    for k, hull in enumerate(hulls):
+        v = np.asarray(hull.vertices, dtype=float)
+        f = np.asarray(hull.faces, dtype=np.int64)
+        mesh_name = f"objmesh:{object_id}:{k}"
+        assets.append(f'    <mesh name="{mesh_name}" vertex="{_fmt(v.ravel())}" face="{" ".join(map(str, f.ravel()))}" '
+                      f'inertia="convex"/>')
+        name = f"{GEOM_PREFIX}{object_id}:hull{k}"
+        lines.append(object_geom_xml(name, {"type": "mesh", "mesh": mesh_name, "pos": tuple(position), "quat": quat},
+                                     "mesh"))
+        names.append(name)
+    return assets, lines, names
+
+
 def _places(places: Sequence[F.Seat], whole: SeatRecord, position, yaw_deg: float) -> tuple[SeatRecord, ...]:
     """World records of an object's seat places; a single place is the whole seat."""
     if len(places) <= 1:
@@ -305,22 +327,12 @@ def _mesh(obj, i: int, loc: list, xml: list[str], assets: list[str]) -> _Pending
     pos = np.array(obj.pose.position, dtype=float)
     yaw_deg = float(obj.pose.yaw_deg)
     yaw = math.radians(yaw_deg)
-    names = []
-    low_pts = []
-    all_pts = []
-    for k, hull in enumerate(asset.hulls()):
-        v = np.asarray(hull.vertices, dtype=float)
-        f = np.asarray(hull.faces, dtype=np.int64)
-        mesh_name = f"objmesh:{obj.id}:{k}"
-        assets.append(f'    <mesh name="{mesh_name}" vertex="{_fmt(v.ravel())}" face="{" ".join(map(str, f.ravel()))}" '
-                      f'inertia="convex"/>')
-        name = f"{GEOM_PREFIX}{obj.id}:hull{k}"
-        xml.append(object_geom_xml(name, {"type": "mesh", "mesh": mesh_name, "pos": tuple(pos),
-                                    "quat": _yaw_quat(yaw)}, "mesh"))
-        names.append(name)
-        all_pts.append(v)
-        if v[:, 2].min() + pos[2] < FOOTPRINT_MAX_HEIGHT:
-            low_pts.append(v)
+    hulls = asset.hulls()
+    mesh_lines, geom_lines, names = hull_geoms_xml(hulls, obj.id, pos, yaw_deg)
+    assets.extend(mesh_lines)
+    xml.extend(geom_lines)
+    all_pts = [np.asarray(h.vertices, dtype=float) for h in hulls]
+    low_pts = [v for v in all_pts if v[:, 2].min() + pos[2] < FOOTPRINT_MAX_HEIGHT]
     if not names:
         raise InputError(loc + ["mesh"], "the mesh produced no collision geometry")
     lo, hi = asset.mesh.bounds
@@ -331,9 +343,8 @@ def _mesh(obj, i: int, loc: list, xml: list[str], assets: list[str]) -> _Pending
     seat = err = None
     seats: tuple[SeatRecord, ...] = ()
     try:
-        found = asset.seat()
-        seat = _seat_record(found, pos, yaw_deg)
-        seats = _places(F.seat_positions(found), seat, pos, yaw_deg)
+        seat = _seat_record(asset.seat(), pos, yaw_deg)
+        seats = _places(asset.seats(), seat, pos, yaw_deg)
     except InputError as exc:
         err = exc
     if seat is not None:
@@ -448,5 +459,5 @@ def point_polygon_distance(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
 
 __all__ = [
     "SeatRecord", "SceneObjectInfo", "SceneModel", "build_scene_model", "scene_content_hash",
-    "cache_info", "clear_cache", "box_corners", "point_polygon_distance", "GEOM_PREFIX",
+    "cache_info", "clear_cache", "box_corners", "point_polygon_distance", "GEOM_PREFIX", "hull_geoms_xml",
 ]

@@ -411,8 +411,8 @@ def test_mesh_checks_run_off_the_event_loop(monkeypatch):
 
 def test_seat_searches_are_memoised_by_content_and_placement(monkeypatch):
     searches = []
-    real = M.find_seat
-    monkeypatch.setattr(M, "find_seat", lambda *a, **k: searches.append(k.get("floor_z")) or real(*a, **k))
+    real = M.find_seat_layout
+    monkeypatch.setattr(M, "find_seat_layout", lambda *a, **k: searches.append(k.get("floor_z")) or real(*a, **k))
     obj = mesh_object(source(chair(), "stl"))
     first = M.load_mesh_object(obj, ["scene", "objects", 0]).seat()
     assert M.load_mesh_object(obj, ["scene", "objects", 3]).seat() == first and searches == [0.0]

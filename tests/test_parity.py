@@ -18,6 +18,7 @@ import pytest
 from simulation import furniture as F
 from simulation import humanoid as H
 from simulation import scene_model as SM
+from simulation import upholstered as U
 from simulation.control import control_step
 from services.schemas import Scene
 
@@ -27,10 +28,22 @@ PIECES = {
     "round_stool": ("stool", dict(seat_height=0.6, seat_width=0.38, seat_depth=0.38, round_seat=True)),
     "sofa": ("sofa", dict(seat_height=0.4, seat_width=1.6, seat_depth=0.58, back_height=0.38,
                           arm_height=0.2)),
+    # an upholstered piece reaches serving as a mesh object (simulation.upholstered.mesh_object)
+    "corner_sofa_mesh": ("corner_sofa", dict(cushions=2, cushions_b=1, side="right", back_angle_deg=20.0,
+                                             arm_style="rolled", seat_height=0.4)),
 }
 
 
-def _training_path(furn: F.Furniture):
+def _piece(kind: str, dims: dict):
+    """(the piece, its scene object at the origin)."""
+    if kind in U.FAMILIES:
+        piece = U.build_piece(kind, dims)
+        return piece, U.mesh_object(piece, "seat")
+    return F.build_furniture(kind, F.FurnitureDims(**dims)), {
+        "id": "seat", "kind": kind, "dims": dims, "pose": {"position": [0.0, 0.0, 0.0], "yaw_deg": 0.0}}
+
+
+def _training_path(furn):
     from training.env import BatchedEnv
     from training.tasks.sit import SeatObject, SitTask
 
@@ -46,9 +59,8 @@ def _training_path(furn: F.Furniture):
     return xml, BatchedEnv(OneObject(), motion_lib=None, num_envs=2, nthread=1)
 
 
-def _serving_path(kind: str, dims: dict):
-    scene = Scene.model_validate({"character": {"position": [0.0, -1.0]}, "objects": [
-        {"id": "seat", "kind": kind, "dims": dims, "pose": {"position": [0.0, 0.0, 0.0], "yaw_deg": 0.0}}]})
+def _serving_path(obj: dict):
+    scene = Scene.model_validate({"character": {"position": [0.0, -1.0]}, "objects": [obj]})
     return SM.build_scene_model(scene, use_cache=False)
 
 
@@ -60,11 +72,10 @@ def _without_training_additions(xml: str) -> str:
 
 
 @pytest.mark.parametrize("piece", sorted(PIECES))
-def test_training_and_serving_build_the_same_mjcf_and_the_same_physics(piece):
-    kind, dims = PIECES[piece]
-    furn = F.build_furniture(kind, F.FurnitureDims(**dims))
+def test_training_and_serving_build_the_same_mjcf_and_the_same_physics(piece, mesh_dirs):
+    furn, obj = _piece(*PIECES[piece])
     train_xml, env = _training_path(furn)
-    served = _serving_path(kind, dims)
+    served = _serving_path(obj)
     assert "pad_" in train_xml and "<contact geom2=" in train_xml  # the additions are there to strip
     assert _without_training_additions(train_xml) == _without_training_additions(served.xml)
 

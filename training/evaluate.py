@@ -7,6 +7,7 @@ line printed is one JSON object with the task's figures.
 from __future__ import annotations
 
 import json
+import math
 import time
 from dataclasses import replace
 from pathlib import Path
@@ -89,24 +90,44 @@ def follow_task(seconds: float, handover_db: str | None = None):
     return replace(task, episode_s=seconds + 1.0, fail_distance=np.inf)
 
 
+def family_objects(family: str | None) -> dict:
+    """The held-out objects of one family as SitTask options: a procedural kind
+    (simulation.furniture.KINDS) alone, as today's eval has it, or an upholstered
+    family's test pieces (simulation.upholstered), every place a trial object."""
+    from simulation import furniture as F
+    from simulation import upholstered as U
+    from training.tasks.sit import TEST_OBJECTS_PER_KIND
+
+    if family is None:
+        return {}
+    if family in F.KINDS:
+        return {"kinds": (family,)}
+    if family in U.FAMILIES:
+        return {"kinds": (), "families": (family,), "pieces_per_family": TEST_OBJECTS_PER_KIND}
+    raise ValueError(f"unknown family {family!r}; expected one of {', '.join(F.KINDS + U.FAMILIES)}")
+
+
 def interaction_task(task_name: str, seconds: float, start_distance: tuple[float, float] = (1.0, 5.0),
-                     front_start: bool = False, seated_db: str | None = None, seat_places: bool = False):
+                     front_start: bool = False, seated_db: str | None = None, seat_places: bool = False,
+                     family: str | None = None):
     """Held-out sit / get-up trials: each a random test object (never trained on);
     sit trials start standing `start_distance` m from it (the issue's 1-5 m), or with
     `front_start` just in front of its seat at any heading (SitTask.front_start_m),
     where the service's walk hands over to the sit policy; with `seat_places` every
-    place of a sofa is a trial object of its own, measured against that place. Get-up trials start from
+    place of a sofa is a trial object of its own, measured against that place; with
+    `family` the objects are that family's alone (`family_objects`). Get-up trials start from
     the seated clip frames aligned to the object or, with `seated_db`, from the sit
     policy's seated states on it (`python -m training.seated_poses --split test`)."""
     from training.tasks.sit import TEST_OBJECTS_PER_KIND, GetUpTask, SitTask
 
+    objects = family_objects(family)
     if task_name == "sit":
         task = SitTask(split="test", objects_per_kind=TEST_OBJECTS_PER_KIND, iet_steps=None, clip_init_prob=0.0,
                        episode_s=seconds + 1.0, start_distance=tuple(start_distance),
-                       front_start_share=1.0 if front_start else 0.0, seat_places=seat_places)
+                       front_start_share=1.0 if front_start else 0.0, seat_places=seat_places, **objects)
     else:
         task = GetUpTask(split="test", objects_per_kind=TEST_OBJECTS_PER_KIND, iet_steps=None, episode_s=seconds + 1.0,
-                         seated_db=seated_db, seat_places=seat_places)
+                         seated_db=seated_db, seat_places=seat_places, **objects)
     task.assignment_seed = EVAL_SEED_OFFSET  # the trial -> object draw
     return task
 
@@ -167,7 +188,7 @@ def _max_object_penetration(env, state) -> np.ndarray:
 def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: float = 10.0,
                      penetration_every: int = 5, start_distance: tuple[float, float] = (1.0, 5.0),
                      front_start: bool = False, seated_db: str | None = None,
-                     keep_sequences: bool = False, seat_places: bool = False) -> dict:
+                     keep_sequences: bool = False, seat_places: bool = False, family: str | None = None) -> dict:
     """Sit: a random test object 1-5 m away at a random orientation, character standing.
     Get-up: a seated start on a test object. Success: root within 20 cm of the target,
     without a fall. A sit trial runs its full time (in the service the sit policy also
@@ -176,7 +197,7 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
     from training.tasks.sit import SUCCESS_RADIUS
     from worker import scheduler
 
-    task = interaction_task(task_name, seconds, start_distance, front_start, seated_db, seat_places)
+    task = interaction_task(task_name, seconds, start_distance, front_start, seated_db, seat_places, family)
     task.assignment_seed = EVAL_SEED_OFFSET + seed  # each trial: a random test object
     env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
     start_xy = state.qpos[:, :2].copy()
@@ -256,19 +277,35 @@ def start_sides(task, obj_index: np.ndarray, start_xy: np.ndarray) -> np.ndarray
     return np.where(cos > np.cos(np.pi / 4), "front", np.where(cos < -np.cos(np.pi / 4), "behind", "side"))
 
 
+def _place_kind(obj) -> str:
+    """How a trial's place stands to what the shipped policies were trained on, the
+    whole seat (centred on the object's origin, facing its +x): "centre" (it is
+    that), "off_centre" (beside it, facing the same way: a sofa's other cushions)
+    or "turned" (facing another way: a corner sofa's second run)."""
+    place, whole = obj.seat, obj.furniture.seat
+    if abs((place.facing_yaw_deg - whole.facing_yaw_deg + 180.0) % 360.0 - 180.0) > 45.0:
+        return "turned"
+    return "centre" if math.dist(place.center[:2], whole.center[:2]) <= 0.05 else "off_centre"
+
+
 def _breakdown(task, obj_index, start_xy, final_offset, success, fell, first_success, penetration) -> dict:
     """Where the trials fail: by object kind, by where the character started seen
     from the seat (`start_xy`, when given: within 45 degrees of its facing, front;
     of its back, behind; else side), the successful trials' final root offset
     from the target split along the seat's facing (+: ahead), across it (absolute)
-    and up (+: above), and the trials whose deepest contact with the object
-    (`penetration`: depth and when) passed 3 cm."""
+    and up (+: above), where the objects are places (seat_places, families) by
+    how the place stands to its whole seat (`_place_kind`), and the trials whose
+    deepest contact with the object (`penetration`: depth and when) passed 3 cm."""
     max_pen, max_pen_at = penetration
     kinds = np.array([task.objects[k].furniture.kind for k in obj_index])
     facing = np.array([_posed_seat(task, k).facing for k in obj_index])
     out = {"by_kind": {k: dict(_rates(kinds == k, success, fell, first_success, final_offset),
                                max_penetration_m=round(float(max_pen[kinds == k].max()), 4))
                        for k in sorted(set(kinds))}}
+    if any(task.objects[k].place is not None for k in obj_index):
+        where = np.array([_place_kind(task.objects[k]) for k in obj_index])
+        out["by_place"] = {w: _rates(where == w, success, fell, first_success, final_offset)
+                           for w in ("centre", "off_centre", "turned") if (where == w).any()}
     if start_xy is not None:
         where = start_sides(task, obj_index, start_xy)
         out["by_start"] = {w: _rates(where == w, success, fell, first_success, final_offset)
@@ -293,12 +330,19 @@ def _breakdown(task, obj_index, start_xy, final_offset, success, fell, first_suc
 def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = False,
              model: str | None = None, start_distance: tuple[float, float] | None = None,
              front_start: bool = False, seated_db: str | None = None, handover_db: str | None = None,
-             seat_places: bool = False) -> int:
+             seat_places: bool = False, family: str | None = None) -> int:
     """`start_distance` (sit only): other standing distances than the issue's 1-5 m;
     `seat_places` (sit, get-up): every place of a sofa a trial object of its own;
+    `family` (sit, get-up): one family's held-out objects only (`family_objects`);
     `front_start` (sit only): just in front of the seat, where the service starts
     the sit policy after walking there; `handover_db` (follow only): from where the
     get-up hands over, walking away. All diagnostics beside the issues' figures."""
+    if family is not None and task == "follow":
+        raise SystemExit("eval follow: --family is for sit and getup")
+    try:
+        family_objects(family)  # an unknown family fails before the policy loads
+    except ValueError as exc:
+        raise SystemExit(f"eval {task}: --family: {exc}") from None
     path = _model_path(task, model)
     policy = open_policy(task, path, threads=2)
     t0 = time.time()
@@ -312,9 +356,12 @@ def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = Fals
         result = eval_interaction(policy, task, trials, seed,
                                   start_distance=tuple(start_distance or (1.0, 5.0)),
                                   front_start=front_start and task == "sit",
-                                  seated_db=seated_db if task == "getup" else None, seat_places=seat_places)
+                                  seated_db=seated_db if task == "getup" else None, seat_places=seat_places,
+                                  family=family)
         if seat_places:
             result["seat_places"] = True
+        if family is not None:
+            result["family"] = family
         if start_distance:
             result["start_distance_m"] = list(start_distance)
         if front_start and task == "sit":

@@ -22,6 +22,7 @@ from simulation import furniture as F
 from simulation import humanoid as H
 from simulation import observations as O
 from simulation import scene_model as SM
+from simulation import upholstered as U
 from simulation.motion import Motion
 from training.tasks.common import HEAD, PELVIS, place_states, pose_term, root_term
 
@@ -38,24 +39,49 @@ CENTRING_SCALE = 2000.0  # 1/m^2 of the centring term: 0.82 at 1 cm, 0.45 at 2 c
 ROUTE_CLEARANCE = 0.3  # metres the route round an object keeps from its footprint
 STAND_CLEARANCE = 0.3  # metres a standing start's root keeps outside the object's footprint box
 SLOTS = {"box": 14, "cylinder": 6}  # fixed geom slots: every env model has one size signature
+# With upholstered pieces (mesh hulls) among the objects, slots for as many hulls as
+# the mesh path keeps apart; without them the slots (and the models) stay as they were.
+MESH_SLOTS = {**SLOTS, "mesh": U.MAX_PARTS}
+UNWALLED_KINDS = ("stool",) + U.BACKLESS_FAMILIES  # reached straight from anywhere (approach_route)
+
+Piece = F.Furniture | U.UpholsteredPiece  # a procedural chair / stool / sofa, or an upholstered piece
 
 
-def furniture_geoms_xml(furniture: F.Furniture, object_id: str = "seat") -> str:
-    """The object's parts as the service writes them (simulation.scene_model's one
-    writer), padded to the fixed slot counts with disabled geoms far below the floor:
-    the pads never collide, so the physics is the service's (tests/test_parity.py)."""
-    lines, _ = SM.furniture_geoms_xml(furniture, object_id)
-    used = {"box": 0, "cylinder": 0}
-    for part in furniture.parts:
-        used[part.shape] += 1
-        if used[part.shape] > SLOTS[part.shape]:
-            raise ValueError(f"{furniture.kind} has more {part.shape} parts than slots")
-    for kind, count in SLOTS.items():
-        for i in range(used[kind], count):
-            size = "0.01 0.01 0.01" if kind == "box" else "0.01 0.01"
-            lines.append(f'    <geom name="{SM.GEOM_PREFIX}{object_id}:pad_{kind}{i}" type="{kind}" size="{size}" '
+def _slot_pads(used: dict[str, int], slots: dict[str, int], what: str, object_id: str) -> list[str]:
+    """Disabled geoms far below the floor filling each slot kind up to its count: the
+    pads never collide, so the physics is the service's (tests/test_parity.py)."""
+    lines = []
+    for kind, count in slots.items():
+        if used.get(kind, 0) > count:
+            raise ValueError(f"{what} has more {kind} parts than slots")
+        shape = "cylinder" if kind == "cylinder" else "box"  # a mesh slot's pad needs no mesh
+        size = "0.01 0.01" if shape == "cylinder" else "0.01 0.01 0.01"
+        for i in range(used.get(kind, 0), count):
+            lines.append(f'    <geom name="{SM.GEOM_PREFIX}{object_id}:pad_{kind}{i}" type="{shape}" size="{size}" '
                          f'pos="0 0 -5" contype="0" conaffinity="0" rgba="0 0 0 0"/>')
-    return "\n".join(lines)
+    return lines
+
+
+def furniture_geoms_xml(furniture: F.Furniture, object_id: str = "seat", slots: dict[str, int] = SLOTS) -> str:
+    """The object's parts as the service writes them (simulation.scene_model's one
+    writer), padded to the fixed slot counts (`_slot_pads`)."""
+    lines, _ = SM.furniture_geoms_xml(furniture, object_id)
+    used: dict[str, int] = {}
+    for part in furniture.parts:
+        used[part.shape] = used.get(part.shape, 0) + 1
+    return "\n".join(lines + _slot_pads(used, slots, furniture.kind, object_id))
+
+
+def object_xml(piece: Piece, object_id: str = "seat", slots: dict[str, int] = SLOTS) -> tuple[str, str]:
+    """(world geoms, assets) of one training object, padded to `slots`: a chair /
+    stool / sofa's box and cylinder parts, or an upholstered piece's hulls as
+    serving makes them from its mesh (simulation.upholstered.collision_hulls) and
+    writes them (simulation.scene_model.hull_geoms_xml)."""
+    if isinstance(piece, F.Furniture):
+        return furniture_geoms_xml(piece, object_id, slots), ""
+    assets, lines, _ = SM.hull_geoms_xml(U.collision_hulls(piece), object_id)
+    pads = _slot_pads({"mesh": len(lines)}, slots, piece.kind, object_id)
+    return "\n".join(lines + pads), "\n".join(assets)
 
 
 def object_contact_sensors_xml(geoms_xml: str) -> str:
@@ -79,7 +105,7 @@ def object_penetration(sensordata: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class SeatObject:
-    furniture: F.Furniture
+    furniture: Piece
     position: np.ndarray  # object frame origin in the world (floor under the seat centre)
     yaw: float  # radians
     bbox_corners: np.ndarray  # (8, 3) world
@@ -92,7 +118,7 @@ class SeatObject:
         return self.place if self.place is not None else self.furniture.seat
 
     @staticmethod
-    def at_origin(furniture: F.Furniture, place: F.Seat | None = None) -> "SeatObject":
+    def at_origin(furniture: Piece, place: F.Seat | None = None) -> "SeatObject":
         seat = place if place is not None else furniture.seat
         return SeatObject(furniture, np.zeros(3), 0.0, furniture.bounding_box_corners(),
                           np.asarray(seat.sit_target(), dtype=float), place)
@@ -353,6 +379,14 @@ class SitTask:
     # trials (success 0.99 on chairs and stools in the same run). The objects list
     # then holds one entry per place, so object indices differ from the default's.
     seat_places: bool = False
+    # The procedural kinds (simulation.furniture.KINDS) the objects are drawn from, and
+    # the upholstered families (simulation.upholstered.FAMILIES) joining them, every
+    # place of a piece an object of its own (as with seat_places); the train split has
+    # no corner sofas or club armchairs (U.TEST_ONLY_FAMILIES). `pieces_per_family`
+    # None: as many as objects_per_kind.
+    kinds: tuple[str, ...] = F.KINDS
+    families: tuple[str, ...] = ()
+    pieces_per_family: int | None = None
     walk_demos: bool = True  # the discriminator's demos include the library's walks
     root_tracking: bool = False  # the imitation reward also tracks the aligned clip's root
     walk_demo_share: float = 0.3
@@ -366,8 +400,9 @@ class SitTask:
     imitation_weight: float = 0.0
 
     def __post_init__(self):
+        self.kinds, self.families = tuple(self.kinds), tuple(self.families)  # (given as lists, too)
         if not self.objects:
-            samples = [s for kind in F.KINDS
+            samples = [s for kind in self.kinds
                        for s in F.furniture_split(self.split, self.objects_per_kind, kind=kind)]
             pieces = [s.build() for s in samples]
             if self.seat_places:  # every place of a sofa is an object of its own (same geometry)
@@ -375,13 +410,23 @@ class SitTask:
                                 for f in pieces for place in f.seats]
             else:
                 self.objects = [SeatObject.at_origin(f) for f in pieces]
+            per_family = self.pieces_per_family if self.pieces_per_family is not None else self.objects_per_kind
+            for family in self.families:
+                for sample in U.upholstered_split(self.split, per_family, family=family):
+                    piece = sample.build()
+                    self.objects += [SeatObject.at_origin(piece, place if len(piece.seats) > 1 else None)
+                                     for place in piece.seats]
+        if not self.objects:
+            raise ValueError("the task has no objects: give kinds or families")
+        self.slots = MESH_SLOTS if any(isinstance(o.furniture, U.UpholsteredPiece) for o in self.objects) \
+            else SLOTS
         self.clips = sit_clips("sit")
         self._init_states: list[tuple[np.ndarray, np.ndarray]] = []
         self._set_reference_clips(self.clips)
         frames = [seat_frame_box(o) for o in self.objects]
         self._route = (np.array([c for c, _, _ in frames]), np.array([f for _, f, _ in frames]),
                        np.array([b for _, _, b in frames]),
-                       np.array([o.furniture.kind != "stool" for o in self.objects]))
+                       np.array([o.furniture.kind not in UNWALLED_KINDS for o in self.objects]))
 
     def _set_reference_clips(self, clips: list[Motion], tracked=lambda m: True) -> None:
         """The clips whose frames start episodes; for each start frame the pose term
@@ -483,9 +528,9 @@ class SitTask:
         """The MJCF of one training object's env: the service's scene model of that
         object at the origin (same writer), plus slot pads and, with a penetration
         penalty, contact sensors (neither changes the physics)."""
-        geoms = furniture_geoms_xml(obj.furniture)
+        geoms, assets = object_xml(obj.furniture, slots=self.slots)
         sensors = object_contact_sensors_xml(geoms) if self.penetration_penalty > 0 else ""
-        return H.humanoid_mjcf(geoms, sensor_extra=sensors)
+        return H.humanoid_mjcf(geoms, asset_extra=assets, sensor_extra=sensors)
 
     def build_models(self, num_envs: int):
         import mujoco
