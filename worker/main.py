@@ -81,8 +81,10 @@ class JobControl:
                  wall_clock_s: float, shutting_down: bool = False):
         self.queue, self.d, self.consumer, self.settings = queue, d, consumer, settings
         # A little after the limit itself: the pipeline enforces the same limit and
-        # ends with a partial clip; this is the backstop when it does not.
-        self.deadline = time.monotonic() + wall_clock_s + min(5.0, 0.05 * wall_clock_s)
+        # ends with a partial clip; this is the backstop when it does not. At least
+        # 1 s after it: writing the partial clip and its motion figures takes a few
+        # tenths of a second on a busy core, and a short limit left only 0.1 s.
+        self.deadline = time.monotonic() + wall_clock_s + max(1.0, min(5.0, 0.05 * wall_clock_s))
         self.wall_clock_s = wall_clock_s
         self.flags: set[str] = {"shutdown"} if shutting_down else set()
         self._progress: float | None = None
