@@ -179,3 +179,32 @@ def mesh_dirs(tmp_path, monkeypatch):
     meshes._LOADED.clear()
     meshes._SEATS.clear()
     return root
+
+
+@pytest.fixture
+def client(service_env):
+    """The API in-process (FastAPI's TestClient) on this test's Redis prefix and storage."""
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        from fastapi.testclient import TestClient
+
+    from api.app import create_app
+
+    with TestClient(create_app(), raise_server_exceptions=False) as c:
+        yield c
+
+
+@pytest.fixture(scope="module")
+def follow_policies():
+    """The shipped policies of INTERSCENE_MODELS_DIR (default models/), with follow in them."""
+    from worker.policy import PolicySet
+
+    models = Path(os.environ.get("INTERSCENE_MODELS_DIR", REPO / "models"))
+    if not (models / "follow.onnx").is_file():
+        pytest.skip(f"{models}/follow.onnx is not there yet")
+    ps = PolicySet.load(models)
+    if "follow" not in ps:
+        pytest.skip(f"{models}/manifest.json has no follow policy yet")
+    return ps

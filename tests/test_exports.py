@@ -14,7 +14,6 @@ import os
 import shutil
 import struct
 import subprocess
-import warnings
 from pathlib import Path
 
 import numpy as np
@@ -853,18 +852,6 @@ def test_synthesize_formats_writes_exports(tmp_path, monkeypatch):
 # ---------------------------------------------------------------------------
 # API: converted downloads
 # ---------------------------------------------------------------------------
-
-
-@pytest.fixture
-def client(service_env):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        from fastapi.testclient import TestClient
-
-    from api.app import create_app
-
-    with TestClient(create_app(), raise_server_exceptions=False) as c:
-        yield c
 
 
 def _finish_job(job_id: str, files: dict[str, bytes]):

@@ -37,16 +37,6 @@ def instruction(*acts) -> Instruction:
     return Instruction.model_validate({"actions": list(acts)})
 
 
-@pytest.fixture(scope="module")
-def follow_policies():
-    if not (MODELS / "follow.onnx").is_file():
-        pytest.skip(f"{MODELS}/follow.onnx is not there yet (the follow policy is still training)")
-    ps = PolicySet.load(MODELS)
-    if "follow" not in ps:
-        pytest.skip(f"{MODELS}/manifest.json has no follow policy yet")
-    return ps
-
-
 # ---------------------------------------------------------------------------
 # Without policies
 # ---------------------------------------------------------------------------

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 import re
-import warnings
 from pathlib import Path
 from typing import get_args
 
@@ -20,7 +19,6 @@ from simulation.scene_model import build_scene_model
 from worker import scheduler as S
 
 REPO = Path(__file__).resolve().parents[1]
-MODELS = REPO / "models"
 
 SCENE = {
     "character": {"position": [0.0, 0.0], "yaw_deg": 0.0},
@@ -182,18 +180,6 @@ def test_a_replan_keeps_the_line_through_its_via_point(world):
 # ---------------------------------------------------------------------------
 
 
-@pytest.fixture(scope="module")
-def follow_policies():
-    from worker.policy import PolicySet
-
-    if not (MODELS / "follow.onnx").is_file():
-        pytest.skip(f"{MODELS}/follow.onnx is not there yet")
-    ps = PolicySet.load(MODELS)
-    if "follow" not in ps:
-        pytest.skip(f"{MODELS}/manifest.json has no follow policy yet")
-    return ps
-
-
 FRAME_ARRAYS = ("time", "action_index", "step_index", "root_pos", "root_quat", "joints", "body_pos", "body_quat",
                 "contacts")
 WALL_CLOCK = ("wall_s", "cpu_s", "timings", "realtime_factor")  # the only run-to-run differences
@@ -232,18 +218,6 @@ def test_same_seed_same_clip_bytes_and_other_seeds_differ(world, follow_policies
 # ---------------------------------------------------------------------------
 # The API
 # ---------------------------------------------------------------------------
-
-
-@pytest.fixture
-def client(service_env):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        from fastapi.testclient import TestClient
-
-    from api.app import create_app
-
-    with TestClient(create_app(), raise_server_exceptions=False) as c:
-        yield c
 
 
 def job_body(**options) -> dict:
