@@ -469,7 +469,7 @@ def seat_positions(seat: Seat, place_width: float = SEAT_PLACE_WIDTH) -> tuple[S
 # ---------------------------------------------------------------------------
 
 
-def _as_rng(rng: np.random.Generator | int | None) -> np.random.Generator:
+def as_rng(rng: np.random.Generator | int | None) -> np.random.Generator:
     if isinstance(rng, np.random.Generator):
         return rng
     return np.random.default_rng(rng)
@@ -479,7 +479,7 @@ def random_furniture(rng: np.random.Generator | int | None = None,
                      kind: str | None = None) -> tuple[str, FurnitureDims]:
     """Sample (kind, dims) across the realistic `RANGES` (uniform per dimension;
     backs/arms/round seats with the kind's probabilities)."""
-    g = _as_rng(rng)
+    g = as_rng(rng)
     if kind is None:
         kind = KINDS[int(g.integers(len(KINDS)))]
     r = RANGES[_check_kind(kind)]
@@ -511,6 +511,15 @@ class FurnitureSample:
 _SPLIT_TAG = {"train": 0, "test": 1}
 
 
+def split_rng(split: str, seed_base: int, *keys: int) -> np.random.Generator:
+    """The generator of one object of a fixed split, seeded with (seed_base, split
+    tag, *keys): train and test streams are disjoint by construction, and an
+    object's draw does not depend on how many come after it."""
+    if split not in _SPLIT_TAG:
+        raise ValueError(f"split must be 'train' or 'test', got {split!r}")
+    return np.random.default_rng([int(seed_base), _SPLIT_TAG[split], *keys])
+
+
 def furniture_split(split: Literal["train", "test"], count: int, seed_base: int = 0,
                     kind: str | None = None) -> list[FurnitureSample]:
     """A deterministic list of `count` objects of one split. Object i of a split is
@@ -518,13 +527,12 @@ def furniture_split(split: Literal["train", "test"], count: int, seed_base: int 
     and test seed streams are disjoint by construction, so a test object never
     appears in train, and list prefixes are stable (`count` 10 is the first 10 of
     `count` 30). Kinds cycle chair, stool, sofa unless `kind` is given."""
-    if split not in _SPLIT_TAG:
-        raise ValueError(f"split must be 'train' or 'test', got {split!r}")
+    split_rng(split, seed_base)  # a bad split fails even for count 0
     if count < 0:
         raise ValueError("count must be >= 0")
     out = []
     for i in range(int(count)):
-        g = np.random.default_rng([int(seed_base), _SPLIT_TAG[split], i])
+        g = split_rng(split, seed_base, i)
         k = kind if kind is not None else KINDS[i % len(KINDS)]
         k, dims = random_furniture(g, k)
         out.append(FurnitureSample(split, i, k, dims))
@@ -535,5 +543,5 @@ __all__ = [
     "KINDS", "RANGES", "LIMITS", "SIT_TARGET_OFFSET", "TRAINED_SEAT_HEIGHTS", "TRAINED_SEAT_DEPTH_MAX",
     "TRAINED_SINGLE_SEAT_WIDTH_MAX", "FurnitureDims", "Part", "Seat", "Furniture",
     "FurnitureSample", "default_dims", "dims_from_spec", "dims_problems", "build_furniture",
-    "random_furniture", "furniture_split", "convex_hull_2d", "pose_points", "yaw_quat",
+    "random_furniture", "furniture_split", "split_rng", "as_rng", "convex_hull_2d", "pose_points", "yaw_quat",
 ]

@@ -140,7 +140,7 @@ def random_params(family: str, rng: np.random.Generator | int | None = None) -> 
     """Parameters drawn across the family's realistic ranges: seat tops 0.30-0.50 m,
     seats up to 0.65 m deep, backs reclined 0-25 degrees; sofas 1.4-3.2 m overall
     with 2-4 cushions, loveseats 1.2-1.6 m with 2."""
-    g = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
+    g = F.as_rng(rng)
     _check_family(family)
     p: dict[str, Any] = {}
     if family in ("cushion_sofa", "loveseat"):
@@ -565,9 +565,6 @@ class PieceSample:
         return build_piece(self.family, self.params)
 
 
-_SPLIT_TAG = {"train": 0, "test": 1}
-
-
 def split_families(split: str) -> tuple[str, ...]:
     return TRAIN_FAMILIES if split == "train" else FAMILIES
 
@@ -578,8 +575,7 @@ def upholstered_split(split: Literal["train", "test"], count: int, seed_base: in
     own generator seeded with (seed_base, split, family, i), so train and test never
     share one and prefixes are stable. Families cycle through the split's own
     (TEST_ONLY_FAMILIES are in the test split only) unless `family` is given."""
-    if split not in _SPLIT_TAG:
-        raise ValueError(f"split must be 'train' or 'test', got {split!r}")
+    F.split_rng(split, seed_base)  # a bad split fails even for count 0
     if count < 0:
         raise ValueError("count must be >= 0")
     if family is not None:
@@ -590,7 +586,7 @@ def upholstered_split(split: Literal["train", "test"], count: int, seed_base: in
     out = []
     for i in range(int(count)):
         fam = family if family is not None else names[i % len(names)]
-        g = np.random.default_rng([int(seed_base), _SPLIT_TAG[split], _FAMILY_TAG[fam], i])
+        g = F.split_rng(split, seed_base, _FAMILY_TAG[fam], i)
         out.append(PieceSample(split, i, fam, random_params(fam, g)))
     return out
 

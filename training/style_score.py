@@ -108,10 +108,12 @@ def classifier_auc(pos_train: np.ndarray, neg_train: np.ndarray, pos_test: np.nd
         return roc_auc(score(pos_test), score(neg_test))
 
 
-def style_datasets(reference: list[np.ndarray], policy: list[np.ndarray], dt: float, seed: int = STYLE_SEED):
+def style_datasets(reference: list[np.ndarray], policy: list[np.ndarray], dt: float,
+                   rng: np.random.Generator):
     """The recipe's split into transition features: (reference train, policy train,
-    reference test, policy test); the reference by clip, the policy by trial."""
-    order = np.random.default_rng(seed).permutation(len(reference))
+    reference test, policy test); the reference by clip (a permutation drawn from
+    `rng`), the policy by trial."""
+    order = rng.permutation(len(reference))
     half = max(1, len(reference) // 2)
     return (_features([reference[i] for i in order[:half]], dt), _features(policy[0::2], dt),
             _features([reference[i] for i in order[half:]], dt), _features(policy[1::2], dt))
@@ -119,10 +121,9 @@ def style_datasets(reference: list[np.ndarray], policy: list[np.ndarray], dt: fl
 
 def style_auc(reference: list[np.ndarray], policy: list[np.ndarray], dt: float, seed: int = STYLE_SEED) -> dict:
     """Reference clips vs policy trials (both qpos sequences at `dt`), by the recipe."""
-    ref_train, pol_train, ref_test, pol_test = style_datasets(reference, policy, dt, seed)
-    auc = classifier_auc(ref_train, pol_train, ref_test, pol_test, seed)
     rng = np.random.default_rng(seed)
-    rng.permutation(len(reference))  # the stream as it was: the coin draws below follow the split's
+    ref_train, pol_train, ref_test, pol_test = style_datasets(reference, policy, dt, rng)
+    auc = classifier_auc(ref_train, pol_train, ref_test, pol_test, seed)
     # The same recipe with nothing to find: the reference split by a coin per transition.
     coin_train, coin_test = rng.random(len(ref_train)) < 0.5, rng.random(len(ref_test)) < 0.5
     split_auc = classifier_auc(ref_train[coin_train], ref_train[~coin_train],

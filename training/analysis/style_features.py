@@ -35,7 +35,7 @@ def feature_groups() -> dict[str, np.ndarray]:
 def main(argv: list[str] | None = None) -> int:
     from training.evaluate import REFERENCE_TAGS, _model_path, eval_follow, eval_interaction
     from training.motion_lib import MotionLibrary
-    from training.style_score import classifier_auc, style_datasets
+    from training.style_score import STYLE_SEED, classifier_auc, style_datasets
     from worker.policy import open_policy
 
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -50,7 +50,8 @@ def main(argv: list[str] | None = None) -> int:
               else eval_interaction(policy, a.task, a.trials, a.seed, keep_sequences=True))
     seqs = result["sequences"]
     clips = MotionLibrary.from_dir(tags=(REFERENCE_TAGS[a.task],)).motions
-    ref_train, pol_train, ref_test, pol_test = style_datasets([m.qpos for m in clips], seqs, H.CONTROL_DT)
+    ref_train, pol_train, ref_test, pol_test = style_datasets([m.qpos for m in clips], seqs, H.CONTROL_DT,
+                                                                np.random.default_rng(STYLE_SEED))
     rows = {"all features": round(classifier_auc(ref_train, pol_train, ref_test, pol_test), 4)}
     for name, cols in feature_groups().items():
         rows[name] = round(classifier_auc(ref_train[:, cols], pol_train[:, cols], ref_test[:, cols],
