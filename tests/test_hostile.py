@@ -49,7 +49,9 @@ def hostile(redis_url, tmp_path_factory, hold_models):
     (mesh_dir / "escape.obj").symlink_to("/etc/passwd")
     env = {"INTERSCENE_MESH_DIR": str(mesh_dir), "INTERSCENE_MAX_MESH_B64_BYTES": str(1024 * 1024),
            "INTERSCENE_MAX_TOTAL_MESH_B64_BYTES": str(2 * 1024 * 1024), "INTERSCENE_MESH_MAX_FACES": "1000",
-           "INTERSCENE_JOB_WALL_CLOCK_S": "2", "INTERSCENE_JOB_KILL_GRACE_S": "2"}
+           "INTERSCENE_JOB_WALL_CLOCK_S": "2", "INTERSCENE_JOB_KILL_GRACE_S": "2",
+           # room for a job that cannot finish in 2 s on any machine (CI ran 9 minutes of idle in under 2 s)
+           "INTERSCENE_MAX_SIM_SECONDS": "3840", "INTERSCENE_MAX_ACTIONS": "64"}
     with start_stack(redis_url, tmp, hold_models, env=env, workers=1) as st:
         st.mesh_dir = mesh_dir
         yield st
@@ -330,10 +332,11 @@ def test_character_inside_a_box_fails_cleanly_never_stuck(hostile):
 
 
 def test_wall_clock_limit_fails_the_job_with_a_partial_clip(hostile):
-    """INTERSCENE_JOB_WALL_CLOCK_S=2 for this stack; a 9-minute idle is far longer."""
+    """INTERSCENE_JOB_WALL_CLOCK_S=2 for this stack; 64 minutes of idle (~115,000 control
+    steps) is far longer on any machine."""
     st = hostile
     with st.http() as c:
-        r = c.post("/v1/jobs", json=job_body({"actions": [{"do": "idle", "seconds": 60.0}] * 9}))
+        r = c.post("/v1/jobs", json=job_body({"actions": [{"do": "idle", "seconds": 60.0}] * 64}))
         assert r.status_code == 202, r.text
         rec = st.wait_job(c, r.json()["id"], 60)
         assert rec["status"] == "failed" and "wall-clock" in rec["error"], rec
