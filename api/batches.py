@@ -68,6 +68,8 @@ async def create_batch(request: Request):
     client = getattr(request.state, "client", "")
     req = await service._cpu(_parse, body)
     await service.check_meshes(req.scene, req.instruction_list())
+    await service.check_seat_numbers(req.scene, [(["instruction"], req.instruction)] if req.instruction is not None
+                                     else [(["instructions", k], ins) for k, ins in enumerate(req.instructions or [])])
     if req.callback_url:
         await service.check_callback(req.callback_url, settings, ["callback_url"])
     account = quotas.account_for(client, settings)

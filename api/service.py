@@ -72,6 +72,7 @@ async def submit_job(queue: AsyncJobQueue, body: bytes, idempotency_key: str | N
             loc=["header", "Idempotency-Key"], msg="must be 1-255 printable ASCII characters without spaces")])
     req = await _cpu(parse_job_body, body)
     await check_meshes(req.scene, [req.instruction])
+    await check_seat_numbers(req.scene, [(["instruction"], req.instruction)])
     if req.callback_url:
         await check_callback(req.callback_url, queue.settings, ["callback_url"])
     account = quotas.account_for(client, queue.settings)
@@ -101,6 +102,22 @@ async def check_meshes(scene, instructions, *, all_seats: bool = False) -> list[
     if problems:
         raise SceneValidationError([FieldError(loc=list(p.loc), msg=p.msg, type="mesh") for p in problems])
     return reports
+
+
+async def check_seat_numbers(scene, instructions) -> None:
+    """Every sit action's `seat` is one its object has (planner.scene.seat_number_problems;
+    `instructions` as (loc, instruction) pairs), else a SceneValidationError at the
+    field. Meshes' seats come from the search check_meshes memoised."""
+    from planner.scene import seat_number_problems
+
+    if not any(a.do == "sit" and a.seat is not None for _, ins in instructions for a in ins.actions):
+        return
+    if any(o.kind == "mesh" for o in scene.objects):
+        problems = await run_in_threadpool(seat_number_problems, scene, instructions)
+    else:
+        problems = seat_number_problems(scene, instructions)
+    if problems:
+        raise SceneValidationError([FieldError(loc=list(p.loc), msg=p.msg, type="seat") for p in problems])
 
 
 async def check_callback(url: str, settings, loc: list) -> None:
@@ -202,11 +219,17 @@ async def get_clip(queue: AsyncJobQueue, storage: Storage, job_id: str, fmt: str
 async def validate_scene_body(body: bytes) -> dict:
     """POST /v1/scenes/validate: {"scene": {...}, "instruction": {...}?} or a bare
     scene. Raises SceneValidationError; returns a small summary when valid, with
-    what was detected on each mesh object (its seat, its hull count where known)."""
+    what was detected on each mesh object (its seat, its hull count where known) and
+    the seats of every object one can sit on (a sit action's `seat` numbers)."""
+    from planner.scene import seats_report
+
     scene, instr = await _cpu(_parse_scene_body, body)
     meshes = await check_meshes(scene, [instr] if instr is not None else [], all_seats=True)
+    if instr is not None:
+        await check_seat_numbers(scene, [(["instruction"], instr)])
+    seats = await run_in_threadpool(seats_report, scene) if meshes else seats_report(scene)
     return {"ok": True, "objects": len(scene.objects), "actions": len(instr.actions) if instr else 0,
-            "meshes": meshes}
+            "meshes": meshes, "seats": seats}
 
 
 def _parse_scene_body(body: bytes):

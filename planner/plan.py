@@ -431,15 +431,16 @@ class ScenePlanner:
             raise InputError(list(loc), f"unknown object id {object_id!r} (scene objects: {known})")
         return self._index[object_id]
 
-    def seat(self, object_id: str) -> Seat:
+    def seat(self, object_id: str, place: int | None = None, place_loc: Sequence | None = None) -> Seat:
+        """The object's whole seat, or its seat number `place` (planner.scene.object_seats)."""
         i, obj = self.object(object_id)
-        return object_seat(obj, self.loc + ["objects", i])
+        return object_seat(obj, self.loc + ["objects", i], place, place_loc)
 
     def plan(self, goal: Any, start: Sequence[float] | None = None, *, goal_loc: Sequence = ("goal",),
              rng: np.random.Generator | None = None, via: Sequence[float] | None = None) -> PlanResult:
-        """goal: [x, y], {"point": [x, y]}, an object id, {"object": id}, or
-        {"path": [[x, y], ...]} (see `plan_through`). An object with a seat is
-        approached at its standing spot; other objects at the nearest reachable
+        """goal: [x, y], {"point": [x, y]}, an object id, {"object": id} (with "seat":
+        n, that seat of a multi-seat object), or {"path": [[x, y], ...]} (see
+        `plan_through`). An object with a seat is approached at its standing spot; other objects at the nearest reachable
         free point to them. With `rng` the standing spot and the path are drawn
         (see the module docstring); with `via` the walk bows out through that point
         when `path_through` allows it; else the shortest path."""
@@ -457,6 +458,7 @@ class ScenePlanner:
                 raise InputError(self.loc + ["character", "position"], "field required")
         start = _xy(start)
         point, object_id = _parse_goal(goal, list(goal_loc))
+        place = goal.get("seat") if isinstance(goal, dict) else None
         kw = dict(snap_radius=o.snap_radius, clearance_weight=o.clearance_weight,
                   round_radius=DEFAULT_ROUND_RADIUS if o.round_corners else 0.0)
         face = None
@@ -469,9 +471,9 @@ class ScenePlanner:
             seat = None
             if get(obj, "kind") in ("chair", "stool", "sofa", "mesh"):
                 try:
-                    seat = self.seat(object_id)
+                    seat = self.seat(object_id, place, list(goal_loc) + ["seat"])
                 except InputError:
-                    if get(obj, "kind") != "mesh" or get(obj, "seat") is not None:
+                    if get(obj, "kind") != "mesh" or get(obj, "seat") is not None or place is not None:
                         raise
                     seat = None  # no seat surface found on a mesh: approach it like a box
             if seat is not None:

@@ -17,7 +17,8 @@ import numpy as np
 
 from planner.grid import DEFAULT_BAND
 from services.errors import InputError
-from simulation.furniture import Furniture, Seat, build_furniture, convex_hull_2d, dims_from_spec, pose_points
+from simulation.furniture import (Furniture, Seat, build_furniture, convex_hull_2d, dims_from_spec, pose_points,
+                                  seat_number_error)
 
 FURNITURE_KINDS = ("chair", "stool", "sofa")
 
@@ -153,17 +154,80 @@ def scene_obstacles(objects: Iterable[Any], z_band: Sequence[float] = DEFAULT_BA
 # ---------------------------------------------------------------------------
 
 
-def object_seat(obj: Any, loc: Sequence = ()) -> Seat:
-    """The world-space seat of a chair / stool / sofa / mesh object (InputError for
-    a box, or a mesh without a usable seat)."""
+def _seat_and_places(obj: Any, loc: Sequence) -> tuple[Seat, tuple[Seat, ...]]:
+    """An object's whole seat and its places (object frame; one place: the whole)."""
     kind = get(obj, "kind")
-    pos, yaw = object_pose(obj)
     if kind in FURNITURE_KINDS:
-        return object_furniture(obj, loc).seat.posed(pos, yaw)
-    if kind == "mesh":
-        return _mesh_asset(obj, loc).seat().posed(pos, yaw)
-    raise InputError(list(loc) + ["kind"], f"a {kind} has no seat")
+        furniture = object_furniture(obj, loc)
+        whole, places = furniture.seat, furniture.seats
+    elif kind == "mesh":
+        asset = _mesh_asset(obj, loc)
+        whole, places = asset.seat(), asset.seats()
+    else:
+        raise InputError(list(loc) + ["kind"], f"a {kind} has no seat")
+    return whole, (tuple(places) if len(places) > 1 else (whole,))
+
+
+def object_seat(obj: Any, loc: Sequence = (), place: int | None = None,
+                place_loc: Sequence | None = None) -> Seat:
+    """The world-space seat of a chair / stool / sofa / mesh object, or with `place`
+    its seat number `place` of `object_seats` (InputError at `place_loc` when it has
+    no such seat; for a box, or a mesh without a usable seat, at the object)."""
+    whole, places = _seat_and_places(obj, loc)
+    pos, yaw = object_pose(obj)
+    if place is None:
+        return whole.posed(pos, yaw)
+    if not 0 <= place < len(places):
+        raise InputError(list(place_loc) if place_loc is not None else list(loc),
+                         seat_number_error(str(get(obj, "id", "?")), len(places), place))
+    return places[place].posed(pos, yaw)
+
+
+def object_seats(obj: Any, loc: Sequence = ()) -> list[Seat]:
+    """The places one person sits on the object (world space), numbered from the
+    sitter's left: a sofa's cushions, a mesh's found cushions; one for a chair or stool."""
+    pos, yaw = object_pose(obj)
+    return [p.posed(pos, yaw) for p in _seat_and_places(obj, loc)[1]]
+
+
+def seat_number_problems(scene: Any, instructions: Sequence[tuple[Sequence, Any]]) -> list[InputError]:
+    """Every sit action's `seat` that its object does not have, at the action's
+    field; `instructions` as (loc, instruction) pairs. Unknown objects and meshes
+    without a seat are left to the checks that report them."""
+    objects = {get(o, "id"): (i, o) for i, o in enumerate(get(scene, "objects") or [])}
+    problems = []
+    for loc, instruction in instructions:
+        for j, act in enumerate(get(instruction, "actions") or []):
+            place = get(act, "seat")
+            if get(act, "do") != "sit" or place is None or get(act, "object") not in objects:
+                continue
+            i, obj = objects[get(act, "object")]
+            try:
+                count = len(object_seats(obj, ["scene", "objects", i]))
+            except InputError:
+                continue
+            if place >= count:
+                problems.append(InputError(list(loc) + ["actions", j, "seat"],
+                                           seat_number_error(str(get(obj, "id")), count, place)))
+    return problems
+
+
+def seats_report(scene: Any) -> dict[str, list[dict]]:
+    """The seats of every object one can sit on, by object id, numbered from the
+    sitter's left (validation answers them; a sit action's `seat` picks one).
+    Meshes whose seat is not found are left out (their report says why)."""
+    out = {}
+    for i, obj in enumerate(get(scene, "objects") or []):
+        if get(obj, "kind") not in FURNITURE_KINDS + ("mesh",):
+            continue
+        try:
+            seats = object_seats(obj, ["scene", "objects", i])
+        except InputError:
+            continue
+        out[str(get(obj, "id"))] = [{"seat": n, **seat.report()} for n, seat in enumerate(seats)]
+    return out
 
 
 __all__ = ["FURNITURE_KINDS", "Obstacle", "get", "object_pose", "object_furniture", "object_footprints",
-           "hull_band_polygon", "scene_obstacles", "object_seat"]
+           "hull_band_polygon", "scene_obstacles", "object_seat", "object_seats", "seat_number_problems",
+           "seats_report"]

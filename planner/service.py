@@ -1,7 +1,7 @@
 """The planner as an HTTP service (FastAPI).
 
 POST /v1/plan
-    {"scene": <Scene>, "goal": {"point": [x, y]} | {"object": "<id>"} | {"path": [[x, y], ...]},
+    {"scene": <Scene>, "goal": {"point": [x, y]} | {"object": "<id>"[, "seat": n]} | {"path": [[x, y], ...]},
      "start": [x, y] (optional; default scene.character.position),
      "options": {"speed": 1.0, "accel": 0.8, "dt": 0.1, "cell_size": 0.05, "radius": 0.25, ...}}
     200: PlanResult JSON (start, goal, waypoints, trajectory {dt, times, positions, ...})
@@ -26,7 +26,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 from planner.errors import PlanningError
 from planner.plan import PlanOptions, PlanResult, ScenePlanner
 from services.errors import InputError
-from services.schemas import ObjectId, Scene, Vec2, field_errors_from_pydantic
+from services.schemas import ObjectId, Scene, SeatNumber, Vec2, field_errors_from_pydantic
 
 
 def _num(lo: float, hi: float, *, gt: bool = False):
@@ -43,11 +43,14 @@ class GoalSpec(BaseModel):
     point: Vec2 | None = None
     object: ObjectId | None = None
     path: Annotated[list[Vec2], Field(min_length=1, max_length=1024)] | None = None
+    seat: SeatNumber | None = None  # with object: that seat's standing spot
 
     @model_validator(mode="after")
     def _exactly_one(self) -> "GoalSpec":
         if sum(v is not None for v in (self.point, self.object, self.path)) != 1:
             raise ValueError('goal needs exactly one of "point", "object" or "path"')
+        if self.seat is not None and self.object is None:
+            raise ValueError('goal "seat" needs "object"')
         return self
 
 
@@ -106,7 +109,8 @@ def handle_plan(payload: Any) -> PlanResult:
     start = list(req.start) if req.start is not None else None
     if req.goal.path is not None:
         return planner.plan_through([list(p) for p in req.goal.path], start, loc=["goal", "path"])
-    goal: Any = {"object": req.goal.object} if req.goal.object is not None else {"point": list(req.goal.point)}
+    goal: Any = ({"object": req.goal.object, "seat": req.goal.seat} if req.goal.object is not None
+                 else {"point": list(req.goal.point)})
     return planner.plan(goal, start)
 
 

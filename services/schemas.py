@@ -301,9 +301,17 @@ class Scene(_Strict):
 # ---------------------------------------------------------------------------
 
 
+# A seat of a multi-seat object (a sofa's cushions, a mesh's found places), numbered
+# from 0 at the sitter's left; validation (POST /v1/scenes/validate) lists them.
+SeatNumber = Annotated[int, Field(strict=True, ge=0, le=63)]
+
+
 class Sit(_Strict):
     do: Literal["sit"]
     object: ObjectId
+    seat: SeatNumber | None = Field(
+        None, description="which seat of a multi-seat object, from 0 at the sitter's left (the object's "
+                          "`seats` in validation); default: the whole seat (a sofa's middle)")
 
 
 class GetUp(_Strict):

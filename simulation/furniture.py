@@ -237,6 +237,12 @@ class Part:
                 "pos": tuple(float(c) for c in self.center), "quat": yaw_quat(self.yaw_deg)}
 
 
+def wrap_deg(a: float) -> float:
+    """An angle in degrees as (-180, 180]."""
+    a = (float(a) + 180.0) % 360.0 - 180.0
+    return 180.0 if a == -180.0 else a
+
+
 @dataclass(frozen=True)
 class Seat:
     """Where to sit. `center` is the seat-top centre; the seated person faces
@@ -271,6 +277,13 @@ class Seat:
         return replace(self, center=(float(c[0]), float(c[1]), float(c[2])),
                        facing_yaw_deg=float(self.facing_yaw_deg + yaw_deg),
                        height=float(c[2]))
+
+    def report(self) -> dict:
+        """The seat as validation, job metrics and clip headers report it (a world
+        seat: `posed`; the floor is z = 0)."""
+        return {"position": [round(float(c), 4) for c in self.center], "height_m": round(float(self.height), 4),
+                "facing_yaw_deg": round(wrap_deg(self.facing_yaw_deg), 2),
+                "width_m": round(float(self.width), 3), "depth_m": round(float(self.depth), 3)}
 
 
 @dataclass(frozen=True)
@@ -464,6 +477,12 @@ def seat_positions(seat: Seat, place_width: float = SEAT_PLACE_WIDTH) -> tuple[S
     return tuple(places)
 
 
+def seat_number_error(object_id: str, count: int, place: int) -> str:
+    """Why `place` is not one of an object's `count` seats (the message users see)."""
+    return (f"object {object_id!r} has {count} seat(s), numbered 0-{count - 1} from the sitter's left; "
+            f"there is no seat {place}")
+
+
 # ---------------------------------------------------------------------------
 # Random furniture and the fixed train/test split
 # ---------------------------------------------------------------------------
@@ -544,4 +563,5 @@ __all__ = [
     "TRAINED_SINGLE_SEAT_WIDTH_MAX", "FurnitureDims", "Part", "Seat", "Furniture",
     "FurnitureSample", "default_dims", "dims_from_spec", "dims_problems", "build_furniture",
     "random_furniture", "furniture_split", "split_rng", "as_rng", "convex_hull_2d", "pose_points", "yaw_quat",
+    "seat_positions", "seat_number_error", "wrap_deg",
 ]

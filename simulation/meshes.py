@@ -615,7 +615,7 @@ def find_seat_layout(mesh: trimesh.Trimesh, loc: Sequence = ("seat",), *, floor_
     if runs:
         # the most places, then the widest, then facing nearest the mesh's own +x
         main = max(runs, key=lambda run: (len(run), round(sum(p.width for p in run), 2),
-                                          -abs(_wrap_deg(run[0].facing_yaw_deg - turn))))
+                                          -abs(F.wrap_deg(run[0].facing_yaw_deg - turn))))
         layout = SeatLayout(_whole_run_seat(main), tuple(p for run in runs for p in run))
     else:
         layout = SeatLayout(seat, F.seat_positions(seat))
@@ -1241,24 +1241,13 @@ def load_mesh_object(obj: Any, loc: Sequence = (), *, root: Any = None) -> MeshA
 # ---------------------------------------------------------------------------
 
 
-def _wrap_deg(a: float) -> float:
-    a = (float(a) + 180.0) % 360.0 - 180.0
-    return 180.0 if a == -180.0 else a
-
-
 def mesh_object_report(obj_id: str, index: int, *, seat: Seat | None = None, given: bool = False,
                        seat_error: str | None = None, hulls: int | None = None) -> dict:
     """One mesh object's detected facts as the job's metrics, the clip header and
     POST /v1/scenes/validate report them. `seat` is in the world (Seat.posed)."""
     return {
         "id": obj_id, "index": index,
-        "seat": None if seat is None else {
-            "position": [round(float(c), 4) for c in seat.center],
-            "height_m": round(float(seat.height), 4),  # the floor is z = 0
-            "facing_yaw_deg": round(_wrap_deg(seat.facing_yaw_deg), 2),
-            "width_m": round(float(seat.width), 3), "depth_m": round(float(seat.depth), 3),
-            "source": "given" if given else "detected",
-        },
+        "seat": None if seat is None else {**seat.report(), "source": "given" if given else "detected"},
         "seat_error": seat_error,
         "hulls": hulls,
     }

@@ -100,8 +100,7 @@ class SceneObjectInfo:
                 return self.seat
             if not 0 <= place < len(self.seats):
                 raise InputError(list(loc) if loc is not None else ["scene", "objects", self.index],
-                                 f"object {self.id!r} has {len(self.seats)} seat(s), numbered 0-{len(self.seats) - 1} "
-                                 f"from the sitter's left; there is no seat {place}")
+                                 F.seat_number_error(self.id, len(self.seats), place))
             return self.seats[place]
         if self.seat_error is not None:
             raise self.seat_error

@@ -4,9 +4,11 @@ a small finite-state machine that runs them one after the other.
 Expansion (`expand_actions`) tracks where the character will be (standing at a
 point, or seated on an object) and inserts what the user left out:
 
-- `sit X`: get up first if seated elsewhere, walk (A* via the planner) to the
-  standing spot in front of X's seat, then sit (sit policy, root target 10 cm
-  above the seat-top centre). Sitting on the seat one already sits on is a no-op.
+- `sit X [seat n]`: get up first if seated elsewhere, walk (A* via the planner) to
+  the standing spot in front of the seat, then sit (sit policy, root target 10 cm
+  above the seat-top centre). The seat is X's seat n (a sofa's cushions, numbered
+  from the sitter's left) or, without n, X's whole seat (a sofa's middle). Sitting
+  on the seat one already sits on is a no-op.
 - `get_up`: the get-up policy towards simulation.observations.getup_target (fixed
   when the step starts: standing root height just ahead of the feet along the
   seat's facing); a no-op when standing. Every get-up is preceded by the job's
@@ -268,7 +270,8 @@ class PathPlanner(Protocol):
     def to_point(self, start: Sequence[float], goal: Sequence[float], *, via: Sequence[float] | None = None,
                  varied: bool = False) -> Leg: ...
 
-    def to_object(self, start: Sequence[float], object_id: str, *, varied: bool = False) -> Leg: ...
+    def to_object(self, start: Sequence[float], object_id: str, *, varied: bool = False,
+                  seat: int | None = None) -> Leg: ...
 
     def along(self, waypoints: np.ndarray) -> Leg: ...
 
@@ -314,9 +317,9 @@ class ScenePathPlanner:
             return self._leg(self._sp.plan([float(goal[0]), float(goal[1])], [float(start[0]), float(start[1])],
                                            rng=self._rng(varied), via=via))
 
-    def to_object(self, start, object_id: str, *, varied: bool = False) -> Leg:
+    def to_object(self, start, object_id: str, *, varied: bool = False, seat: int | None = None) -> Leg:
         with self._lock:
-            return self._leg(self._sp.plan({"object": object_id}, [float(start[0]), float(start[1])],
+            return self._leg(self._sp.plan({"object": object_id, "seat": seat}, [float(start[0]), float(start[1])],
                                            rng=self._rng(varied)))
 
     def along(self, waypoints: np.ndarray) -> Leg:
@@ -367,6 +370,7 @@ class Step:
     label: str
     inserted: bool = False  # added by the scheduler, not asked for directly
     object_id: str | None = None
+    seat: int | None = None  # sit / get-up / seated idle / walk to a seat: the object's seat number
     leg: Leg | None = None  # walk / follow: the trajectory planned at expansion
     plan_start: np.ndarray | None = None  # where expansion expected the step to start
     seconds: float = 0.0  # idle duration
@@ -380,7 +384,7 @@ class Step:
 
     def to_dict(self) -> dict:
         return {"index": self.index, "kind": self.kind, "policy": self.policy, "action_index": self.action_index,
-                "label": self.label, "inserted": self.inserted, "object": self.object_id,
+                "label": self.label, "inserted": self.inserted, "object": self.object_id, "seat": self.seat,
                 "timeout_s": round(self.timeout_s, 3),
                 "planned_duration_s": None if self.leg is None else round(self.leg.duration, 3),
                 "speed_mps": None if self.leg is None else self.leg.speed,
@@ -391,7 +395,7 @@ class Step:
 def describe_action(act: Any) -> str:
     do = act.do
     if do == "sit":
-        return f"sit on {act.object}"
+        return f"sit on {act.object}" + ("" if getattr(act, "seat", None) is None else f" seat {act.seat}")
     if do == "get_up":
         return "get up"
     if do == "walk_to":
@@ -406,6 +410,15 @@ def describe_action(act: Any) -> str:
 
 def _fmt(p: Sequence[float]) -> str:
     return f"({p[0]:.2f}, {p[1]:.2f})"
+
+
+def step_seat(oi, seat: int | None):
+    """The SeatRecord a step uses: seat number `seat` of the object, else its whole seat."""
+    return oi.seat if seat is None else oi.seats[seat]
+
+
+def seat_label(object_id: str, seat: int | None) -> str:
+    return object_id if seat is None else f"{object_id} seat {seat}"
 
 
 def stood_up(bs: O.BodyStates, target: np.ndarray) -> bool:
@@ -435,7 +448,8 @@ def expand_actions(actions: Sequence[Any], scene_model, planner: PathPlanner, st
     variety = planner.variety
     steps: list[Step] = []
     pos = np.asarray(start_xy, float)[:2].copy()
-    seated_on: str | None = None
+    seated_on: str | None = None  # the object the character sits on after the steps so far
+    seated_seat: int | None = None  # and its seat number there
 
     def add(kind: str, j: int, label: str, **kw) -> Step:
         s = Step(index=len(steps), kind=kind, action_index=j, label=label, **kw)
@@ -450,15 +464,21 @@ def expand_actions(actions: Sequence[Any], scene_model, planner: PathPlanner, st
                              f"unknown object id {object_id!r} (scene objects: {known})")
         return oi
 
-    def seat_of(j: int, object_id: str):
+    def seat_of(j: int, object_id: str, place: int | None) -> int | None:
+        """The seat number a sit on `object_id` uses: `place` when given (None: the
+        whole seat, a sofa's middle, what the shipped sit policy was trained on)."""
         oi = info(j, object_id)
         loc = list(loc_prefix) + ["actions", j, "object"]
         if not oi.seatable:
             raise InputError(loc, f"object {object_id!r} is a {oi.kind}; sit needs a chair, stool, sofa or mesh")
         try:
-            return oi.require_seat(loc)
+            oi.require_seat(loc)
         except InputError as exc:
             raise InputError(loc, f"object {object_id!r} has no usable seat: {exc.msg}") from None
+        if place is None:
+            return None
+        oi.require_seat(list(loc_prefix) + ["actions", j, "seat"], place)
+        return place if len(oi.seats) > 1 else None
 
     def plan(j: int, what: str, fn, *args, loc_tail: Sequence = ()) -> Leg:
         try:
@@ -478,35 +498,38 @@ def expand_actions(actions: Sequence[Any], scene_model, planner: PathPlanner, st
         pos = leg.goal.copy()
 
     def stand_up(j: int) -> Step | None:
-        nonlocal pos, seated_on
+        nonlocal pos, seated_on, seated_seat
         if seated_on is None:
             return None
-        seat = scene_model.objects[seated_on].seat
+        seat = step_seat(scene_model.objects[seated_on], seated_seat)
+        where = seat_label(seated_on, seated_seat)
         loc = list(loc_prefix) + ["actions", j]
         pause, stand = variety.seated_pause_seconds(), variety.stand_seconds()
         if pause >= DT:
-            add("idle", j, f"pause {pause:g} s on {seated_on}", inserted=True, object_id=seated_on, seconds=pause,
-                seated=True, timeout_s=pause, loc=loc)
-        getup = add("getup", j, f"get up from {seated_on}", inserted=True, object_id=seated_on,
+            add("idle", j, f"pause {pause:g} s on {where}", inserted=True, object_id=seated_on, seat=seated_seat,
+                seconds=pause, seated=True, timeout_s=pause, loc=loc)
+        getup = add("getup", j, f"get up from {where}", inserted=True, object_id=seated_on, seat=seated_seat,
                     timeout_s=GETUP_TIMEOUT_S, loc=loc)
         pos = predicted_standing_spot(seat)
         add("idle", j, f"stand {stand:g} s", inserted=True, seconds=stand, plan_start=pos.copy(), timeout_s=stand,
             loc=loc)
-        seated_on = None
+        seated_on = seated_seat = None
         return getup
 
     for j, act in enumerate(actions):
         do = act.do
         loc = list(loc_prefix) + ["actions", j]
         if do == "sit":
-            seat_of(j, act.object)
-            if seated_on == act.object:
+            if seated_on == act.object and (act.seat is None or act.seat == (seated_seat or 0)):
                 continue  # already there
             stand_up(j)
-            leg = plan(j, f"to {act.object}", planner.to_object, pos, act.object, loc_tail=["object"])
-            walk(j, leg, f"walk to {act.object}", True, act.object)
-            add("sit", j, f"sit on {act.object}", object_id=act.object, timeout_s=SIT_TIMEOUT_S, loc=loc)
-            seated_on = act.object
+            place = seat_of(j, act.object, act.seat)
+            where = seat_label(act.object, place)
+            leg = plan(j, f"to {where}", lambda *a, **kw: planner.to_object(*a, seat=place, **kw), pos, act.object,
+                       loc_tail=["object"] if act.seat is None else ["seat"])
+            walk(j, leg, f"walk to {where}", True, act.object)
+            add("sit", j, f"sit on {where}", object_id=act.object, seat=place, timeout_s=SIT_TIMEOUT_S, loc=loc)
+            seated_on, seated_seat = act.object, place
         elif do == "get_up":
             if seated_on is None:
                 continue
@@ -543,7 +566,8 @@ def expand_actions(actions: Sequence[Any], scene_model, planner: PathPlanner, st
             pos = leg.goal.copy()
         elif do == "idle":
             if seated_on is not None:
-                add("idle", j, f"idle {act.seconds:g} s on {seated_on}", object_id=seated_on, seconds=float(act.seconds),
+                add("idle", j, f"idle {act.seconds:g} s on {seat_label(seated_on, seated_seat)}", object_id=seated_on,
+                    seat=seated_seat, seconds=float(act.seconds),
                     seated=True, timeout_s=float(act.seconds), loc=loc)
             else:
                 add("idle", j, f"idle {act.seconds:g} s", seconds=float(act.seconds), plan_start=pos.copy(),
@@ -794,7 +818,7 @@ class Scheduler:
             run.deadline_k = k + int(round(s.seconds / DT))
         else:
             oi = self.scene_model.objects[s.object_id]
-            seat = oi.seat
+            seat = step_seat(oi, s.seat)
             run.obj_pos = np.asarray(oi.goal_pos, float).reshape(1, 3)
             run.obj_yaw = np.array([oi.goal_yaw])
             run.corners = np.asarray(oi.bbox_corners, float).reshape(1, 8, 3)

@@ -1,0 +1,128 @@
+"""Seats of multi-seat objects (issue 22): numbered from the sitter's left, listed by
+validation, picked by a sit action's `seat`, checked at submit, and used by the
+scheduler as the sit target, the walk's standing spot and the get-up's seat."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from planner.plan import ScenePlanner
+from planner.scene import object_seats, seat_number_problems, seats_report
+from services.errors import InputError
+from services.schemas import Instruction, Scene
+from simulation.scene_model import build_scene_model
+from worker import scheduler as S
+
+# A 3-seat sofa turned by -90 degrees (it faces -y, so its sitter's left is +x) and a chair.
+SCENE = {
+    "character": {"position": [0.0, 0.0], "yaw_deg": 0.0},
+    "objects": [
+        {"id": "sofa", "kind": "sofa", "dims": {"seat_width": 1.8},
+         "pose": {"position": [0.0, 2.5, 0.0], "yaw_deg": -90.0}},
+        {"id": "chair", "kind": "chair", "pose": {"position": [2.5, -1.0, 0.0], "yaw_deg": 90.0}},
+    ],
+}
+
+
+@pytest.fixture(scope="module")
+def world():
+    scene = Scene.model_validate(SCENE)
+    return scene, build_scene_model(scene), S.ScenePathPlanner(scene)
+
+
+def expand(world, *acts, start=(0.0, 0.0)):
+    scene, sm, planner = world
+    return S.expand_actions(Instruction.model_validate({"actions": list(acts)}).actions, sm, planner, start)
+
+
+def test_a_sofa_has_three_seats_from_the_sitters_left_and_a_chair_one(world):
+    scene, sm, _ = world
+    seats = object_seats(scene.objects[0])
+    assert len(seats) == 3 and len(object_seats(scene.objects[1])) == 1
+    facing = np.array(seats[0].facing)
+    np.testing.assert_allclose(facing, [0.0, -1.0], atol=1e-9)
+    left = np.array([-facing[1], facing[0]])  # the sitter's left: +x
+    along = [float(np.dot(np.array(s.center[:2]) - [0.0, 2.5], left)) for s in seats]
+    assert along == pytest.approx([0.6, 0.0, -0.6], abs=1e-6)
+    # The scene model's records are the same seats.
+    np.testing.assert_allclose([r.center for r in sm.objects["sofa"].seats], [s.center for s in seats], atol=1e-9)
+    report = seats_report(scene)
+    assert [r["seat"] for r in report["sofa"]] == [0, 1, 2] and len(report["chair"]) == 1
+    assert report["sofa"][0]["position"] == pytest.approx([0.6, 2.5 + 0.0, 0.42], abs=0.05)
+    assert report["sofa"][0]["facing_yaw_deg"] == pytest.approx(-90.0)
+
+
+def test_a_seat_the_object_does_not_have_is_a_problem_at_the_field(world):
+    scene, _, _ = world
+    ins = Instruction.model_validate({"actions": [{"do": "sit", "object": "sofa", "seat": 2},
+                                                  {"do": "sit", "object": "chair", "seat": 1},
+                                                  {"do": "sit", "object": "sofa", "seat": 3}]})
+    problems = seat_number_problems(scene, [(["instruction"], ins)])
+    assert [p.loc for p in problems] == [["instruction", "actions", 1, "seat"], ["instruction", "actions", 2, "seat"]]
+    assert "has 3 seat(s), numbered 0-2" in problems[1].msg and "no seat 3" in problems[1].msg
+
+
+def test_sit_on_a_seat_walks_to_its_standing_spot_and_targets_it(world):
+    _, sm, _ = world
+    seats = sm.objects["sofa"].seats
+    for place in (0, 2):
+        steps = expand(world, {"do": "sit", "object": "sofa", "seat": place})
+        walk, sit = steps
+        assert sit.seat == place and walk.object_id == "sofa" and sit.label == f"sit on sofa seat {place}"
+        end = walk.leg.trajectory[-1]
+        # in front of that seat: along the sofa within a third of a place of its centre
+        left = np.array([-seats[place].facing[1], seats[place].facing[0]])
+        assert abs(float((end - seats[place].center[:2]) @ left)) < 0.2, (place, end)
+        assert 0.3 < float((end - seats[place].front_center) @ seats[place].facing) < 1.0
+        sched = S.Scheduler(steps, sm, None)
+        assert sched.steps[1].to_dict()["seat"] == place
+
+
+def test_default_is_the_whole_seat_and_sitting_again_is_a_no_op(world):
+    _, sm, _ = world
+    steps = expand(world, {"do": "sit", "object": "sofa"}, {"do": "sit", "object": "sofa"})
+    assert [(s.kind, s.seat) for s in steps] == [("walk", None), ("sit", None)]
+    assert S.step_seat(sm.objects["sofa"], None) is sm.objects["sofa"].seat
+    steps = expand(world, {"do": "sit", "object": "sofa", "seat": 2}, {"do": "sit", "object": "sofa", "seat": 2},
+                   {"do": "sit", "object": "chair", "seat": 0}, {"do": "sit", "object": "chair"})
+    assert [(s.kind, s.seat) for s in steps if s.kind in ("sit", "getup")] == [("sit", 2), ("getup", 2), ("sit", None)]
+    # Another seat of the same sofa: up, over, down; the get-up is from the seat sat on.
+    steps = expand(world, {"do": "sit", "object": "sofa", "seat": 0}, {"do": "sit", "object": "sofa", "seat": 2})
+    assert [(s.kind, s.seat) for s in steps if s.kind in ("sit", "getup")] == [("sit", 0), ("getup", 0), ("sit", 2)]
+    getup = next(s for s in steps if s.kind == "getup")
+    assert getup.label == "get up from sofa seat 0"
+    np.testing.assert_allclose(steps[steps.index(getup) + 2].plan_start,
+                               S.predicted_standing_spot(sm.objects["sofa"].seats[0]))
+
+
+def test_expansion_names_the_seat_field(world):
+    with pytest.raises(InputError) as exc:
+        expand(world, {"do": "sit", "object": "sofa", "seat": 3})
+    assert exc.value.loc == ["instruction", "actions", 0, "seat"] and "no seat 3" in exc.value.msg
+
+
+def test_the_planner_takes_a_seat_and_refuses_one_the_object_lacks(world):
+    scene, sm, _ = world
+    sp = ScenePlanner(scene)
+    seats = sm.objects["sofa"].seats
+    ends = [sp.plan({"object": "sofa", "seat": n}, [0.0, 0.0]).goal for n in range(3)]
+    assert ends[0][0] > ends[1][0] + 0.4 and ends[1][0] > ends[2][0] + 0.4
+    assert abs(ends[0][0] - seats[0].center[0]) < 0.2
+    with pytest.raises(InputError) as exc:
+        sp.plan({"object": "sofa", "seat": 5}, [0.0, 0.0])
+    assert exc.value.loc == ["goal", "seat"]
+
+
+def test_submit_and_validate_check_and_report_seats(client):
+    body = {"scene": SCENE, "instruction": {"actions": [{"do": "sit", "object": "sofa", "seat": 4}]}}
+    r = client.post("/v1/jobs", json=body)
+    assert r.status_code == 422, r.text
+    detail = r.json()["detail"]
+    assert detail[0]["loc"] == ["instruction", "actions", 0, "seat"] and "no seat 4" in detail[0]["msg"]
+    r = client.post("/v1/scenes/validate", json={"scene": SCENE})
+    assert r.status_code == 200, r.text
+    seats = r.json()["seats"]
+    assert [s["seat"] for s in seats["sofa"]] == [0, 1, 2] and len(seats["chair"]) == 1
+    r = client.post("/v1/jobs", json={**body, "instruction": {"actions": [{"do": "sit", "object": "sofa",
+                                                                          "seat": -1}]}})
+    assert r.status_code == 422 and r.json()["detail"][0]["loc"][-1] == "seat", r.text
