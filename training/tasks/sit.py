@@ -558,15 +558,17 @@ class SitTask:
         qpos, qvel, refs = self._clip_frames_for(self.objects[k])
         self._note_reference_roots(k, qpos, refs)
         data = mujoco.MjData(model)
-        obj_geoms = {i for i in range(model.ngeom) if model.geom(i).name.startswith("obj:")}
+        obj_geom = np.array([model.geom(i).name.startswith("obj:") for i in range(model.ngeom)])
         keep = np.zeros(len(qpos), dtype=bool)
         for k, q in enumerate(qpos):
             data.qpos[:] = q
-            mujoco.mj_forward(model, data)
-            depth = 0.0
-            for c in data.contact[: data.ncon]:
-                if c.geom1 in obj_geoms or c.geom2 in obj_geoms:
-                    depth = min(depth, c.dist)
+            # poses and contacts only: a tenth of mj_forward's time, the same contacts
+            mujoco.mj_kinematics(model, data)
+            mujoco.mj_collision(model, data)
+            n = data.ncon
+            pair = data.contact.geom[:n]
+            with_object = obj_geom[pair[:, 0]] | obj_geom[pair[:, 1]]
+            depth = min(0.0, float(data.contact.dist[:n][with_object].min())) if with_object.any() else 0.0
             keep[k] = depth > -self.max_init_penetration
         return qpos[keep], qvel[keep], refs[keep]
 
