@@ -58,6 +58,8 @@ def _synthesize(args: argparse.Namespace) -> int:
         max_seconds=args.max_seconds,
         formats=args.formats,
         progress=not args.quiet,
+        speed=args.speed,
+        style=args.style,
     )
 
 
@@ -175,6 +177,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--max-seconds", type=float, default=None)
     p.add_argument("--formats", default="npz,json", help="comma-separated: npz, json, bvh, glb, mp4")
+    p.add_argument("--speed", type=float, default=None, help="walking speed, m/s (options.speed)")
+    p.add_argument("--style", default=None, help="options.style: default, brisk or relaxed")
     p.add_argument("-q", "--quiet", action="store_true")
     p.set_defaults(func=_synthesize)
 

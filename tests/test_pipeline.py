@@ -173,6 +173,10 @@ def test_cli_bad_input_prints_the_field_and_exits_2(tmp_path, capsys):
     rc = PL.synthesize_cli(str(tmp_path / "scene.json"), str(tmp_path / "instr.json"), str(tmp_path / "out"),
                            progress=False)
     assert rc == 2 and "instruction.actions.0.object: unknown object id 'nobody'" in capsys.readouterr().err
+    for kw, field in (({"speed": 2.5}, "options.speed"), ({"style": "sleepy"}, "options.style")):
+        rc = PL.synthesize_cli(str(tmp_path / "scene.json"), str(tmp_path / "instr.json"), str(tmp_path / "out"),
+                               progress=False, **kw)
+        assert rc == 2 and f"{field}:" in capsys.readouterr().err
     assert not (tmp_path / "out").exists()
 
 

@@ -583,8 +583,9 @@ def _load_json(path: str, what: str) -> Any:
 
 def synthesize_cli(scene_path: str, instruction_path: str, out_dir: str, seed: int = 0,
                    max_seconds: float | None = None, formats: str | Sequence[str] = "npz,json",
-                   progress: bool = True) -> int:
-    """`interscene synthesize SCENE.json INSTRUCTION.json -o OUT [--seed N]`: writes
+                   progress: bool = True, speed: float | None = None, style: str | None = None) -> int:
+    """`interscene synthesize SCENE.json INSTRUCTION.json -o OUT [--seed N] [--speed M/S]
+    [--style NAME]` (the job options of those names): writes
     clip.npz / clip.json and metrics.json. Exit codes: 0 success, 1 the simulation
     failed (files still written), 2 bad input, 3 a server-side problem (policies)."""
     from pydantic import ValidationError
@@ -611,7 +612,8 @@ def synthesize_cli(scene_path: str, instruction_path: str, out_dir: str, seed: i
             else:
                 instruction = obj
         try:
-            options = JobOptions(seed=seed, max_seconds=max_seconds, formats=fmts)
+            given = {k: v for k, v in (("speed", speed), ("style", style)) if v is not None}
+            options = JobOptions(seed=seed, max_seconds=max_seconds, formats=fmts, **given)
         except ValidationError as exc:
             problems += field_errors_from_pydantic(exc, ["options"])
         if problems:
