@@ -120,6 +120,17 @@ def test_the_same_seed_draws_the_same_and_others_differ_within_bounds(world):
     assert max(speeds) - min(speeds) > 0.3
 
 
+@pytest.mark.parametrize("first", [1, 17, 1000, 123457])
+def test_any_sixteen_consecutive_seeds_cover_the_speed_span_evenly(first):
+    span = S.STYLES["default"].speed
+    speeds = sorted(S.JobVariety(seed).speed for seed in range(first, first + 16))
+    gaps = np.diff([span.lo, *speeds, span.hi])
+    # the largest gap of 16 consecutive seeds is 0.09 of the span for every start up to
+    # 5000; 16 uniform draws leave one over a quarter in about one batch in six
+    assert gaps.max() < 0.1 * (span.hi - span.lo), (first, speeds)
+    assert len(set(speeds)) == 16
+
+
 def test_options_speed_fixes_the_speed_and_style_narrows_the_draw(world):
     v = S.JobVariety.from_options(JobOptions(seed=3, speed=0.7))
     assert v.speed == 0.7 and v.accel == S.walk_accel(0.7)

@@ -165,6 +165,20 @@ class Span:
     def draw(self, rng: np.random.Generator) -> float:
         return float(rng.uniform(self.lo, self.hi))
 
+    def at(self, u: float) -> float:
+        """The value at quantile `u` in [0, 1) of the span."""
+        return float(self.lo + (self.hi - self.lo) * u)
+
+
+# Seed n's walking speed sits at quantile frac(n / golden ratio) of its style's span
+# (a Weyl sequence): any 16 consecutive seeds leave no gap over 0.09 of the span,
+# where 16 uniform draws leave one over a quarter in about one batch in six.
+SPEED_QUANTILE_STEP = (math.sqrt(5.0) - 1.0) / 2.0
+
+
+def speed_quantile(seed: int) -> float:
+    return float((int(seed) * SPEED_QUANTILE_STEP) % 1.0)
+
 
 @dataclass(frozen=True)
 class StyleRanges:
@@ -204,9 +218,11 @@ class JobVariety:
     (numpy Generators), each drawn in a fixed order, so a draw added to one leaves
     the others as they were:
 
-    - `walk` (spawn key 0): the walking speed, once per job, from the style's speed
-      span, unless `speed` is given (options.speed); the acceleration follows
-      from the speed (`walk_accel`).
+    - the walking speed, once per job, from the style's speed span at the seed's
+      quantile (`speed_quantile`: even over consecutive seeds), unless `speed` is
+      given (options.speed); the acceleration follows from the speed
+      (`walk_accel`). (Spawn key 0, the `walk` stream, is kept unused so the other
+      streams keep their draws.)
     - `pauses` (1): per get-up, in expansion order, a seated pause before it
       (`seated_pause_seconds`) and the stand after it (`stand_seconds`).
     - `paths` (2): per planned walk, in expansion order, its standing spot when it
@@ -225,12 +241,14 @@ class JobVariety:
             raise ValueError(f"unknown style {style!r} (one of {', '.join(STYLES)})")
         self.seed, self.style, self.ranges = int(seed), style, STYLES[style]
         self.drawn = self.seed != 0 if drawn is None else bool(drawn)
-        walk, self._pauses, paths = (np.random.default_rng(s) for s in np.random.SeedSequence(self.seed).spawn(3))
+        _, self._pauses, paths = (np.random.default_rng(s) for s in np.random.SeedSequence(self.seed).spawn(3))
         self.paths: np.random.Generator | None = paths if self.drawn else None
         if speed is not None:
             self.speed = float(speed)
+        elif self.drawn:
+            self.speed = round(self.ranges.speed.at(speed_quantile(self.seed)), 3)
         else:
-            self.speed = round(self.ranges.speed.draw(walk), 3) if self.drawn else self.ranges.speed.reference
+            self.speed = self.ranges.speed.reference
         self.accel = walk_accel(self.speed)
 
     @classmethod
