@@ -38,7 +38,7 @@ export function toInstruction(actions) {
   return {
     actions: actions.map((a) => {
       switch (a.do) {
-        case 'sit': return { do: 'sit', object: a.object };
+        case 'sit': return a.seat == null ? { do: 'sit', object: a.object } : { do: 'sit', object: a.object, seat: a.seat };
         case 'get_up': return { do: 'get_up' };
         case 'walk_to': return a.target === 'object' ? { do: 'walk_to', object: a.object }
           : { do: 'walk_to', position: a.position };
@@ -188,8 +188,17 @@ export class Composer {
     const pick = (mode, text) => el('button', { type: 'button', class: 'pick', title: 'pick in the 3D view',
       onclick: () => this.onPick(a, mode) }, text);
     switch (a.do) {
-      case 'sit':
-        return [this._objectSelect(a, (o) => o.seatable, 'object to sit on'), pick('object', 'pick')];
+      case 'sit': {
+        // a sofa's seats, from 0 at the sitter's left; empty: its middle
+        const seat = el('input', { type: 'number', min: '0', step: '1', class: 'coord', 'aria-label': 'seat',
+          title: "which seat of a sofa, from 0 at the sitter's left (empty: the middle)", placeholder: 'seat',
+          value: a.seat == null ? '' : String(a.seat),
+          onchange: (e) => {
+            a.seat = e.target.value === '' ? null : Math.max(0, Math.round(Number(e.target.value)));
+            this.changed();
+          } });
+        return [this._objectSelect(a, (o) => o.seatable, 'object to sit on'), seat, pick('object', 'pick')];
+      }
       case 'get_up':
         return [el('span', { class: 'muted' }, 'stand up from the current seat')];
       case 'walk_to': {
