@@ -12,6 +12,7 @@ which way it faces.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -330,6 +331,27 @@ def object_goal(bs: BodyStates, obj_pos: np.ndarray, obj_yaw: np.ndarray,
         _to_heading(hinv, bbox_corners - root[:, None]).reshape(n, -1),
         _to_heading(hinv, target - root),
     ], axis=1)
+
+
+def place_goal_frame(obj_pos: np.ndarray, obj_yaw: float, corners: np.ndarray, whole_center: np.ndarray,
+                     whole_yaw: float, place_center: np.ndarray, place_yaw: float
+                     ) -> tuple[np.ndarray, float, np.ndarray]:
+    """The object as `object_goal` shows it for a sit on one place of a multi-seat
+    object: moved (and turned, for a corner sofa's place) so that its whole seat lies
+    where the place is. The sit and get-up policies were trained on sofas sat on in
+    the middle, so a place is sat on as the middle of such a sofa; the physics keeps
+    the real object. Returns (position (3,), yaw (rad), corners (8, 3)), world."""
+    turn = float(place_yaw) - float(whole_yaw)
+    c, s = math.cos(turn), math.sin(turn)
+
+    def move(p: np.ndarray) -> np.ndarray:
+        p = np.array(p, dtype=float)
+        rel = p[..., :2] - np.asarray(whole_center, float)[:2]
+        p[..., 0] = c * rel[..., 0] - s * rel[..., 1] + float(place_center[0])
+        p[..., 1] = s * rel[..., 0] + c * rel[..., 1] + float(place_center[1])
+        return p
+
+    return move(obj_pos), float(obj_yaw) + turn, move(corners)
 
 
 GETUP_STEP_FORWARD = 0.35  # metres ahead of the feet, along the seat's facing

@@ -126,3 +126,48 @@ def test_submit_and_validate_check_and_report_seats(client):
     r = client.post("/v1/jobs", json={**body, "instruction": {"actions": [{"do": "sit", "object": "sofa",
                                                                           "seat": -1}]}})
     assert r.status_code == 422 and r.json()["detail"][0]["loc"][-1] == "seat", r.text
+
+
+def test_place_goal_frame_moves_the_whole_seat_onto_the_place():
+    from simulation.observations import place_goal_frame
+
+    corners = np.array([[x, y, z] for z in (0.0, 0.8) for y in (-1.0, 1.0) for x in (-0.4, 0.4)])
+    pos, yaw, moved = place_goal_frame(np.zeros(3), 0.0, corners, np.array([0.0, 0.0, 0.42]), 0.0,
+                                       np.array([0.0, 0.6, 0.42]), 0.0)
+    np.testing.assert_allclose(pos, [0.0, 0.6, 0.0])
+    np.testing.assert_allclose(moved, corners + [0.0, 0.6, 0.0])
+    assert yaw == 0.0
+    # a corner sofa's place turned 90 degrees about its centre at (1, 1)
+    pos, yaw, moved = place_goal_frame(np.zeros(3), 0.0, corners, np.zeros(3), 0.0, np.array([1.0, 1.0, 0.4]),
+                                       np.pi / 2)
+    np.testing.assert_allclose(pos, [1.0, 1.0, 0.0], atol=1e-12)
+    np.testing.assert_allclose(moved[3], [1.0 - 1.0, 1.0 + 0.4, 0.0], atol=1e-12)  # (0.4, 1, 0) turned
+    assert yaw == pytest.approx(np.pi / 2)
+
+
+@pytest.mark.parametrize("place", [0, 1, 2])
+def test_the_sit_goal_of_a_seat_is_the_training_envs(place):
+    """Serving (the scheduler's goal for a sit on seat n) and training (SitTask's goal
+    for the same sofa's place n) give the policy the same observation."""
+    from simulation import humanoid as H
+    from simulation import furniture as F
+    from simulation import observations as O
+    from training.tasks.sit import SeatObject, SitTask
+
+    dims = F.default_dims("sofa")
+    sofa = F.build_furniture("sofa", dims)
+    scene = Scene.model_validate({"character": {"position": [1.5, 0.3], "yaw_deg": 170.0}, "objects": [
+        {"id": "sofa", "kind": "sofa", "dims": {k: getattr(dims, k) for k in F.DIM_FIELDS},
+         "pose": {"position": [0.0, 0.0, 0.0], "yaw_deg": 0.0}}]})
+    sm = build_scene_model(scene)
+    qpos = np.zeros(H.QPOS_SIZE)
+    qpos[:] = H.standing_qpos(1.5, 0.3, np.radians(170.0))
+    bs = O.body_states(qpos[None], np.zeros((1, H.QVEL_SIZE)))
+    step = S.Step(index=0, kind="sit", action_index=0, label="sit", object_id="sofa", seat=place,
+                  timeout_s=S.SIT_TIMEOUT_S)
+    sched = S.Scheduler([step], sm, None)
+    sched.begin(0, bs)
+    served = sched.goal(bs)
+    task = SitTask(objects=[SeatObject.at_origin(sofa, sofa.seats[place])])
+    trained = task.goal({"obj_index": np.array([0])}, bs, np.zeros(1, dtype=np.int64))
+    np.testing.assert_allclose(served, trained, atol=1e-9)

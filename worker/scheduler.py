@@ -837,9 +837,13 @@ class Scheduler:
         else:
             oi = self.scene_model.objects[s.object_id]
             seat = step_seat(oi, s.seat)
-            run.obj_pos = np.asarray(oi.goal_pos, float).reshape(1, 3)
-            run.obj_yaw = np.array([oi.goal_yaw])
-            run.corners = np.asarray(oi.bbox_corners, float).reshape(1, 8, 3)
+            pos, yaw, corners = np.asarray(oi.goal_pos, float), oi.goal_yaw, np.asarray(oi.bbox_corners, float)
+            if s.seat is not None:  # a place: shown as the middle of the object moved there (as in training)
+                pos, yaw, corners = O.place_goal_frame(pos, yaw, corners, oi.seat.center, oi.seat.facing_yaw,
+                                                       seat.center, seat.facing_yaw)
+            run.obj_pos = pos.reshape(1, 3)
+            run.obj_yaw = np.array([yaw])
+            run.corners = corners.reshape(1, 8, 3)
             if s.kind == "getup":
                 run.target = O.getup_target(bs, seat.facing[None, :])
                 run.deadline_k = k + int(round(s.timeout_s / DT))

@@ -14,6 +14,7 @@ back to its front (approach_route) instead of the straight line to the object.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -117,6 +118,19 @@ class SeatObject:
         """The seat sat on, in the object frame: a place of a sofa, or the whole seat."""
         return self.place if self.place is not None else self.furniture.seat
 
+    @cached_property
+    def goal_frame(self) -> tuple[np.ndarray, float, np.ndarray]:
+        """(position, yaw, bbox corners) as the interaction goal shows the object: its
+        pose, or for a place the object moved so its whole seat lies at the place
+        (simulation.observations.place_goal_frame, as the service does)."""
+        if self.place is None:
+            return self.position, self.yaw, self.bbox_corners
+        deg = np.degrees(self.yaw)
+        whole, place = self.furniture.seat.posed(self.position, deg), self.place.posed(self.position, deg)
+        return O.place_goal_frame(self.position, self.yaw, self.bbox_corners, np.asarray(whole.center),
+                                  np.radians(whole.facing_yaw_deg), np.asarray(place.center),
+                                  np.radians(place.facing_yaw_deg))
+
     @staticmethod
     def at_origin(furniture: Piece, place: F.Seat | None = None) -> "SeatObject":
         seat = place if place is not None else furniture.seat
@@ -136,8 +150,9 @@ class SeatObject:
     def features(self, bs: O.BodyStates) -> np.ndarray:
         """object_goal of this one object for every state in `bs`."""
         n = bs.pos.shape[0]
-        return O.object_goal(bs, np.tile(self.position, (n, 1)), np.full(n, self.yaw),
-                             np.tile(self.bbox_corners, (n, 1, 1)), np.tile(self.target, (n, 1)))
+        pos, yaw, corners = self.goal_frame
+        return O.object_goal(bs, np.tile(pos, (n, 1)), np.full(n, yaw), np.tile(corners, (n, 1, 1)),
+                             np.tile(self.target, (n, 1)))
 
 
 def sit_clips(tag: str = "sit") -> list[Motion]:
@@ -573,9 +588,11 @@ class SitTask:
         return qpos[keep], qvel[keep], refs[keep]
 
     def object_arrays(self, index: np.ndarray):
-        objs = [self.objects[i] for i in index]
-        return (np.stack([o.position for o in objs]), np.array([o.yaw for o in objs]),
-                np.stack([o.bbox_corners for o in objs]), np.stack([o.target for o in objs]))
+        """(position, yaw, bbox corners, target) of each object as the interaction goal
+        shows it (SeatObject.goal_frame)."""
+        frames = [self.objects[i].goal_frame for i in index]
+        return (np.stack([f[0] for f in frames]), np.array([f[1] for f in frames]),
+                np.stack([f[2] for f in frames]), np.stack([self.objects[i].target for i in index]))
 
     def reset(self, rng, env_ids, motion_lib):
         n = len(env_ids)
@@ -589,7 +606,7 @@ class SitTask:
             o = self.objects[obj_index[i]]
             back = o.yaw + np.radians(o.seat.facing_yaw_deg) + np.pi
             bearing[i] = back + rng.uniform(-np.pi / 3, np.pi / 3)
-        obj_pos, *_ = self.object_arrays(obj_index)
+        obj_pos = np.stack([self.objects[i].position for i in obj_index])
         xy = self._clear_starts(obj_index, obj_pos[:, :2], bearing, dist)
         front = rng.random(n) < self.front_start_share
         for i in np.flatnonzero(front):
