@@ -311,7 +311,7 @@ class Sit(_Strict):
     object: ObjectId
     seat: SeatNumber | None = Field(
         None, description="which seat of a multi-seat object, from 0 at the sitter's left (the object's "
-                          "`seats` in validation); default: the whole seat (a sofa's middle)")
+                          "`seats` in validation); default: the seat nearest the character")
 
 
 class GetUp(_Strict):

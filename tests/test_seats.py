@@ -78,10 +78,13 @@ def test_sit_on_a_seat_walks_to_its_standing_spot_and_targets_it(world):
         assert sched.steps[1].to_dict()["seat"] == place
 
 
-def test_default_is_the_whole_seat_and_sitting_again_is_a_no_op(world):
+def test_default_seat_is_the_nearest_and_sitting_again_is_a_no_op(world):
     _, sm, _ = world
-    steps = expand(world, {"do": "sit", "object": "sofa"}, {"do": "sit", "object": "sofa"})
-    assert [(s.kind, s.seat) for s in steps] == [("walk", None), ("sit", None)]
+    # From beside the sofa's seat 2 end (x = -0.6), the nearest seat is 2; from x = +1, seat 0.
+    steps = expand(world, {"do": "sit", "object": "sofa"}, {"do": "sit", "object": "sofa", "seat": 2},
+                   {"do": "sit", "object": "sofa"}, start=(-1.5, 1.0))
+    assert [(s.kind, s.seat) for s in steps] == [("walk", None), ("sit", 2)]
+    assert expand(world, {"do": "sit", "object": "sofa"}, start=(1.0, 1.0))[-1].seat == 0
     assert S.step_seat(sm.objects["sofa"], None) is sm.objects["sofa"].seat
     steps = expand(world, {"do": "sit", "object": "sofa", "seat": 2}, {"do": "sit", "object": "sofa", "seat": 2},
                    {"do": "sit", "object": "chair", "seat": 0}, {"do": "sit", "object": "chair"})

@@ -7,8 +7,10 @@ point, or seated on an object) and inserts what the user left out:
 - `sit X [seat n]`: get up first if seated elsewhere, walk (A* via the planner) to
   the standing spot in front of the seat, then sit (sit policy, root target 10 cm
   above the seat-top centre). The seat is X's seat n (a sofa's cushions, numbered
-  from the sitter's left) or, without n, X's whole seat (a sofa's middle). Sitting
-  on the seat one already sits on is a no-op.
+  from the sitter's left) or, without n, X's seat nearest the character; the sit
+  and get-up policies see a seat of several as the middle of the object moved onto
+  it (simulation.observations.place_goal_frame). Sitting on the seat one already
+  sits on is a no-op.
 - `get_up`: the get-up policy towards simulation.observations.getup_target (fixed
   when the step starts: standing root height just ahead of the feet along the
   seat's facing); a no-op when standing. Every get-up is preceded by the job's
@@ -430,6 +432,15 @@ def _fmt(p: Sequence[float]) -> str:
     return f"({p[0]:.2f}, {p[1]:.2f})"
 
 
+def nearest_seat(oi, xy: np.ndarray) -> int | None:
+    """The number of the object's seat nearest `xy` (seat-top centres on the floor
+    plan); None for an object with one seat. The character is the scene's only
+    sitter, so every seat is free."""
+    if len(oi.seats) <= 1:
+        return None
+    return int(np.argmin([math.hypot(seat.center[0] - xy[0], seat.center[1] - xy[1]) for seat in oi.seats]))
+
+
 def step_seat(oi, seat: int | None):
     """The SeatRecord a step uses: seat number `seat` of the object, else its whole seat."""
     return oi.seat if seat is None else oi.seats[seat]
@@ -483,8 +494,8 @@ def expand_actions(actions: Sequence[Any], scene_model, planner: PathPlanner, st
         return oi
 
     def seat_of(j: int, object_id: str, place: int | None) -> int | None:
-        """The seat number a sit on `object_id` uses: `place` when given (None: the
-        whole seat, a sofa's middle, what the shipped sit policy was trained on)."""
+        """The seat number a sit on `object_id` uses: `place` when given, else the
+        seat nearest the character (None: the object has one seat)."""
         oi = info(j, object_id)
         loc = list(loc_prefix) + ["actions", j, "object"]
         if not oi.seatable:
@@ -494,7 +505,7 @@ def expand_actions(actions: Sequence[Any], scene_model, planner: PathPlanner, st
         except InputError as exc:
             raise InputError(loc, f"object {object_id!r} has no usable seat: {exc.msg}") from None
         if place is None:
-            return None
+            return nearest_seat(oi, pos)
         oi.require_seat(list(loc_prefix) + ["actions", j, "seat"], place)
         return place if len(oi.seats) > 1 else None
 
