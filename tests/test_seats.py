@@ -134,18 +134,28 @@ def test_submit_and_validate_check_and_report_seats(client):
 def test_place_goal_frame_moves_the_whole_seat_onto_the_place():
     from simulation.observations import place_goal_frame
 
+    # a plain sofa (seat front edge at the bounding box's front): the box moved sideways
     corners = np.array([[x, y, z] for z in (0.0, 0.8) for y in (-1.0, 1.0) for x in (-0.4, 0.4)])
     pos, yaw, moved = place_goal_frame(np.zeros(3), 0.0, corners, np.array([0.0, 0.0, 0.42]), 0.0,
-                                       np.array([0.0, 0.6, 0.42]), 0.0)
+                                       np.array([0.0, 0.6, 0.42]), 0.0, 0.4)
     np.testing.assert_allclose(pos, [0.0, 0.6, 0.0])
-    np.testing.assert_allclose(moved, corners + [0.0, 0.6, 0.0])
+    np.testing.assert_allclose(moved, corners + [0.0, 0.6, 0.0], atol=1e-12)
     assert yaw == 0.0
-    # a corner sofa's place turned 90 degrees about its centre at (1, 1)
-    pos, yaw, moved = place_goal_frame(np.zeros(3), 0.0, corners, np.zeros(3), 0.0, np.array([1.0, 1.0, 0.4]),
-                                       np.pi / 2)
-    np.testing.assert_allclose(pos, [1.0, 1.0, 0.0], atol=1e-12)
-    np.testing.assert_allclose(moved[3], [1.0 - 1.0, 1.0 + 0.4, 0.0], atol=1e-12)  # (0.4, 1, 0) turned
+    # a chaise reaching 1.2 m past the seat's front edge: the box stops 5 cm past it
+    long = corners.copy()
+    long[long[:, 0] > 0, 0] = 1.6
+    _, _, moved = place_goal_frame(np.zeros(3), 0.0, long, np.zeros(3), 0.0, np.array([0.0, -0.3, 0.4]), 0.0, 0.4)
+    np.testing.assert_allclose(moved[:, 0], np.tile([-0.4, 0.45], 4), atol=1e-12)
+    np.testing.assert_allclose(moved[:, 1], np.tile([-1.3, -1.3, 0.7, 0.7], 2), atol=1e-12)
+    # a corner sofa's place on its other run, facing +y from (1, -1): the box turns with it
+    pos, yaw, moved = place_goal_frame(np.zeros(3), 0.0, corners, np.zeros(3), 0.0, np.array([1.0, -1.0, 0.4]),
+                                       np.pi / 2, 0.4)
+    np.testing.assert_allclose(pos, [1.0, -1.0, 0.0], atol=1e-12)
     assert yaw == pytest.approx(np.pi / 2)
+    facing, left = np.array([0.0, 1.0]), np.array([-1.0, 0.0])
+    rel = moved[:, :2] - [1.0, -1.0]
+    np.testing.assert_allclose(rel @ facing, np.tile([0.0, 0.45], 4), atol=1e-12)  # from the back run to the front
+    np.testing.assert_allclose(rel @ left, np.tile([-1.0, -1.0, 1.0, 1.0], 2), atol=1e-12)
 
 
 @pytest.mark.parametrize("place", [0, 1, 2])

@@ -851,7 +851,7 @@ class Scheduler:
             pos, yaw, corners = np.asarray(oi.goal_pos, float), oi.goal_yaw, np.asarray(oi.bbox_corners, float)
             if s.seat is not None:  # a place: shown as the middle of the object moved there (as in training)
                 pos, yaw, corners = O.place_goal_frame(pos, yaw, corners, oi.seat.center, oi.seat.facing_yaw,
-                                                       seat.center, seat.facing_yaw)
+                                                       seat.center, seat.facing_yaw, seat.seat.front_offset)
             run.obj_pos = pos.reshape(1, 3)
             run.obj_yaw = np.array([yaw])
             run.corners = corners.reshape(1, 8, 3)

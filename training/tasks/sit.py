@@ -129,7 +129,7 @@ class SeatObject:
         whole, place = self.furniture.seat.posed(self.position, deg), self.place.posed(self.position, deg)
         return O.place_goal_frame(self.position, self.yaw, self.bbox_corners, np.asarray(whole.center),
                                   np.radians(whole.facing_yaw_deg), np.asarray(place.center),
-                                  np.radians(place.facing_yaw_deg))
+                                  np.radians(place.facing_yaw_deg), place.front_offset)
 
     @staticmethod
     def at_origin(furniture: Piece, place: F.Seat | None = None) -> "SeatObject":
