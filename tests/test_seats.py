@@ -184,3 +184,21 @@ def test_the_sit_goal_of_a_seat_is_the_training_envs(place):
     task = SitTask(objects=[SeatObject.at_origin(sofa, sofa.seats[place])])
     trained = task.goal({"obj_index": np.array([0])}, bs, np.zeros(1, dtype=np.int64))
     np.testing.assert_allclose(served, trained, atol=1e-9)
+
+
+def test_validation_lists_a_corner_sofa_meshs_seats_each_facing_its_own_way(client):
+    import simulation.upholstered as U
+
+    piece = U.upholstered_split("test", 1, family="corner_sofa")[0].build()
+    obj = U.mesh_object(piece, "corner", position=(3.0, 3.0, 0.0), yaw_deg=30.0)
+    scene = {"character": {"position": [0.0, 0.0], "yaw_deg": 0.0}, "objects": [obj]}
+    r = client.post("/v1/scenes/validate", json={"scene": scene, "instruction": {
+        "actions": [{"do": "sit", "object": "corner", "seat": len(piece.seats) - 1}]}})
+    assert r.status_code == 200, r.text
+    seats = r.json()["seats"]["corner"]
+    assert len(seats) == len(piece.seats) >= 4
+    yaws = sorted({round(s["facing_yaw_deg"]) for s in seats})
+    assert len(yaws) == 2 and abs(((yaws[1] - yaws[0]) % 360) - 90) < 2, yaws  # the two runs, at right angles
+    r = client.post("/v1/jobs", json={"scene": scene, "instruction": {
+        "actions": [{"do": "sit", "object": "corner", "seat": len(piece.seats)}]}})
+    assert r.status_code == 422 and r.json()["detail"][0]["loc"] == ["instruction", "actions", 0, "seat"], r.text
