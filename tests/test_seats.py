@@ -202,3 +202,21 @@ def test_validation_lists_a_corner_sofa_meshs_seats_each_facing_its_own_way(clie
     r = client.post("/v1/jobs", json={"scene": scene, "instruction": {
         "actions": [{"do": "sit", "object": "corner", "seat": len(piece.seats)}]}})
     assert r.status_code == 422 and r.json()["detail"][0]["loc"] == ["instruction", "actions", 0, "seat"], r.text
+
+
+def test_the_planner_service_takes_a_seat():
+    from fastapi.testclient import TestClient
+
+    from planner.service import get_app
+
+    c = TestClient(get_app())
+    goals = []
+    for n in (0, 2):
+        r = c.post("/v1/plan", json={"scene": SCENE, "goal": {"object": "sofa", "seat": n}, "start": [0.0, 0.0]})
+        assert r.status_code == 200 and r.json()["goal_kind"] == "seat", r.text
+        goals.append(r.json()["goal"])
+    assert goals[0][0] > goals[1][0] + 0.8  # seat 0 at the sitter's left: +x for this sofa
+    r = c.post("/v1/plan", json={"scene": SCENE, "goal": {"object": "sofa", "seat": 3}})
+    assert r.status_code == 422 and r.json()["detail"][0]["loc"] == ["goal", "seat"], r.text
+    r = c.post("/v1/plan", json={"scene": SCENE, "goal": {"point": [1.0, 1.0], "seat": 1}})
+    assert r.status_code == 422 and r.json()["detail"][0]["loc"] == ["goal"], r.text
