@@ -200,6 +200,19 @@ def _fmt(v) -> str:
     return " ".join(f"{x:.6g}" for x in v)
 
 
+def joint_armature(j: Joint) -> float:
+    """The hinge's armature in the model: the character's own plus PHYSICS_DT * kd.
+
+    The PD damping kd is stiff for these light segments (PHYSICS_DT * kd is 17-33x
+    the character's armature), so it has to be integrated implicitly. MuJoCo's
+    implicit integrators do that after the constraint solve, with friction forces
+    sized for the undamped inertia: a loaded foot then slid at a median 0.14 m/s
+    where the solver's own velocities had it at 0.02. Folding the implicit term into
+    the inertia (this armature) and stepping with Euler gives the same damped update
+    in free motion, and the contact solver sees the inertia the drive presents."""
+    return j.armature + PHYSICS_DT * j.kd
+
+
 def _body_xml(index: int, depth: int) -> str:
     b = BODIES[index]
     pad = "  " * depth
@@ -212,7 +225,7 @@ def _body_xml(index: int, depth: int) -> str:
         axis[j.axis] = 1
         lines.append(
             f'{pad}  <joint name="{j.name}" type="hinge" axis="{_fmt(axis)}" '
-            f'range="{j.range_deg[0]:g} {j.range_deg[1]:g}" armature="{j.armature:g}"/>'
+            f'range="{j.range_deg[0]:g} {j.range_deg[1]:g}" armature="{joint_armature(j):.6g}"/>'
         )
     for g in b.geoms:
         size = g.size
@@ -241,7 +254,7 @@ def humanoid_mjcf(worldbody_extra: str = "", asset_extra: str = "", floor: bool 
                  'condim="3" friction="1 0.005 0.0001"/>') if floor else ""
     return f"""<mujoco model="{model_name}">
   <compiler angle="degree" inertiafromgeom="true"/>
-  <option timestep="{PHYSICS_DT:.8f}" integrator="implicitfast" iterations="20" ls_iterations="10">
+  <option timestep="{PHYSICS_DT:.8f}" integrator="Euler" iterations="20" ls_iterations="10">
     <flag warmstart="enable"/>
   </option>
   <size memory="16M"/>
