@@ -80,13 +80,14 @@ def test_training_and_serving_build_the_same_mjcf_and_the_same_physics(piece, me
     assert _without_training_additions(train_xml) == _without_training_additions(served.xml)
 
     # A start that meets the furniture: standing just in front of the seat, facing
-    # away from it, then noisy actions about the standing pose (the body sags and
-    # falls against and onto it).
+    # away from it and moving back towards it, then noisy actions about the standing
+    # pose (the body stumbles against and onto it).
     rng = np.random.default_rng(7)
     hold = np.clip(H.target_to_action(H.standing_qpos()[7:H.QPOS_SIZE]), -1.0, 1.0)
     q0 = H.standing_qpos(0.0, -0.45, -np.pi / 2)
     data = served.make_data()
     data.qpos[:H.QPOS_SIZE] = q0
+    data.qvel[1] = 0.8  # m/s, backwards
     mujoco.mj_forward(served.model, data)
     spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
     state = np.zeros(mujoco.mj_stateSize(served.model, spec))
