@@ -4,7 +4,12 @@
 
 Each row is one trial (the same held-out starts as `interscene eval`), frames evenly
 spaced over the episode, the camera following the root (or fixed on the seat for the
-interaction tasks, so sliding into place shows).
+interaction tasks, so sliding into place shows). `--reference CLIP` puts a row of
+that reference clip (training/motions/clips/CLIP.npz, on a bare floor, the same
+window's span) on top, to look at the policy beside the motion it is meant to resemble:
+
+    python -m training.analysis.render_policy follow --trials 2 --window 2 1 --reference walk \
+        --out docs/figures/follow_gait.png
 """
 from __future__ import annotations
 
@@ -43,7 +48,8 @@ def rollout_qpos(task_name: str, policy, trials: int, seed: int, seconds: float,
 def render_policy(task_name: str, out: Path, trials: int = 2, seed: int = 11, seconds: float | None = None,
                   columns: int = 8, model: str | None = None, window: tuple[float, float] | None = None,
                   front_start: bool = False, seated_db: str | None = None, kind: str | None = None,
-                  start: str | None = None, handover_db: str | None = None) -> Path:
+                  start: str | None = None, handover_db: str | None = None,
+                  reference: str | None = None) -> Path:
     """`window` (start, span) in seconds: frames from that stretch only (e.g. a
     gait cycle at 15 frames a second) instead of the whole episode. `kind`
     (chair, stool, sofa) and `start` (sit: front, side, behind, as the eval's
@@ -67,7 +73,7 @@ def render_policy(task_name: str, out: Path, trials: int = 2, seed: int = 11, se
         chosen = np.flatnonzero(ok)[:trials]
         if not len(chosen):
             raise SystemExit(f"no held-out trial of {trials * 16} has kind={kind} start={start}")
-    images = []
+    images = [] if reference is None else reference_frames(reference, columns, window)
     for i in chosen:
         last = max(1, int(end[i]) - 1)  # the frame before any reset
         lo, hi = 0, last
@@ -91,6 +97,20 @@ def render_policy(task_name: str, out: Path, trials: int = 2, seed: int = 11, se
     return out
 
 
+def reference_frames(name: str, columns: int, window: tuple[float, float] | None = None) -> list:
+    """One row of frames of reference clip `name`: the first `window[1]` seconds of
+    it (the clips are a step cycle or two, so a window's start may lie past their
+    end), else the whole clip; the camera follows the root as for the follow rows."""
+    from simulation.motion import Motion
+    from training.motion_lib import CLIP_DIR
+
+    clip = Motion.load(CLIP_DIR / f"{name}.npz")
+    last = clip.num_frames - 1
+    hi = last if window is None else min(last, int(round(window[1] * clip.fps)))
+    picks = np.linspace(0, hi, columns).round().astype(int)
+    return render_frames(H.build_model(), clip.qpos[picks], width=320, height=320, distance=3.0)
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("task", choices=["follow", "sit", "getup"])
@@ -109,11 +129,14 @@ def main(argv: list[str] | None = None) -> int:
                    help="sit/getup: only trials on this kind of object")
     p.add_argument("--start", choices=["front", "side", "behind"], default=None,
                    help="sit: only trials that start on this side of the seat")
+    p.add_argument("--reference", default=None, metavar="CLIP",
+                   help="a first row of this reference clip (training/motions/clips/CLIP.npz)")
     p.add_argument("--out", required=True)
     a = p.parse_args(argv)
     print(render_policy(a.task, Path(a.out), a.trials, a.seed, a.seconds, columns=a.columns, model=a.model,
                         window=tuple(a.window) if a.window else None, front_start=a.front,
-                        seated_db=a.seated_db, kind=a.kind, start=a.start, handover_db=a.handover_db))
+                        seated_db=a.seated_db, kind=a.kind, start=a.start, handover_db=a.handover_db,
+                        reference=a.reference))
     return 0
 
 
