@@ -129,6 +129,13 @@ def test_render_policy_writes_a_contact_sheet(tmp_path):
                         model=str(models / "follow.onnx"))
     data = out.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 1000
+    # with a reference clip's row on top: one more row of the same width
+    from PIL import Image
+
+    with_reference = render_policy("follow", tmp_path / "beside.png", trials=1, seconds=0.3, columns=2,
+                                   model=str(models / "follow.onnx"), window=(0.0, 0.3), reference="walk")
+    one, two = Image.open(out), Image.open(with_reference)
+    assert two.width == one.width and two.height == 2 * one.height
     # sit trials picked by object kind and start side (as the eval's breakdown names them)
     out = render_policy("sit", tmp_path / "behind_sofa.png", trials=1, seconds=0.1, columns=2,
                         kind="sofa", start="behind")  # the shipped sit policy
