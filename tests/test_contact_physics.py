@@ -26,7 +26,7 @@ def test_the_model_folds_the_drive_damping_into_the_armature():
     assert not model.dof_damping.any()  # Euler would integrate it implicitly again
     for a, j in enumerate(H.JOINTS):
         dof = model.jnt_dofadr[model.actuator_trnid[a, 0]]
-        assert model.dof_armature[dof] == np.float64(float(f"{j.armature + H.PHYSICS_DT * j.kd:.6g}"))
+        assert model.dof_armature[dof] == float(f"{H.joint_armature(j):.6g}")  # as the MJCF writes it
         assert -model.actuator_biasprm[a, 2] == j.kd  # the drive keeps its damping
 
 
