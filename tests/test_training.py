@@ -919,7 +919,7 @@ def test_handover_states_are_standing_after_the_shipped_getup():
 def test_foot_slip_term_counts_only_feet_on_the_floor():
     from simulation import humanoid as H
     from simulation.observations import body_states
-    from training.tasks.follow import SLIP_SCALE, foot_slip_term
+    from training.tasks.common import SLIP_SCALE, foot_slip_term
 
     q = np.repeat(H.standing_qpos()[None], 4, axis=0)
     v = np.zeros((4, H.QVEL_SIZE))
@@ -971,7 +971,7 @@ def test_envs_of_different_mjdata_layouts_step_as_if_each_were_alone():
 
 def test_the_posture_term_s_height_is_the_walk_clips_root_height():
     from training.motion_lib import MotionLibrary
-    from training.tasks.follow import REFERENCE_WALK_HEIGHT
+    from training.tasks.common import REFERENCE_WALK_HEIGHT
 
     clips = MotionLibrary.from_dir(tags=("locomotion",)).motions
     height = np.concatenate([m.qpos[:, 2] for m in clips]).mean()

@@ -1,4 +1,4 @@
-"""Pieces shared by the tasks: reference state init placement and fall detection."""
+"""Pieces shared by the tasks: reference state init placement, pose terms and the foot-slip term."""
 from __future__ import annotations
 
 import numpy as np
@@ -44,3 +44,33 @@ def root_term(ref_root: np.ndarray, qpos: np.ndarray) -> np.ndarray:
     pos_err = np.sum((ref[:, :3] - qpos[:, :3]) ** 2, axis=1)
     dyaw = np.angle(np.exp(1j * (ref[:, 3] - heading_yaw(quat_to_mat(qpos[:, 3:7])))))
     return np.where(valid, np.exp(-5.0 * pos_err - 2.0 * dyaw ** 2), 0.0)
+
+
+# m/s. The 39.2M policy's per-step mean over its touching corners (landings and
+# lift-offs included) is about 0.16 m/s: the term is 0.34 there, so it still has a
+# slope (at 0.1 m/s the term was 0.92 on average in training: saturated).
+SLIP_SCALE = 0.25
+# m: the mean root height of the locomotion reference clips (tests/test_training.py
+# checks it against them); POSTURE_SCALE the posture term's width.
+REFERENCE_WALK_HEIGHT = 0.873
+POSTURE_SCALE = 0.02
+CORNER_CONTACT = 0.01  # a foot-box corner this close to the floor counts for the slip term
+
+
+def foot_slip_term(bs, contact_m: float = CORNER_CONTACT, scale: float = SLIP_SCALE) -> np.ndarray:
+    """(N,) in [0, 1): 1 - exp(-(s / scale)^2), s the mean horizontal speed of the
+    foot-box corners within `contact_m` of the floor (0 when none is): the stance
+    slip simulation.motion_quality measures, from the bodies' velocities instead of
+    frame steps. Its skating figure counts corners within 2 cm sliding faster than
+    0.1 m/s, so `contact_m` 0.02 and `scale` 0.1 penalise exactly that (the defaults
+    are the shipped policy's term)."""
+    from simulation.motion_quality import foot_box_corners
+
+    feet = list(H.FOOT_BODY_IDS)
+    arm = np.einsum("nfij,cj->nfci", bs.rot[:, feet], foot_box_corners())  # (N, 2, 8, 3)
+    height = bs.pos[:, feet][:, :, None, 2] + arm[..., 2]
+    vel = bs.linvel[:, feet][:, :, None, :] + np.cross(bs.angvel[:, feet][:, :, None, :], arm)
+    on = height < contact_m
+    speed = np.linalg.norm(vel[..., :2], axis=-1)
+    s = (speed * on).sum(axis=(1, 2)) / np.maximum(on.sum(axis=(1, 2)), 1)
+    return 1.0 - np.exp(-(s / scale) ** 2)

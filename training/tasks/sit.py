@@ -25,7 +25,8 @@ from simulation import observations as O
 from simulation import scene_model as SM
 from simulation import upholstered as U
 from simulation.motion import Motion
-from training.tasks.common import HEAD, PELVIS, place_states, pose_term, root_term
+from training.tasks.common import (CORNER_CONTACT, HEAD, PELVIS, SLIP_SCALE, foot_slip_term, place_states,
+                                   pose_term, root_term)
 
 SUCCESS_RADIUS = 0.2
 TARGET_SPEED = 1.5
@@ -394,6 +395,13 @@ class SitTask:
     # trials (success 0.99 on chairs and stools in the same run). The objects list
     # then holds one entry per place, so object indices differ from the default's.
     seat_places: bool = False
+    # Weight of follow's penalty on feet sliding on the floor
+    # (training.tasks.common.foot_slip_term), in the approach, the lowering and the
+    # rise: the session-17 sit skated on 0.180 of its contact pairs, the get-up on
+    # 0.338 (reference clips 0.003 / 0.000). 0: the paper's reward.
+    slip_penalty: float = 0.0
+    slip_contact_m: float = CORNER_CONTACT
+    slip_scale: float = SLIP_SCALE
     # The procedural kinds (simulation.furniture.KINDS) the objects are drawn from, and
     # the upholstered families (simulation.upholstered.FAMILIES) joining them, every
     # place of a piece an object of its own (as with seat_places); the train split has
@@ -774,7 +782,7 @@ class SitTask:
         for name in ("precision", "centring", "penetration"):
             if weights[name]:
                 reward = reward + weights[name] * terms[name]
-        reward = reward + self._imitation(task, steps, qpos)
+        reward = reward + self._imitation(task, steps, qpos) - self._slip(bs)
         success = err < SUCCESS_RADIUS
         counted = success if self.iet_settle_speed is None else \
             success & (np.linalg.norm(bs.linvel[:, PELVIS], axis=1) < self.iet_settle_speed)
@@ -783,6 +791,11 @@ class SitTask:
         if "iet_exempt" in task:
             trunc = trunc & ~task["iet_exempt"]
         return reward, success, np.zeros_like(success), trunc
+
+    def _slip(self, bs) -> np.ndarray | float:
+        if self.slip_penalty <= 0.0:
+            return 0.0
+        return self.slip_penalty * foot_slip_term(bs, self.slip_contact_m, self.slip_scale)
 
     def fallen(self, bs):
         return (bs.pos[:, HEAD, 2] < 0.6) | (bs.pos[:, PELVIS, 2] < 0.2)
@@ -865,7 +878,7 @@ class GetUpTask(SitTask):
 
     def evaluate(self, task, bs, steps, qpos=None, sensordata=None):
         err = np.linalg.norm(task["target"] - bs.pos[:, PELVIS], axis=1)
-        reward = np.exp(-10.0 * err ** 2) + self._imitation(task, steps, qpos)
+        reward = np.exp(-10.0 * err ** 2) + self._imitation(task, steps, qpos) - self._slip(bs)
         success = err < SUCCESS_RADIUS
         task["near_steps"] += success
         trunc = (task["near_steps"] >= self.iet_steps) if self.iet_steps else np.zeros_like(success)
