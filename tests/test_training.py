@@ -938,6 +938,28 @@ def test_foot_slip_term_counts_only_feet_on_the_floor():
     np.testing.assert_allclose(without - with_penalty, 0.3 * term)
 
 
+def test_sit_and_get_up_subtract_the_same_foot_slip_term():
+    from simulation import humanoid as H
+    from simulation.observations import body_states
+    from training.tasks.common import foot_slip_term
+    from training.tasks.sit import GetUpTask
+
+    q = np.repeat(H.standing_qpos()[None], 3, axis=0)
+    v = np.zeros((3, H.QVEL_SIZE))
+    v[1, 0] = 0.1  # planted feet sliding
+    v[2, 1] = 0.3
+    bs = body_states(q, v)
+    term = foot_slip_term(bs, 0.02, 0.1)
+    assert term[0] == 0.0 and term[1] > 0.5 and term[2] > 0.9
+    for cls in (SitTask, GetUpTask):
+        def reward(penalty):
+            task = cls(objects_per_kind=1, slip_penalty=penalty, slip_contact_m=0.02, slip_scale=0.1)
+            state = {"obj_index": np.zeros(3, dtype=np.int64), "near_steps": np.zeros(3, dtype=np.int64),
+                     "target": np.zeros((3, 3))}
+            return task.evaluate(state, bs, np.zeros(3, dtype=np.int64))[0]
+        np.testing.assert_allclose(reward(0.0) - reward(0.4), 0.4 * term, err_msg=cls.__name__)
+
+
 def test_envs_of_different_mjdata_layouts_step_as_if_each_were_alone():
     """Per-object models differ in layout (MuJoCo 4.2 sizes mjData by the furniture's
     static BVH); the env steps them in layout groups and must put every env's result
