@@ -116,9 +116,10 @@ def profile_step(sim_factory, steps: int = 600) -> dict:
         name = sched.current.step.policy
         buf, run, action = runners[name]
         a0 = pc()
-        buf[0, :O.CHARACTER_STATE_DIM] = O.character_state(bs)[0]
+        hinv = O.heading_inverse(bs)
+        np.copyto(buf[:, :O.CHARACTER_STATE_DIM], O.character_state(bs, hinv))
         a1 = pc()
-        buf[0, O.CHARACTER_STATE_DIM:] = sched.goal(bs)[0]
+        np.copyto(buf[:, O.CHARACTER_STATE_DIM:], sched.goal(bs, hinv))
         a2 = pc()
         run()
         a3 = pc()

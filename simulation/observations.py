@@ -247,20 +247,43 @@ def _to_heading(hinv: np.ndarray, v: np.ndarray) -> np.ndarray:
     return np.einsum("nij,n...j->n...i", hinv, v)
 
 
-def character_state(bs: BodyStates) -> np.ndarray:
-    """The method's 223-D policy state (root height; everything else in the heading frame)."""
+def heading_inverse(bs: BodyStates) -> np.ndarray:
+    """(N,3,3) rotations taking world vectors into each character's heading frame.
+    character_state and the goal features take it as `hinv`, so a caller building
+    both for the same states computes it once."""
+    return yaw_matrix_inv(heading_yaw(bs.rot[:, 0]))
+
+
+STATE_VECTORS = (H.NUM_BODIES - 1) + 2 * H.NUM_BODIES + H.NUM_BODIES + H.NUM_BODIES  # 74
+
+
+def character_state_vectors(bs: BodyStates) -> np.ndarray:
+    """(N, 74, 3) world-frame vectors of the character state, in its order: the 14
+    bodies relative to the root, each body's rotation's first two columns (its 6D
+    rotation), the 15 linear and the 15 angular velocities."""
+    n, nb = bs.pos.shape[0], H.NUM_BODIES
+    v = np.empty((n, STATE_VECTORS, 3))
+    rot_rows = slice(nb - 1, 3 * nb - 1)
+    np.subtract(bs.pos[:, 1:], bs.pos[:, :1], out=v[:, :nb - 1])
+    v[:, rot_rows.start:rot_rows.stop:2] = bs.rot[..., :, 0]
+    v[:, rot_rows.start + 1:rot_rows.stop:2] = bs.rot[..., :, 1]
+    v[:, 3 * nb - 1:4 * nb - 1] = bs.linvel
+    v[:, 4 * nb - 1:] = bs.angvel
+    return v
+
+
+def character_state(bs: BodyStates, hinv: np.ndarray | None = None) -> np.ndarray:
+    """The method's 223-D policy state (root height; everything else in the heading
+    frame): [root height, 14 bodies relative to the root (42), 15 rotations in 6D
+    (90), 15 linear (45) and 15 angular (45) velocities]. `hinv`: heading_inverse(bs)
+    when the caller has it."""
     n = bs.pos.shape[0]
-    hinv = yaw_matrix_inv(heading_yaw(bs.rot[:, 0]))
-    root = bs.pos[:, 0]
-    rel = _to_heading(hinv, bs.pos[:, 1:] - root[:, None])
-    rots = np.einsum("nij,nbjk->nbik", hinv, bs.rot)
-    return np.concatenate([
-        root[:, 2:3],
-        rel.reshape(n, -1),
-        rot6d(rots).reshape(n, -1),
-        _to_heading(hinv, bs.linvel).reshape(n, -1),
-        _to_heading(hinv, bs.angvel).reshape(n, -1),
-    ], axis=1)
+    if hinv is None:
+        hinv = heading_inverse(bs)
+    out = np.empty((n, CHARACTER_STATE_DIM))
+    out[:, 0] = bs.pos[:, 0, 2]
+    out[:, 1:] = _to_heading(hinv, character_state_vectors(bs)).reshape(n, -1)
+    return out
 
 
 def amp_frame(bs: BodyStates, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
@@ -287,11 +310,13 @@ def amp_frame(bs: BodyStates, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
     ], axis=1)
 
 
-def follow_goal(bs: BodyStates, future_xy: np.ndarray) -> np.ndarray:
-    """Trajectory goal: the next 10 root positions (N,10,2), relative, in the heading frame."""
-    hinv = yaw_matrix_inv(heading_yaw(bs.rot[:, 0]))[:, :2, :2]
+def follow_goal(bs: BodyStates, future_xy: np.ndarray, hinv: np.ndarray | None = None) -> np.ndarray:
+    """Trajectory goal: the next 10 root positions (N,10,2), relative, in the heading
+    frame. `hinv`: heading_inverse(bs) when the caller has it."""
+    if hinv is None:
+        hinv = heading_inverse(bs)
     rel = future_xy - bs.pos[:, None, 0, :2]
-    return np.einsum("nij,ntj->nti", hinv, rel).reshape(rel.shape[0], -1)
+    return np.einsum("nij,ntj->nti", hinv[:, :2, :2], rel).reshape(rel.shape[0], -1)
 
 
 def trajectory_at(traj: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -311,26 +336,30 @@ def future_points(traj: np.ndarray, steps: np.ndarray) -> np.ndarray:
 
 
 def object_goal(bs: BodyStates, obj_pos: np.ndarray, obj_yaw: np.ndarray,
-                bbox_corners: np.ndarray, target: np.ndarray) -> np.ndarray:
+                bbox_corners: np.ndarray, target: np.ndarray, hinv: np.ndarray | None = None) -> np.ndarray:
     """Interaction goal (38-D): object position, 6D rotation, 2D facing, 8 bbox corners
     (world, (N,8,3)) and the root target, all relative to the root in the heading frame.
+    `hinv`: heading_inverse(bs) when the caller has it.
 
     Objects rest upright, so their rotation is a yaw; the seat faces the object's +x.
     """
     n = obj_pos.shape[0]
     yaw = heading_yaw(bs.rot[:, 0])
-    hinv = yaw_matrix_inv(yaw)
+    if hinv is None:
+        hinv = yaw_matrix_inv(yaw)
     root = bs.pos[:, 0]
     rel_yaw = obj_yaw - yaw
     obj_rot = yaw_matrix_inv(-rel_yaw)  # a pure yaw rotation by rel_yaw
-    facing = np.stack([np.cos(rel_yaw), np.sin(rel_yaw)], axis=1)
-    return np.concatenate([
-        _to_heading(hinv, obj_pos - root),
-        rot6d(obj_rot),
-        facing,
-        _to_heading(hinv, bbox_corners - root[:, None]).reshape(n, -1),
-        _to_heading(hinv, target - root),
-    ], axis=1)
+    points = np.concatenate([obj_pos[:, None], bbox_corners, target[:, None]], axis=1)  # (N, 10, 3)
+    rel = _to_heading(hinv, points - root[:, None])
+    out = np.empty((n, OBJECT_GOAL_DIM))
+    out[:, 0:3] = rel[:, 0]
+    out[:, 3:9] = rot6d(obj_rot)
+    out[:, 9] = np.cos(rel_yaw)
+    out[:, 10] = np.sin(rel_yaw)
+    out[:, 11:35] = rel[:, 1:9].reshape(n, -1)
+    out[:, 35:38] = rel[:, 9]
+    return out
 
 
 PLACE_BOX_FRONT_MARGIN = 0.05  # m the goal box of a place may reach past the seat's front edge

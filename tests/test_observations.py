@@ -68,3 +68,71 @@ def test_quaternion_round_trip():
     q /= np.linalg.norm(q, axis=1, keepdims=True)
     q *= np.where(q[:, :1] < 0, -1, 1)
     np.testing.assert_allclose(O.mat_to_quat(O.quat_to_mat(q)), q, atol=1e-9)
+
+
+def _random_body_states(n, seed=2):
+    rng = np.random.default_rng(seed)
+    q = np.stack([H.standing_qpos(*rng.uniform(-3, 3, 2), rng.uniform(-np.pi, np.pi)) for _ in range(n)])
+    quat = rng.normal(size=(n, 4))
+    q[:, 3:7] = quat / np.linalg.norm(quat, axis=1, keepdims=True)
+    q[:, 7:] = rng.uniform(H.JOINT_LOWER, H.JOINT_UPPER, (n, H.NUM_DOF))
+    return O.body_states(q, rng.normal(size=(n, H.QVEL_SIZE)) * 2.0)
+
+
+def _rows(bs, i):
+    return O.BodyStates(bs.pos[i:i + 1], bs.rot[i:i + 1], bs.linvel[i:i + 1], bs.angvel[i:i + 1])
+
+
+def _character_state_before_issue_25(bs):
+    """character_state as it was computed before it rotated all its vectors at once
+    (the reference: training's observations must not change by a bit)."""
+    n = bs.pos.shape[0]
+    hinv = O.yaw_matrix_inv(O.heading_yaw(bs.rot[:, 0]))
+    root = bs.pos[:, 0]
+    rel = np.einsum("nij,n...j->n...i", hinv, bs.pos[:, 1:] - root[:, None])
+    rots = np.einsum("nij,nbjk->nbik", hinv, bs.rot)
+    return np.concatenate([root[:, 2:3], rel.reshape(n, -1), O.rot6d(rots).reshape(n, -1),
+                           np.einsum("nij,n...j->n...i", hinv, bs.linvel).reshape(n, -1),
+                           np.einsum("nij,n...j->n...i", hinv, bs.angvel).reshape(n, -1)], axis=1)
+
+
+def test_character_state_is_bit_identical_to_the_earlier_computation():
+    bs = _random_body_states(512)
+    want = _character_state_before_issue_25(bs)
+    assert O.character_state(bs).tobytes() == want.tobytes()  # training's batches
+    assert O.character_state(bs, hinv=O.heading_inverse(bs)).tobytes() == want.tobytes()
+    for i in range(0, 512, 37):  # the worker's rows of one
+        assert O.character_state(_rows(bs, i)).tobytes() == want[i:i + 1].tobytes()
+
+
+def _object_goal_before_issue_25(bs, obj_pos, obj_yaw, corners, target):
+    """object_goal as it was computed before it rotated its ten points at once."""
+    n = obj_pos.shape[0]
+    yaw = O.heading_yaw(bs.rot[:, 0])
+    hinv = O.yaw_matrix_inv(yaw)
+    root = bs.pos[:, 0]
+    rel_yaw = obj_yaw - yaw
+    to_heading = lambda v: np.einsum("nij,n...j->n...i", hinv, v)  # noqa: E731
+    return np.concatenate([to_heading(obj_pos - root), O.rot6d(O.yaw_matrix_inv(-rel_yaw)),
+                           np.stack([np.cos(rel_yaw), np.sin(rel_yaw)], axis=1),
+                           to_heading(corners - root[:, None]).reshape(n, -1), to_heading(target - root)], axis=1)
+
+
+def test_goal_features_are_bit_identical_to_the_earlier_computation():
+    n = 256
+    bs = _random_body_states(n, seed=3)
+    rng = np.random.default_rng(4)
+    obj_pos, obj_yaw = rng.uniform(-3, 3, (n, 3)), rng.uniform(-np.pi, np.pi, n)
+    corners, target = rng.uniform(-3, 3, (n, 8, 3)), rng.uniform(-3, 3, (n, 3))
+    want = _object_goal_before_issue_25(bs, obj_pos, obj_yaw, corners, target)
+    got = O.object_goal(bs, obj_pos, obj_yaw, corners, target)
+    assert got.shape == (n, O.OBJECT_GOAL_DIM) and got.tobytes() == want.tobytes()
+    hinv = O.heading_inverse(bs)
+    assert O.object_goal(bs, obj_pos, obj_yaw, corners, target, hinv=hinv).tobytes() == want.tobytes()
+    for i in range(0, n, 29):
+        one = O.object_goal(_rows(bs, i), obj_pos[i:i + 1], obj_yaw[i:i + 1], corners[i:i + 1], target[i:i + 1])
+        assert one.tobytes() == want[i:i + 1].tobytes()
+    future = rng.uniform(-3, 3, (n, O.FOLLOW_POINTS, 2))
+    follow = O.follow_goal(bs, future)
+    assert O.follow_goal(bs, future, hinv=hinv).tobytes() == follow.tobytes()
+    assert O.follow_goal(_rows(bs, 5), future[5:6], hinv=hinv[5:6]).tobytes() == follow[5:6].tobytes()

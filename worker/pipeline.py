@@ -393,7 +393,7 @@ class Simulation:
         policies = {name: self.prep.policies.get(name) for name in {s.policy for s in sched.steps}}
         runners = {name: p.one_row_runner() for name, p in policies.items()}
         cs_dim = O.CHARACTER_STATE_DIM
-        character_state = O.character_state
+        character_state, heading_inverse, copyto = O.character_state, O.heading_inverse, np.copyto
         max_k = int(math.floor(limit_s / H.CONTROL_DT + 1e-9))
         expected = sum(_expected_seconds(s) for s in sched.steps) or 1.0
         est_frames = int(min(max_k, sum(s.timeout_s + 2.0 for s in sched.steps) / H.CONTROL_DT)) + 2
@@ -423,7 +423,7 @@ class Simulation:
         frac_done = 0.0
         k = 0
         index = -2
-        name = buf = run_fn = action_out = None
+        state_in = goal_in = run_fn = action_out = None
         t_loop = time.perf_counter()
         c_loop = time.process_time()
         while sched.state is running:
@@ -434,10 +434,11 @@ class Simulation:
                 break
             if sched.index != index:
                 index = sched.index
-                name = sched.current.step.policy
-                buf, run_fn, action_out = runners[name]
-            buf[0, :cs_dim] = character_state(bs)[0]
-            buf[0, cs_dim:] = sched.goal(bs)[0]
+                buf, run_fn, action_out = runners[sched.current.step.policy]
+                state_in, goal_in = buf[:, :cs_dim], buf[:, cs_dim:]
+            hinv = heading_inverse(bs)  # shared by the state and the goal
+            copyto(state_in, character_state(bs, hinv))
+            copyto(goal_in, sched.goal(bs, hinv))
             run_fn()
             control_step(m, d, action_out[0], ctrl_v,
                          None if before_step is None else (lambda data, k=k: before_step(k, data)))

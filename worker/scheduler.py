@@ -1060,13 +1060,14 @@ class Scheduler:
             run.penetration_object = object_id
 
     # -- policy input -----------------------------------------------------------
-    def goal(self, bs: O.BodyStates) -> np.ndarray:
-        """The current step's goal features (1, goal_dim) for its policy."""
+    def goal(self, bs: O.BodyStates, hinv: np.ndarray | None = None) -> np.ndarray:
+        """The current step's goal features (1, goal_dim) for its policy; `hinv`:
+        simulation.observations.heading_inverse(bs) when the caller has it."""
         run = self.current
         if run.step.policy == "follow":
             j = min(self.k - run.k_traj0, len(run.future) - 1)
-            return O.follow_goal(bs, run.future[j:j + 1])
-        return O.object_goal(bs, run.obj_pos, run.obj_yaw, run.corners, run.target)
+            return O.follow_goal(bs, run.future[j:j + 1], hinv)
+        return O.object_goal(bs, run.obj_pos, run.obj_yaw, run.corners, run.target, hinv)
 
     # -- results ------------------------------------------------------------------
     def step_metrics(self) -> list[dict]:
