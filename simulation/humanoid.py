@@ -176,7 +176,9 @@ def action_to_target(action: np.ndarray, out: np.ndarray | None = None) -> np.nd
     with no allocation, to the same bits."""
     if out is None:
         return ACTION_OFFSET + ACTION_SCALE * np.clip(action, -1.0, 1.0)
-    np.clip(action, -1.0, 1.0, out=out)
+    # np.clip's bits through the bare ufuncs (np.clip's Python wrapper costs more than the arithmetic)
+    np.maximum(action, -1.0, out=out)
+    np.minimum(out, 1.0, out=out)
     np.multiply(out, ACTION_SCALE, out=out)
     np.add(out, ACTION_OFFSET, out=out)
     return out

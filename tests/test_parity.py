@@ -107,3 +107,17 @@ def test_training_and_serving_build_the_same_mjcf_and_the_same_physics(piece, me
     finally:
         env.close()
     assert touched > 0, "the trial never touched the furniture: it tests nothing about it"
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_pd_targets_in_place_are_the_batched_targets_to_the_bit(dtype):
+    """control_step writes the PD targets in place (humanoid.action_to_target with
+    `out`); training's held_targets builds them by the allocating path."""
+    rng = np.random.default_rng(3)
+    actions = (rng.normal(0.0, 0.8, (64, H.NUM_DOF)) * rng.choice([1.0, 3.0], (64, 1))).astype(dtype)
+    actions[0, :4] = [np.nan, np.inf, -np.inf, -0.0]
+    batched = H.action_to_target(actions)
+    out = np.zeros(H.NUM_DOF)
+    for a, want in zip(actions, batched):
+        assert H.action_to_target(a, out=out) is out
+        assert out.tobytes() == want.tobytes()
