@@ -312,4 +312,10 @@ def fallen_standing(bs, head_min: float = 0.9, pelvis_min: float = 0.5) -> np.nd
     """(N,) True where a standing or walking character has fallen: its head below
     `head_min` or its pelvis below `pelvis_min` (metres). Training ends episodes and
     the scheduler fails walks by this one rule."""
-    return (bs.pos[:, HEAD_BODY, 2] < head_min) | (bs.pos[:, 0, 2] < pelvis_min)
+    return fallen_standing_heights(bs.pos[:, HEAD_BODY, 2], bs.pos[:, 0, 2], head_min, pelvis_min)
+
+
+def fallen_standing_heights(head_z, pelvis_z, head_min: float = 0.9, pelvis_min: float = 0.5):
+    """fallen_standing's rule on the head and pelvis heights: arrays (training's
+    batches) or plain floats (the scheduler's one character, per control step)."""
+    return (head_z < head_min) | (pelvis_z < pelvis_min)

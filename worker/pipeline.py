@@ -113,6 +113,7 @@ class ContactProbe:
         floor = np.zeros(ng, dtype=bool)
         floor[sm.floor_geom] = True
         self.fall_pair = ((fall_body[:, None] & floor[None, :]) | (floor[:, None] & fall_body[None, :])).ravel()
+        self.pair_key = np.array([ng, 1], dtype=np.int64)  # (geom1, geom2) @ pair_key: the pair's index in fall_pair
         self._frame = np.zeros(capacity, dtype=np.int32)
         self._geom = np.zeros((capacity, 2), dtype=np.int32)
         self._dist = np.zeros(capacity)
@@ -124,15 +125,15 @@ class ContactProbe:
         if k == 0:
             return False
         c = data.contact
-        g = c.geom
         i = self.n
         if i + k > len(self._dist):
             self._grow(i + k)
         self._frame[i:i + k] = frame
-        self._geom[i:i + k] = g
+        geom = self._geom[i:i + k]
+        geom[:] = c.geom
         self._dist[i:i + k] = c.dist
         self.n = i + k
-        return bool(self.fall_pair[g[:, 0] * self.ngeom + g[:, 1]].any())
+        return bool(self.fall_pair[geom @ self.pair_key].any())
 
     def _grow(self, need: int) -> None:
         cap = max(need, 2 * len(self._dist))

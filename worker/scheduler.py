@@ -74,7 +74,7 @@ import numpy as np
 from simulation import humanoid as H
 from simulation import observations as O
 from services.errors import InputError
-from simulation.humanoid import fallen_standing  # the fall rule training uses too
+from simulation.humanoid import fallen_standing_heights  # the fall rule training uses too
 
 # --- tunables ------------------------------------------------------------------
 WALK_SPEED = 1.0  # m/s, the planner's default: the reference character's
@@ -682,6 +682,8 @@ class StepRun:
     hard_deadline_k: int = 0
     traj: np.ndarray | None = None  # (1, K, 2)
     traj_duration: float = 0.0
+    traj_points: list | None = None  # traj[0] as lists of floats
+    traj_end: tuple[float, float] | None = None  # its last point
     target: np.ndarray | None = None  # (1, 3)  sit / get-up / seated idle
     obj_pos: np.ndarray | None = None  # (1, 3)
     obj_yaw: np.ndarray | None = None  # (1,)
@@ -729,9 +731,10 @@ def _future_table(traj: np.ndarray, duration: float) -> np.ndarray:
     return O.future_points(np.broadcast_to(traj, (n,) + traj.shape[1:]), np.arange(n))
 
 
-def _traj_point(traj: np.ndarray, t: float) -> tuple[float, float]:
-    """trajectory_at for one (K, 2) trajectory and one time, in plain Python."""
-    k = traj.shape[0]
+def _traj_point(traj, t: float) -> tuple[float, float]:
+    """trajectory_at for one (K, 2) trajectory (an array or, cheaper per call, its
+    rows as lists) and one time, in plain Python."""
+    k = len(traj)
     u = min(max(t / O.TRAJ_DT, 0.0), k - 1.0)
     i0 = min(int(u), k - 2)
     w = u - i0
@@ -889,6 +892,8 @@ class Scheduler:
 
     def _set_traj(self, run: StepRun, leg: Leg, k: int) -> None:
         run.traj = np.asarray(leg.trajectory, float).reshape(1, -1, 2)
+        run.traj_points = run.traj[0].tolist()  # for the per-step checks, as plain floats
+        run.traj_end = tuple(run.traj_points[-1])
         run.traj_duration = float(leg.duration)
         run.k_traj0 = k
         run.future = _future_table(run.traj, run.traj_duration)
@@ -951,7 +956,7 @@ class Scheduler:
             return f"the pelvis, torso or head touched the floor (head {head:.2f} m, pelvis {pelvis:.2f} m)"
         standing = run.step.policy == "follow"
         if standing:
-            if bool(fallen_standing(bs)[0]):
+            if fallen_standing_heights(head, pelvis):
                 return f"head {head:.2f} m / pelvis {pelvis:.2f} m below the standing limits (0.9 / 0.5 m)"
         elif head < SEATED_HEAD_MIN:
             return f"head {head:.2f} m below {SEATED_HEAD_MIN} m"
@@ -972,17 +977,18 @@ class Scheduler:
             self._fail(f"the character fell during step {s.index} ({s.label}) at t={k * DT:.2f} s: {why}")
             return self.state
         root = bs.pos[0, 0]
+        x, y, z = root.tolist()  # plain floats: the same arithmetic, without numpy scalars
         elapsed_k = k - run.k_start
         if s.kind in ("walk", "follow"):
             traj = run.traj[0]
-            end = traj[-1]
-            d = math.hypot(root[0] - end[0], root[1] - end[1])
+            end_x, end_y = run.traj_end
+            d = math.hypot(x - end_x, y - end_y)
             t_rel = (k - run.k_traj0) * DT
             inside = t_rel >= run.traj_duration - 1e-9 and d < FOLLOW_END_RADIUS
             run.distance = d
             if run.phase is Phase.ACTIVE and self.planner is not None:
-                ex, ey = _traj_point(traj, t_rel)
-                dev = math.hypot(root[0] - ex, root[1] - ey)
+                ex, ey = _traj_point(run.traj_points, t_rel)
+                dev = math.hypot(x - ex, y - ey)
                 can = (k - run.last_replan_k) * DT >= REPLAN_MIN_INTERVAL_S and run.replans < MAX_REPLANS_PER_STEP
                 if can and dev > REPLAN_DEVIATION:
                     self._replan(run, root[:2].copy(), f"off the trajectory by {dev:.2f} m", k)
@@ -999,24 +1005,23 @@ class Scheduler:
             if s.seated:
                 run.distance = float(np.linalg.norm(root - run.target[0]))
             else:
-                run.distance = math.hypot(root[0] - run.hold_xy[0], root[1] - run.hold_xy[1])
+                run.distance = math.hypot(x - run.hold_xy[0], y - run.hold_xy[1])
             if k >= run.deadline_k:
                 self.fire(run, Trigger.ENTER, k)
                 self.fire(run, Trigger.HOLD, k)
                 self._finish_step(k, bs)
             return self.state
         else:
-            t = run.target[0]
-            d = math.sqrt((root[0] - t[0]) ** 2 + (root[1] - t[1]) ** 2 + (root[2] - t[2]) ** 2)
+            tx, ty, tz = run.target[0].tolist()
+            d = math.sqrt((x - tx) ** 2 + (y - ty) ** 2 + (z - tz) ** 2)
             run.distance = d
-            inside = d < OBJECT_RADIUS or (s.kind == "getup" and stood_up(bs, t))
+            inside = d < OBJECT_RADIUS or (s.kind == "getup" and stood_up(bs, run.target[0]))
         if run.phase is Phase.ACTIVE and inside:
             self.fire(run, Trigger.ENTER, k)
             run.k_settle = k
         elif run.phase is Phase.SETTLING and not inside:
             self.fire(run, Trigger.LEAVE, k)
-        hold_k = {"sit": self.sit_settle_k, "getup": self.getup_settle_k}.get(s.kind, self.hold_k)
-        if run.phase is Phase.SETTLING and k - run.k_settle >= hold_k:
+        if run.phase is Phase.SETTLING and k - run.k_settle >= self._hold_k(s.kind):
             self.fire(run, Trigger.HOLD, k)
             self._finish_step(k, bs)
             return self.state
@@ -1026,6 +1031,10 @@ class Scheduler:
             self._fail(f"step {s.index} ({s.label}) timed out after {(k - run.k_start) * DT:.1f} s; "
                        f"the root was {run.distance:.2f} m from its target")
         return self.state
+
+    def _hold_k(self, kind: str) -> int:
+        """Control steps a step of `kind` must stay inside its target to be done."""
+        return {"sit": self.sit_settle_k, "getup": self.getup_settle_k}.get(kind, self.hold_k)
 
     def _finish_step(self, k: int, bs: O.BodyStates) -> None:
         self._event("done", step=self.index)
