@@ -302,10 +302,25 @@ def line_of_sight(grid: OccupancyGrid, a: Sequence[float], b: Sequence[float], m
                             (b[1] - oy) / c, float(max_penalty)))
 
 
+@_jit
+def _polyline_kernel(blocked, penalty, pts, max_pen):
+    """True when every segment of the polyline `pts` (K, 2), in cell units, passes
+    _los_kernel (checked in order, stopping at the first that does not)."""
+    for k in range(pts.shape[0] - 1):
+        if not _los_kernel(blocked, penalty, pts[k, 0], pts[k, 1], pts[k + 1, 0], pts[k + 1, 1], max_pen):
+            return False
+    return True
+
+
 def polyline_free(grid: OccupancyGrid, points: np.ndarray, max_penalty: float = 1.0) -> bool:
-    """True when every segment of the polyline has a line of sight (line_of_sight)."""
-    pts = np.asarray(points, dtype=float)
-    return all(line_of_sight(grid, pts[k], pts[k + 1], max_penalty) for k in range(len(pts) - 1))
+    """True when every segment of the polyline has a line of sight (line_of_sight),
+    in one kernel call (the scheduler checks the path ahead of a follow with it)."""
+    pts = np.asarray(points, dtype=float).reshape(-1, 2)
+    cells = np.empty_like(pts)
+    cells[:, 0] = (pts[:, 0] - grid.origin[0]) / grid.cell
+    cells[:, 1] = (pts[:, 1] - grid.origin[1]) / grid.cell
+    blocked, penalty = _arrays(grid)
+    return bool(_polyline_kernel(blocked, penalty, cells, float(max_penalty)))
 
 
 def smooth_path(grid: OccupancyGrid, cells: np.ndarray, start: Sequence[float] | None = None,
@@ -400,6 +415,7 @@ def warm_up() -> None:
     g = OccupancyGrid(origin=(0.0, 0.0), cell=1.0, blocked=np.zeros((4, 4), bool))
     path, _, _ = astar(g, (0, 0), (3, 3))
     smooth_path(g, path, (0.5, 0.5), (3.5, 3.5))
+    polyline_free(g, np.array([[0.5, 0.5], [3.5, 3.5]]))
 
 
 __all__ = ["HAVE_NUMBA", "DEFAULT_CLEARANCE_WEIGHT", "DEFAULT_SMOOTH_TOLERANCE", "astar", "line_of_sight", "polyline_free", "smooth_path",

@@ -92,6 +92,13 @@ class OccupancyGrid:
     def contains(self, xy: Sequence[float]) -> bool:
         return self.in_grid(*self.cell_of(xy))
 
+    def contains_all(self, points: np.ndarray) -> bool:
+        """contains() of every row of `points` (K, 2), in one pass."""
+        pts = np.asarray(points, dtype=float).reshape(-1, 2)
+        i = np.floor((pts[:, 0] - self.origin[0]) / self.cell)
+        j = np.floor((pts[:, 1] - self.origin[1]) / self.cell)
+        return bool(((i >= 0) & (i < self.shape[0]) & (j >= 0) & (j < self.shape[1])).all())
+
     def is_free(self, xy: Sequence[float]) -> bool:
         i, j = self.cell_of(xy)
         return self.in_grid(i, j) and not self.blocked[i, j]

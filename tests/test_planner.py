@@ -487,3 +487,24 @@ def test_compiled_and_numpy_rasterisation_agree(monkeypatch):
     monkeypatch.setattr(G, "HAVE_NUMBA", False)
     b = G.build_grid(polys, (-1, -1, 5, 5))
     assert (a.blocked == b.blocked).all() and a.blocked.any()
+
+
+def test_polyline_free_and_contains_all_agree_with_their_one_segment_and_one_point_forms():
+    """The scheduler checks a follow's path ahead with one polyline_free kernel call
+    and one contains_all: the same answers as line_of_sight per segment and
+    contains per point."""
+    from planner.astar import line_of_sight, polyline_free
+    from planner.grid import build_grid
+
+    box = np.array([[1.0, 1.0], [2.0, 1.0], [2.0, 2.5], [1.0, 2.5]])
+    grid = build_grid([box, box + [1.5, -0.5]], (-1.0, -1.0, 5.0, 4.0))
+    rng = np.random.default_rng(5)
+    outcomes = set()
+    for _ in range(300):
+        pts = np.cumsum(rng.normal(0.0, 0.4, (int(rng.integers(1, 16)), 2)), axis=0) + rng.uniform(-1, 5, 2)
+        want = all(line_of_sight(grid, pts[k], pts[k + 1]) for k in range(len(pts) - 1))
+        assert polyline_free(grid, pts) is want
+        inside = all(grid.contains(p) for p in pts)
+        assert grid.contains_all(pts) is inside
+        outcomes.add((want, inside))
+    assert len(outcomes) == 4  # blocked and free paths, inside and leaving the grid

@@ -356,7 +356,7 @@ class ScenePathPlanner:
         with self._lock:
             grid = self._sp.grid()
         pts = np.asarray(points, float).reshape(-1, 2)
-        if not all(grid.contains(p) for p in pts):
+        if not grid.contains_all(pts):
             return True  # outside the planned area: nothing known there
         if len(pts) == 1:
             return bool(grid.is_free(pts[0]))
