@@ -1,7 +1,7 @@
 """Seated pose sampling: the trained sit policy makes the get-up policy's start states.
 
     python -m training.seated_poses [--per-object 300] [--out training/runs/getup/seated_poses.npz]
-                                    [--front-start-share S] [--fill]
+                                    [--front-start-share S] [--seat-places] [--fill]
 
 The sit policy (models/sit.onnx) runs on every training object from random 1-5 m
 starts (a share S of them just in front of the seat). Once the root has held within
@@ -63,7 +63,7 @@ def seated_checks(model, data, seat, obj_geoms: set[int]) -> bool:
 def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8, seconds: float = 10.0,
                         seed: int = 0, max_rounds: int = 20, front_start_share: float = 0.0,
                         every: int = KEEP_EVERY, split: str = "train",
-                        objects_per_kind: int = TRAIN_OBJECTS_PER_KIND,
+                        objects_per_kind: int = TRAIN_OBJECTS_PER_KIND, seat_places: bool = False,
                         only: list[int] | None = None) -> dict[int, tuple[np.ndarray, np.ndarray]]:
     """Up to `per_object` seated states per training object, from sit trials 1-5 m
     away (or, a `front_start_share` of them, just in front of the seat, where the
@@ -71,12 +71,14 @@ def sample_seated_poses(policy, per_object: int = 300, envs_per_object: int = 8,
     once settled, so a database is many sit-downs, not a few held poses. `split`
     "test" (10 objects per kind, as `interscene eval getup` uses) makes the
     held-out get-up starts. `only`: just these objects (indices into the split's
-    objects, the database's keys), each with `envs_per_object` trials a round."""
+    objects, the database's keys), each with `envs_per_object` trials a round.
+    `seat_places`: every place of a sofa an object of its own (SitTask.seat_places),
+    for a get-up trained with the same option."""
     from training.env import BatchedEnv
     from training.motion_lib import MotionLibrary
 
     task = SitTask(iet_steps=None, clip_init_prob=0.0, episode_s=seconds, front_start_share=front_start_share,
-                   split=split, objects_per_kind=objects_per_kind)
+                   split=split, objects_per_kind=objects_per_kind, seat_places=seat_places)
     index = list(range(len(task.objects))) if only is None else list(only)
     task.objects = [task.objects[i] for i in index]
     n_obj = len(task.objects)
@@ -148,18 +150,19 @@ def main() -> None:
     parser.add_argument("--max-rounds", type=int, default=20, help="rounds of 10 s trials at most")
     parser.add_argument("--split", choices=["train", "test"], default="train",
                         help="test: the held-out objects of `interscene eval getup --seated-db`")
+    parser.add_argument("--seat-places", action="store_true",
+                        help="one object per place of a sofa (SitTask.seat_places), for a get-up trained so")
     parser.add_argument("--fill", action="store_true",
                         help="keep the states already in --out and sample only the objects short of --per-object")
     args = parser.parse_args()
     policy = open_policy("sit", Path(args.model), threads=2)
     per_kind = split_objects_per_kind(args.split)
     options = dict(front_start_share=args.front_start_share, split=args.split, max_rounds=args.max_rounds,
-                   objects_per_kind=per_kind)
+                   objects_per_kind=per_kind, seat_places=args.seat_places)
     if args.fill:
-        from simulation.furniture import KINDS
-
+        num_objects = len(SitTask(split=args.split, objects_per_kind=per_kind, seat_places=args.seat_places).objects)
         db = fill_database(load_seated_database(Path(args.out)), policy, args.per_object,
-                           num_objects=per_kind * len(KINDS), **options)
+                           num_objects=num_objects, **options)
     else:
         db = sample_seated_poses(policy, per_object=args.per_object, **options)
     save_seated_database(db, Path(args.out))
