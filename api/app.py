@@ -22,6 +22,7 @@ from fastapi.responses import JSONResponse
 
 from api import service
 from api.auth import KeyRing
+from api.conversion import ClipConverter
 from api.metrics import make_registry
 from api.middleware import BodySizeLimit, RequestMetrics
 from api.routes import OPENAPI_MODELS, REF, api, ops
@@ -98,6 +99,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     aqueue = AsyncJobQueue(settings=settings)  # request handlers
     storage = get_storage(settings)
     registry, latency = make_registry(queue)
+    converter = ClipConverter(settings)
     warm_up()
 
     @asynccontextmanager
@@ -107,6 +109,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         except redis.RedisError as exc:  # /readyz reports it; do not crash-loop
             log.warning("redis not reachable at startup: %s", exc)
         yield
+        converter.close()
         await aqueue.close()
         queue.close()
 
@@ -117,6 +120,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.queue = queue
     app.state.aqueue = aqueue
     app.state.storage = storage
+    app.state.converter = converter
     app.state.registry = registry
     app.include_router(api)
     app.include_router(ops)

@@ -1,8 +1,6 @@
 """HTTP routes. Thin: parse the HTTP bits, call api.service, shape the response."""
 from __future__ import annotations
 
-import asyncio
-import contextlib
 import json
 from functools import lru_cache
 
@@ -13,6 +11,7 @@ from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 from typing import Literal
 
 from api import service
+from api.conversion import ClipConverter, ConversionError
 from api.auth import require_api_key
 from services.queue import AsyncJobQueue
 from services.storage import result_name
@@ -104,26 +103,7 @@ async def cancel_job(job_id: str, request: Request, response: Response):
 
 
 _EXPORTS = ("bvh", "glb", "mp4")
-_MP4_RENDERS = asyncio.Semaphore(1)  # MP4 renders take a while: one at a time per API process
-
-
-def _convert(storage, job_id: str, prefix: str, src_fmt: str, fmt: str, name: str, scene_name: str | None) -> None:
-    """Convert the stored clip to `fmt` (with the scene stored at `scene_name`, if
-    any) and store it as `name`."""
-    from services.exports import ExportError, export_bytes, load_clip, load_scene
-
-    try:
-        scene = load_scene(storage.get(job_id, scene_name)) if scene_name else None
-        clip = load_clip(storage.get(job_id, result_name(prefix, src_fmt)))
-        data = export_bytes(clip, scene, fmt)
-    except FileNotFoundError:
-        raise service.NotFound("the clip file is missing from storage (expired or deleted)") from None
-    except (ExportError, ValueError, KeyError, OSError) as exc:
-        raise HTTPException(500, f"could not convert the stored clip to {fmt}: {exc}") from None
-    storage.put(job_id, name, data)
-
-
-async def _exported_clip(queue, storage, job_id: str, fmt: str) -> tuple[service.Clip, bool]:
+async def _exported_clip(queue, storage, converter: ClipConverter, job_id: str, fmt: str) -> tuple[service.Clip, bool]:
     """bvh / glb / mp4 made from the job's stored clip on the first request, then kept
     in storage beside it. The scene's objects go into GLB/MP4 when the job's folder
     has `<result prefix>/scene.json` (the queued request, with its scene, is deleted
@@ -140,9 +120,12 @@ async def _exported_clip(queue, storage, job_id: str, fmt: str) -> tuple[service
         scene_name = None
     name = result_name(prefix, fmt if scene_name else f"noscene.{fmt}")
     if not await run_in_threadpool(storage.exists, job_id, name):
-        async with (_MP4_RENDERS if fmt == "mp4" else contextlib.nullcontext()):
-            if not await run_in_threadpool(storage.exists, job_id, name):  # converted meanwhile?
-                await run_in_threadpool(_convert, storage, job_id, prefix, src_fmt, fmt, name, scene_name)
+        try:
+            await converter.convert(storage, job_id, prefix, src_fmt, fmt, name, scene_name)
+        except ConversionError as exc:
+            if exc.status == 404:
+                raise service.NotFound(str(exc)) from None
+            raise HTTPException(exc.status, str(exc)) from None
     from services.exports import MEDIA_TYPES
 
     path = storage.path(job_id, name)
@@ -166,7 +149,7 @@ async def get_clip(job_id: str, request: Request,
     queue, storage = request.app.state.aqueue, request.app.state.storage
     headers = {}
     if format in _EXPORTS:
-        clip, with_scene = await _exported_clip(queue, storage, job_id, format)
+        clip, with_scene = await _exported_clip(queue, storage, request.app.state.converter, job_id, format)
         headers["X-Export-Scene"] = "included" if with_scene else "absent"
     else:
         clip = await service.get_clip(queue, storage, job_id, format)

@@ -1,11 +1,16 @@
-"""Submit throughput and latency of the REST API on loopback.
+"""Submit throughput and latency of the REST API on loopback, and status reads while
+an MP4 renders.
 
-Starts a throwaway redis-server and `interscene serve`, then drives
-POST /v1/jobs with wrk (Debian package `wrk`; a Lua script makes the POST) and
-prints requests/s and latency percentiles against the targets
-(>= 500 submits/s, p99 <= 25 ms).
+Starts a throwaway redis-server and `interscene serve` (--api-workers processes),
+then drives POST /v1/jobs with wrk (Debian package `wrk`; a Lua script makes the
+POST): as fast as it goes, then paced at --rate. Targets (issue 25): paced
+>= 2,000 submits/s with p99 <= 10 ms. Then (unless --no-mp4) a worker synthesizes
+one 30 s clip, and GET /v1/jobs/{id} is read paced at --status-rate, first alone,
+then while the API converts that clip to MP4 (the first GET of clip?format=mp4);
+target: status p99 <= 10 ms during the render.
 
-    .venv/bin/python bench/bench_api.py [--duration 10] [--connections 8] [--strict]
+    .venv/bin/python bench/bench_api.py [--duration 10] [--connections 8] [--rate 2000]
+        [--api-workers 1] [--status-rate 200] [--no-mp4] [--strict]
 
 --strict exits 1 when a target is missed (the default only reports, since the
 numbers depend on what else the machine is doing).
@@ -27,14 +32,20 @@ from pathlib import Path
 from netwait import free_port, wait_http, wait_port  # bench/netwait.py
 
 REPO = Path(__file__).resolve().parents[1]
-TARGET_RPS = 500.0
-TARGET_P99_MS = 25.0
+TARGET_RPS = 2000.0  # paced
+TARGET_P99_MS = 10.0  # paced submits, and status reads while an MP4 renders
 
 JOB = {
     "scene": {"version": 1,
               "objects": [{"id": "chair1", "kind": "chair", "pose": {"position": [2.0, 0.0, 0.0], "yaw_deg": 180}}],
               "character": {"position": [0.0, 0.0], "yaw_deg": 0}},
     "instruction": {"actions": [{"do": "walk_to", "position": [1.0, 0.0]}, {"do": "sit", "object": "chair1"}]},
+    "options": {"seed": 0},
+}
+# The clip rendered to MP4 in the status-read run: a walk, then standing, 30 s in all.
+MP4_JOB = {
+    "scene": {"version": 1, "objects": [], "character": {"position": [0.0, 0.0], "yaw_deg": 0}},
+    "instruction": {"actions": [{"do": "walk_to", "position": [2.5, 0.0]}, {"do": "idle", "seconds": 26.0}]},
     "options": {"seed": 0},
 }
 
@@ -62,10 +73,10 @@ def parse_wrk(out: str) -> dict:
     return res
 
 
-def lua_script(path: Path, delay_ms: float | None = None) -> Path:
+def lua_script(path: Path, delay_ms: float | None = None, post: bool = True) -> Path:
     text = ('wrk.method = "POST"\n'
             f"wrk.body = {json.dumps(json.dumps(JOB))}\n"
-            'wrk.headers["Content-Type"] = "application/json"\n')
+            'wrk.headers["Content-Type"] = "application/json"\n') if post else ""
     if delay_ms:
         # Each connection waits this long between requests: an open-ish load at a
         # fixed rate of about connections / (delay + latency).
@@ -81,6 +92,84 @@ def cpu_seconds(pid: int) -> float:
         return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
     except (OSError, IndexError, ValueError):
         return float("nan")
+
+
+def tree_cpu_seconds(pid: int) -> float:
+    """CPU seconds of a process and its children (uvicorn's worker processes)."""
+    total = cpu_seconds(pid)
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            if int(stat.read_text().rsplit(")", 1)[1].split()[1]) == pid:
+                total += cpu_seconds(int(stat.parent.name))
+        except (OSError, IndexError, ValueError):
+            pass
+    return total
+
+
+def paced_delay_ms(connections: int, rate: float) -> float:
+    """wrk's per-connection pause for about `rate` requests/s (less the ~1.5 ms a
+    request takes on loopback)."""
+    return max(connections / rate * 1000.0 - 1.5, 0.0)
+
+
+def post_json(url: str, payload: dict) -> dict:
+    req = urllib.request.Request(url, json.dumps(payload).encode(), {"Content-Type": "application/json"})
+    with urllib.request.urlopen(req, timeout=10) as r:
+        return json.loads(r.read())
+
+
+def synthesize_mp4_job(base: str, env: dict, tmp: Path) -> str:
+    """The 30 s clip of the status-read run, made by `interscene worker --max-jobs 1`
+    while the queue holds nothing else."""
+    import time
+
+    worker = subprocess.Popen([sys.executable, "-m", "interscene.cli", "worker", "--max-jobs", "1"], cwd=REPO,
+                              env=env, stdout=open(tmp / "worker.log", "wb"), stderr=subprocess.STDOUT)
+    try:
+        job_id = post_json(base + "/v1/jobs", MP4_JOB)["id"]
+        deadline = time.monotonic() + 300
+        while True:
+            with urllib.request.urlopen(f"{base}/v1/jobs/{job_id}", timeout=10) as r:
+                status = json.loads(r.read())["status"]
+            if status == "succeeded":
+                break
+            if status in ("failed", "canceled") or time.monotonic() > deadline:
+                raise RuntimeError(f"the MP4 job ended {status}: {(tmp / 'worker.log').read_text()[-2000:]}")
+            time.sleep(0.5)
+    finally:
+        if worker.poll() is None:
+            worker.terminate()
+        worker.wait(30)
+    return job_id
+
+
+def status_during_mp4(base: str, job_id: str, tmp: Path, duration: int, rate: float, threads: int) -> dict:
+    """Status reads paced at `rate`, alone and while the API renders the clip of
+    `job_id` to MP4 (its first GET of clip?format=mp4)."""
+    import threading
+    import time
+
+    conns = 4
+    lua = lua_script(tmp / "status.lua", delay_ms=paced_delay_ms(conns, rate), post=False)
+    url = f"{base}/v1/jobs/{job_id}"
+    alone = run_wrk(url, lua, min(duration, 5), conns, threads)
+    render: dict = {}
+
+    def fetch_mp4():
+        t0 = time.perf_counter()
+        with urllib.request.urlopen(f"{url}/clip?format=mp4", timeout=600) as r:
+            render["bytes"] = len(r.read())
+        render["seconds"] = time.perf_counter() - t0
+
+    fetch = threading.Thread(target=fetch_mp4)
+    t0 = time.perf_counter()
+    fetch.start()
+    time.sleep(0.5)  # the conversion has started
+    during = run_wrk(url, lua, duration, conns, threads)
+    wrk_end = time.perf_counter() - t0
+    fetch.join()
+    during["covered"] = render.get("seconds", 0.0) >= wrk_end  # the render lasted the whole wrk run
+    return {"alone": alone, "during": during, "render": render}
 
 
 def server_side(metrics: str) -> dict:
@@ -111,6 +200,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--access-log", action="store_true", help="keep uvicorn's access log on")
     ap.add_argument("--rate", type=float, default=TARGET_RPS, help="submits/s of the paced run")
+    ap.add_argument("--api-workers", type=int, default=1, help="INTERSCENE_API_WORKERS of the server")
+    ap.add_argument("--status-rate", type=float, default=200.0, help="status reads/s of the MP4 run")
+    ap.add_argument("--no-mp4", action="store_true", help="skip the status reads during an MP4 render")
     ap.add_argument("--strict", action="store_true")
     args = ap.parse_args(argv)
 
@@ -132,7 +224,8 @@ def main(argv: list[str] | None = None) -> int:
         wait_port(rport)
         env = dict(os.environ, REDIS_URL=f"redis://127.0.0.1:{rport}/0",
                    INTERSCENE_STORAGE_DIR=str(tmp / "results"), INTERSCENE_LOG_LEVEL="WARNING",
-                   INTERSCENE_ACCESS_LOG="1" if args.access_log else "0")
+                   INTERSCENE_ACCESS_LOG="1" if args.access_log else "0",
+                   INTERSCENE_API_WORKERS=str(args.api_workers))
         env.pop("INTERSCENE_API_KEYS", None)
         log = open(tmp / "serve.log", "wb")
         procs.append(subprocess.Popen([sys.executable, "-m", "interscene.cli", "serve", "--host", "127.0.0.1",
@@ -141,19 +234,22 @@ def main(argv: list[str] | None = None) -> int:
         base = f"http://127.0.0.1:{aport}"
         wait_http(base + "/readyz")
 
+        mp4_job = None if args.no_mp4 else synthesize_mp4_job(base, env, tmp)
         lua = lua_script(tmp / "post.lua")
         run_wrk(base + "/v1/jobs", lua, 2, args.connections, args.threads)  # warm-up
         # 1. saturation: as fast as the server goes with N connections
         api_pid, redis_pid = procs[1].pid, procs[0].pid
-        cpu0 = cpu_seconds(api_pid), cpu_seconds(redis_pid)
+        cpu0 = tree_cpu_seconds(api_pid), cpu_seconds(redis_pid)
         res = run_wrk(base + "/v1/jobs", lua, args.duration, args.connections, args.threads)
-        cpu1 = cpu_seconds(api_pid), cpu_seconds(redis_pid)
+        cpu1 = tree_cpu_seconds(api_pid), cpu_seconds(redis_pid)
         res["api_cpu_ms"] = (cpu1[0] - cpu0[0]) * 1000.0 / max(res["requests"] or 1, 1)
         res["redis_cpu_ms"] = (cpu1[1] - cpu0[1]) * 1000.0 / max(res["requests"] or 1, 1)
         # 2. paced at about the target rate: latency where the service should run
         conns = 10
-        paced_lua = lua_script(tmp / "paced.lua", delay_ms=max(conns / args.rate * 1000.0 - 1.5, 0.0))
+        paced_lua = lua_script(tmp / "paced.lua", delay_ms=paced_delay_ms(conns, args.rate))
         paced = run_wrk(base + "/v1/jobs", paced_lua, args.duration, conns, args.threads)
+        mp4 = None if mp4_job is None else status_during_mp4(base, mp4_job, tmp, args.duration,
+                                                              args.status_rate, args.threads)
 
         with urllib.request.urlopen(base + "/metrics", timeout=5) as r:
             metrics = r.read().decode()
@@ -172,29 +268,38 @@ def main(argv: list[str] | None = None) -> int:
         shutil.rmtree(tmp, ignore_errors=True)
 
     nan = float("nan")
-    ok_rps = res["rps"] >= TARGET_RPS
-    ok_p99 = paced["rps"] >= 0.9 * args.rate and paced.get("p99_ms", 1e9) <= TARGET_P99_MS
+    ok_rate = paced["rps"] >= TARGET_RPS
+    ok_p99 = paced.get("p99_ms", 1e9) <= TARGET_P99_MS
     expected = res["requests"] + paced["requests"]
     print(f"bench_api: POST /v1/jobs on loopback, {args.duration} s per run, access log "
-          f"{'on' if args.access_log else 'off'}, {os.cpu_count()} CPUs, load average "
-          f"{os.getloadavg()[0]:.2f}")
-    print(f"  saturation ({args.connections} connections): {res['rps']:8.1f} submits/s  "
-          f"(target >= {TARGET_RPS:.0f}) {'OK' if ok_rps else 'MISSED'}; "
+          f"{'on' if args.access_log else 'off'}, {args.api_workers} API worker(s), {os.cpu_count()} CPUs, "
+          f"load average {os.getloadavg()[0]:.2f}")
+    print(f"  saturation ({args.connections} connections): {res['rps']:8.1f} submits/s; "
           f"p50 {res.get('p50_ms', nan):.2f} ms, p90 {res.get('p90_ms', nan):.2f} ms, p99 {res.get('p99_ms', nan):.2f} ms")
-    print(f"  paced ({conns} connections, ~{args.rate:.0f}/s): {paced['rps']:8.1f} submits/s; "
+    print(f"  paced ({conns} connections, ~{args.rate:.0f}/s): {paced['rps']:8.1f} submits/s "
+          f"(target >= {TARGET_RPS:.0f}) {'OK' if ok_rate else 'MISSED'}; "
           f"p50 {paced.get('p50_ms', nan):.2f} ms, p90 {paced.get('p90_ms', nan):.2f} ms, "
           f"p99 {paced.get('p99_ms', nan):.2f} ms  (target <= {TARGET_P99_MS:.0f} ms) {'OK' if ok_p99 else 'MISSED'}")
-    print(f"  CPU per submit (saturation run, contention-independent): API process {res['api_cpu_ms']:.3f} ms, "
+    print(f"  CPU per submit (saturation run, contention-independent): API processes {res['api_cpu_ms']:.3f} ms, "
           f"redis-server {res['redis_cpu_ms']:.3f} ms  (=> ~{1000.0 / res['api_cpu_ms']:.0f} submits/s per API core)")
     if server:
         print(f"  server-side (API histogram, {server['count']} submits): {server['le_5ms'] * 100:.2f}% within 5 ms, "
               f"{server['le_25ms'] * 100:.2f}% within 25 ms")
     print(f"  non-2xx {res['non_2xx'] + paced['non_2xx']}, jobs in Redis {stored} "
           f"(>= {expected} measured + warm-up)")
-    for r in (res, paced):
+    ok_mp4 = True
+    if mp4:
+        a, d, r = mp4["alone"], mp4["during"], mp4["render"]
+        ok_mp4 = d.get("p99_ms", 1e9) <= TARGET_P99_MS and d["covered"] and d["non_2xx"] == 0
+        print(f"  status reads (GET /v1/jobs/{{id}}, ~{args.status_rate:.0f}/s): alone p50 {a.get('p50_ms', nan):.2f} ms, "
+              f"p99 {a.get('p99_ms', nan):.2f} ms; while a 30 s clip renders to MP4 ({r.get('seconds', nan):.1f} s, "
+              f"{r.get('bytes', 0) / 1e6:.1f} MB{'' if d['covered'] else ', ended before the reads did'}): "
+              f"{d['rps']:.0f}/s, p50 {d.get('p50_ms', nan):.2f} ms, p99 {d.get('p99_ms', nan):.2f} ms "
+              f"(target <= {TARGET_P99_MS:.0f} ms) {'OK' if ok_mp4 else 'MISSED'}")
+    for r in (res, paced) + ((mp4["alone"], mp4["during"]) if mp4 else ()):
         if r["socket_errors"]:
             print(f"  {r['socket_errors']}")
-    if args.strict and not (ok_rps and ok_p99 and res["non_2xx"] == 0 and paced["non_2xx"] == 0):
+    if args.strict and not (ok_rate and ok_p99 and ok_mp4 and res["non_2xx"] == 0 and paced["non_2xx"] == 0):
         return 1
     return 0
 
