@@ -54,7 +54,7 @@ def _positions(qpos: np.ndarray) -> O.BodyStates:
 def foot_corner_positions(bs: O.BodyStates) -> np.ndarray:
     """World positions of both feet's box corners, (T, 2, 8, 3)."""
     feet = list(H.FOOT_BODY_IDS)
-    return bs.pos[:, feet, None, :] + np.einsum("tfij,cj->tfci", bs.rot[:, feet], foot_box_corners())
+    return bs.pos[:, feet, None, :] + np.matmul(foot_box_corners(), bs.rot[:, feet].transpose(0, 1, 3, 2))
 
 
 def contact_slides(corners: np.ndarray, dt: float) -> np.ndarray:

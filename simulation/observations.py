@@ -244,7 +244,9 @@ def rot6d(rot: np.ndarray) -> np.ndarray:
 
 def _to_heading(hinv: np.ndarray, v: np.ndarray) -> np.ndarray:
     """Rotate (N,...,3) world vectors into the heading frame given (N,3,3) hinv."""
-    return np.einsum("nij,n...j->n...i", hinv, v)
+    # A batched matmul, not einsum: einsum's "n...j" path is ~15x slower at 512 rows.
+    n = v.shape[0]
+    return np.matmul(v.reshape(n, -1, 3), hinv.transpose(0, 2, 1)).reshape(v.shape)
 
 
 def heading_inverse(bs: BodyStates) -> np.ndarray:
@@ -316,7 +318,7 @@ def follow_goal(bs: BodyStates, future_xy: np.ndarray, hinv: np.ndarray | None =
     if hinv is None:
         hinv = heading_inverse(bs)
     rel = future_xy - bs.pos[:, None, 0, :2]
-    return np.einsum("nij,ntj->nti", hinv[:, :2, :2], rel).reshape(rel.shape[0], -1)
+    return np.matmul(rel, hinv[:, :2, :2].transpose(0, 2, 1)).reshape(rel.shape[0], -1)
 
 
 def trajectory_at(traj: np.ndarray, t: np.ndarray) -> np.ndarray:

@@ -67,7 +67,7 @@ def foot_slip_term(bs, contact_m: float = CORNER_CONTACT, scale: float = SLIP_SC
     from simulation.motion_quality import foot_box_corners
 
     feet = list(H.FOOT_BODY_IDS)
-    arm = np.einsum("nfij,cj->nfci", bs.rot[:, feet], foot_box_corners())  # (N, 2, 8, 3)
+    arm = np.matmul(foot_box_corners(), bs.rot[:, feet].transpose(0, 1, 3, 2))  # (N, 2, 8, 3): R @ corner
     height = bs.pos[:, feet][:, :, None, 2] + arm[..., 2]
     vel = bs.linvel[:, feet][:, :, None, :] + np.cross(bs.angvel[:, feet][:, :, None, :], arm)
     on = height < contact_m
