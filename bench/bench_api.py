@@ -152,6 +152,7 @@ def status_during_mp4(base: str, job_id: str, tmp: Path, duration: int, rate: fl
     conns = 4
     lua = lua_script(tmp / "status.lua", delay_ms=paced_delay_ms(conns, rate), post=False)
     url = f"{base}/v1/jobs/{job_id}"
+    # The 30 s clip renders in ~10 s on a 2-core machine: 5 s of reads fit inside it.
     alone = run_wrk(url, lua, min(duration, 5), conns, threads)
     render: dict = {}
 
@@ -165,7 +166,7 @@ def status_during_mp4(base: str, job_id: str, tmp: Path, duration: int, rate: fl
     t0 = time.perf_counter()
     fetch.start()
     time.sleep(0.5)  # the conversion has started
-    during = run_wrk(url, lua, duration, conns, threads)
+    during = run_wrk(url, lua, min(duration, 5), conns, threads)
     wrk_end = time.perf_counter() - t0
     fetch.join()
     during["covered"] = render.get("seconds", 0.0) >= wrk_end  # the render lasted the whole wrk run
