@@ -3,9 +3,10 @@ stored clip on the first request and stored beside it.
 
 MP4 renders run in a child process of the API process, at a lower CPU priority: a
 render keeps a core busy for seconds and, run in a thread of the API process, holds
-the GIL often enough that every other request waits behind it (bench/bench_api.py:
-status-read p99 149 ms during a render, 7.6 ms without). BVH and GLB take
-milliseconds and stay in the thread pool."""
+the GIL often enough that every other request waits behind it (bench/bench_api.py,
+status reads at 200/s: p99 83-149 ms during a render in a thread, 7.9-9.8 ms with it
+in a child, 7.1-8.1 ms with no render). BVH and GLB take milliseconds and stay in the
+thread pool."""
 from __future__ import annotations
 
 import asyncio

@@ -44,7 +44,8 @@ def test_an_mp4_is_rendered_in_a_niced_child_process_and_bvh_in_this_one(stored,
     assert storage.get(JOB, "clip.noscene.mp4")[4:8] == b"ftyp"
     children = list(converter._pool._processes.values())
     assert len(children) == 1 and children[0].pid != os.getpid() and children[0].is_alive()
-    assert os.getpriority(os.PRIO_PROCESS, children[0].pid) >= os.getpriority(os.PRIO_PROCESS, 0) + 10
+    own = os.getpriority(os.PRIO_PROCESS, 0)
+    assert os.getpriority(os.PRIO_PROCESS, children[0].pid) >= min(own + 10, 19)  # 19: the nicest there is
     _convert(converter, storage, "bvh", "clip.noscene.bvh")
     assert storage.get(JOB, "clip.noscene.bvh").startswith(b"HIERARCHY")
 
