@@ -29,7 +29,7 @@ import tempfile
 import urllib.request
 from pathlib import Path
 
-from netwait import free_port, wait_http, wait_port  # bench/netwait.py
+from netwait import free_port, http_json, wait_http, wait_job, wait_port  # bench/netwait.py
 
 REPO = Path(__file__).resolve().parents[1]
 TARGET_RPS = 2000.0  # paced
@@ -112,30 +112,14 @@ def paced_delay_ms(connections: int, rate: float) -> float:
     return max(connections / rate * 1000.0 - 1.5, 0.0)
 
 
-def post_json(url: str, payload: dict) -> dict:
-    req = urllib.request.Request(url, json.dumps(payload).encode(), {"Content-Type": "application/json"})
-    with urllib.request.urlopen(req, timeout=10) as r:
-        return json.loads(r.read())
-
-
 def synthesize_mp4_job(base: str, env: dict, tmp: Path) -> str:
     """The 30 s clip of the status-read run, made by `interscene worker --max-jobs 1`
     while the queue holds nothing else."""
-    import time
-
     worker = subprocess.Popen([sys.executable, "-m", "interscene.cli", "worker", "--max-jobs", "1"], cwd=REPO,
                               env=env, stdout=open(tmp / "worker.log", "wb"), stderr=subprocess.STDOUT)
     try:
-        job_id = post_json(base + "/v1/jobs", MP4_JOB)["id"]
-        deadline = time.monotonic() + 300
-        while True:
-            with urllib.request.urlopen(f"{base}/v1/jobs/{job_id}", timeout=10) as r:
-                status = json.loads(r.read())["status"]
-            if status == "succeeded":
-                break
-            if status in ("failed", "canceled") or time.monotonic() > deadline:
-                raise RuntimeError(f"the MP4 job ended {status}: {(tmp / 'worker.log').read_text()[-2000:]}")
-            time.sleep(0.5)
+        job_id = http_json("POST", base + "/v1/jobs", MP4_JOB, timeout=10)["id"]
+        wait_job(base, job_id, why=lambda: (tmp / "worker.log").read_text()[-2000:])
     finally:
         if worker.poll() is None:
             worker.terminate()

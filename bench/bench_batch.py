@@ -42,11 +42,10 @@ import subprocess
 import sys
 import tempfile
 import time
-import urllib.request
 import uuid
 from pathlib import Path
 
-from netwait import free_port, wait_port  # bench/netwait.py
+from netwait import free_port, http_json, wait_port  # bench/netwait.py
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
@@ -57,13 +56,6 @@ INSTRUCTIONS = {
     "walk": [{"actions": [{"do": "walk_to", "position": [1.6, 1.8]}]},
              {"actions": [{"do": "idle", "seconds": 1.0}]}],
 }
-
-
-def http(method: str, url: str, body: dict | None = None) -> dict:
-    data = json.dumps(body).encode() if body is not None else None
-    req = urllib.request.Request(url, data=data, method=method, headers={"Content-Type": "application/json"})
-    with urllib.request.urlopen(req, timeout=60) as r:
-        return json.loads(r.read())
 
 
 def ts(v) -> float:
@@ -136,15 +128,15 @@ def run(n_workers: int, n_jobs: int, instructions: list, redis_url: str, models:
         body = {"scene": scene, "instructions": instructions, "seeds": {"start": 0, "count": per},
                 "options": {"formats": ["npz", "json"]}}
         t_submit = time.time()
-        batch = http("POST", f"{base}/v1/batches", body)
+        batch = http_json("POST", f"{base}/v1/batches", body)
         t_submitted = time.time()
         while True:
-            rec = http("GET", f"{base}/v1/batches/{batch['id']}")
+            rec = http_json("GET", f"{base}/v1/batches/{batch['id']}")
             if rec["status"] == "finished":
                 break
             time.sleep(0.5)
         t_done = time.time()
-        jobs = [http("GET", f"{base}/v1/jobs/{j}") for j in rec["job_ids"]]
+        jobs = [http_json("GET", f"{base}/v1/jobs/{j}") for j in rec["job_ids"]]
     finally:
         for p in procs:
             stop(p)

@@ -51,10 +51,14 @@ def _positions(qpos: np.ndarray) -> O.BodyStates:
     return O.body_states(qpos, np.zeros((len(qpos), H.QVEL_SIZE)))
 
 
+def foot_corner_arms(bs: O.BodyStates) -> np.ndarray:
+    """Both feet's box corners relative to each foot body, in world axes, (T, 2, 8, 3)."""
+    return np.matmul(foot_box_corners(), bs.rot[:, list(H.FOOT_BODY_IDS)].transpose(0, 1, 3, 2))
+
+
 def foot_corner_positions(bs: O.BodyStates) -> np.ndarray:
     """World positions of both feet's box corners, (T, 2, 8, 3)."""
-    feet = list(H.FOOT_BODY_IDS)
-    return bs.pos[:, feet, None, :] + np.matmul(foot_box_corners(), bs.rot[:, feet].transpose(0, 1, 3, 2))
+    return bs.pos[:, list(H.FOOT_BODY_IDS), None, :] + foot_corner_arms(bs)
 
 
 def contact_slides(corners: np.ndarray, dt: float) -> np.ndarray:

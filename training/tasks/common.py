@@ -64,10 +64,10 @@ def foot_slip_term(bs, contact_m: float = CORNER_CONTACT, scale: float = SLIP_SC
     frame steps. Its skating figure counts corners within 2 cm sliding faster than
     0.1 m/s, so `contact_m` 0.02 and `scale` 0.1 penalise exactly that (the defaults
     are the shipped policy's term)."""
-    from simulation.motion_quality import foot_box_corners
+    from simulation.motion_quality import foot_corner_arms
 
     feet = list(H.FOOT_BODY_IDS)
-    arm = np.matmul(foot_box_corners(), bs.rot[:, feet].transpose(0, 1, 3, 2))  # (N, 2, 8, 3): R @ corner
+    arm = foot_corner_arms(bs)  # (N, 2, 8, 3)
     height = bs.pos[:, feet][:, :, None, 2] + arm[..., 2]
     vel = bs.linvel[:, feet][:, :, None, :] + np.cross(bs.angvel[:, feet][:, :, None, :], arm)
     on = height < contact_m
