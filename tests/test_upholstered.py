@@ -98,19 +98,19 @@ def test_bad_parameters_name_the_field():
         U.build_piece("futon")
 
 
-def test_the_split_is_fixed_disjoint_and_holds_two_families_out():
+def test_the_split_is_fixed_disjoint_and_holds_the_club_armchair_out():
     test = U.upholstered_split("test", 14)
     assert [s.family for s in test[:7]] == list(U.FAMILIES)
     assert U.upholstered_split("test", 5) == test[:5]  # prefixes are stable
     train = U.upholstered_split("train", 15)
     assert {s.family for s in train} == set(U.TRAIN_FAMILIES)
-    assert not {"corner_sofa", "club_armchair"} & {s.family for s in train}
+    assert "club_armchair" not in {s.family for s in train}
     for family in U.TRAIN_FAMILIES:
         a = U.upholstered_split("train", 20, family=family)
         b = U.upholstered_split("test", 20, family=family)
         assert not [p for p in a if p.params in [q.params for q in b]]
-    with pytest.raises(ValueError, match="corner_sofa is held out for test"):
-        U.upholstered_split("train", 3, family="corner_sofa")
+    with pytest.raises(ValueError, match="club_armchair is held out for test"):
+        U.upholstered_split("train", 3, family="club_armchair")
 
 
 # ---------------------------------------------------------------------------

@@ -25,11 +25,12 @@ from training.evaluate import _model_path, _start_trials, follow_task, interacti
 
 
 def rollout_qpos(task_name: str, policy, trials: int, seed: int, seconds: float,
-                 front_start: bool = False, seated_db: str | None = None, handover_db: str | None = None):
+                 front_start: bool = False, seated_db: str | None = None, handover_db: str | None = None,
+                 family: str | None = None):
     """(env, qpos per step (steps, trials, nq), per-trial end step); `front_start`,
-    `seated_db` and `handover_db` as for the eval (training.evaluate)."""
+    `seated_db`, `handover_db` and `family` as for the eval (training.evaluate)."""
     task = follow_task(seconds, handover_db) if task_name == "follow" else interaction_task(
-        task_name, seconds, front_start=front_start, seated_db=seated_db)
+        task_name, seconds, front_start=front_start, seated_db=seated_db, family=family)
     if task_name != "follow":
         task.assignment_seed += seed
     env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
@@ -49,17 +50,18 @@ def render_policy(task_name: str, out: Path, trials: int = 2, seed: int = 11, se
                   columns: int = 8, model: str | None = None, window: tuple[float, float] | None = None,
                   front_start: bool = False, seated_db: str | None = None, kind: str | None = None,
                   start: str | None = None, handover_db: str | None = None,
-                  reference: str | None = None) -> Path:
+                  reference: str | None = None, family: str | None = None) -> Path:
     """`window` (start, span) in seconds: frames from that stretch only (e.g. a
     gait cycle at 15 frames a second) instead of the whole episode. `kind`
     (chair, stool, sofa) and `start` (sit: front, side, behind, as the eval's
     breakdown names them): only trials of that object kind and start side, picked
-    from 16 times as many held-out trials."""
+    from 16 times as many held-out trials. `family`: that family's held-out objects
+    only, every place a trial object (as `interscene eval --family`)."""
     seconds = seconds or (12.0 if task_name == "follow" else 6.0)
     policy = open_policy(task_name, _model_path(task_name, model), threads=2)
     picky = task_name != "follow" and (kind or start)
     env, qpos, end = rollout_qpos(task_name, policy, trials * 16 if picky else trials, seed, seconds,
-                                  front_start, seated_db, handover_db)
+                                  front_start, seated_db, handover_db, family)
     chosen = np.arange(trials)
     if picky:
         from training.evaluate import start_sides
@@ -127,6 +129,8 @@ def main(argv: list[str] | None = None) -> int:
                    help="follow: start from these get-up hand-over states, stand and walk away")
     p.add_argument("--kind", choices=["chair", "stool", "sofa"], default=None,
                    help="sit/getup: only trials on this kind of object")
+    p.add_argument("--family", default=None,
+                   help="sit/getup: only this family's held-out objects (as for interscene eval --family)")
     p.add_argument("--start", choices=["front", "side", "behind"], default=None,
                    help="sit: only trials that start on this side of the seat")
     p.add_argument("--reference", default=None, metavar="CLIP",
@@ -136,7 +140,7 @@ def main(argv: list[str] | None = None) -> int:
     print(render_policy(a.task, Path(a.out), a.trials, a.seed, a.seconds, columns=a.columns, model=a.model,
                         window=tuple(a.window) if a.window else None, front_start=a.front,
                         seated_db=a.seated_db, kind=a.kind, start=a.start, handover_db=a.handover_db,
-                        reference=a.reference))
+                        reference=a.reference, family=a.family))
     return 0
 
 

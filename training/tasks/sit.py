@@ -405,7 +405,7 @@ class SitTask:
     # The procedural kinds (simulation.furniture.KINDS) the objects are drawn from, and
     # the upholstered families (simulation.upholstered.FAMILIES) joining them, every
     # place of a piece an object of its own (as with seat_places); the train split has
-    # no corner sofas or club armchairs (U.TEST_ONLY_FAMILIES). `pieces_per_family`
+    # no club armchairs (U.TEST_ONLY_FAMILIES). `pieces_per_family`
     # None: as many as objects_per_kind.
     kinds: tuple[str, ...] = F.KINDS
     families: tuple[str, ...] = ()
