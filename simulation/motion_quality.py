@@ -61,17 +61,23 @@ def foot_corner_positions(bs: O.BodyStates) -> np.ndarray:
     return bs.pos[:, list(H.FOOT_BODY_IDS), None, :] + foot_corner_arms(bs)
 
 
-def contact_slides(corners: np.ndarray, dt: float) -> np.ndarray:
-    """Horizontal speeds of the lowest corner of each foot over its contact pairs."""
+def contact_pairs(corners: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The contact pairs of both feet: (frame t, foot, horizontal speed of the
+    foot's lowest corner from t to t+1), each an array over the pairs."""
     if len(corners) < 2:
-        return np.zeros(0)
+        return np.zeros(0, int), np.zeros(0, int), np.zeros(0)
     lowest = np.argmin(corners[..., 2], axis=2)  # (T, 2)
     t, f = np.meshgrid(np.arange(len(corners) - 1), np.arange(2), indexing="ij")
     c = lowest[:-1]
     now, nxt = corners[t, f, c], corners[t + 1, f, c]  # (T-1, 2, 3): the same corner
     pair = (now[..., 2] < CONTACT_M) & (nxt[..., 2] < CONTACT_M)
     speed = np.linalg.norm(nxt[..., :2] - now[..., :2], axis=-1) / dt
-    return speed[pair]
+    return t[pair], f[pair], speed[pair]
+
+
+def contact_slides(corners: np.ndarray, dt: float) -> np.ndarray:
+    """Horizontal speeds of the lowest corner of each foot over its contact pairs."""
+    return contact_pairs(corners, dt)[2]
 
 
 def _walking(bs: O.BodyStates, qpos: np.ndarray, dt: float) -> dict:

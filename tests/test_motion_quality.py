@@ -95,3 +95,16 @@ def test_style_score_recipe_reads_half_for_the_same_motion_and_one_for_another()
     assert abs(classifier_auc(a[:1000], b[:1000], a[1000:], b[1000:]) - 0.5) < 0.06
     shifted = b + np.r_[1.5, np.zeros(65)]
     assert classifier_auc(a[:1000], shifted[:1000], a[1000:], shifted[1000:]) > 0.8
+
+
+def test_skating_phases_split_the_same_contact_pairs_by_what_the_body_does():
+    from training.analysis.skating_phases import skating_phases
+
+    still = _standing(40)
+    glide = _standing(40)
+    glide[:, 0] += 0.5 * DT * np.arange(40)  # a walking-speed glide on flat feet: every pair skates
+    table = skating_phases([still, glide], DT)
+    assert table["skating_ratio"] == MQ.motion_quality([still, glide], DT)["skating_ratio"] == 0.5
+    assert table["walking"] == {"share_of_pairs": 0.5, "skating_within": 1.0, "share_of_skating": 1.0}
+    assert table["still"]["skating_within"] == 0.0 and table["turning in place"]["share_of_pairs"] == 0.0
+    assert table["foot flat"]["share_of_pairs"] == 1.0

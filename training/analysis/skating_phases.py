@@ -1,0 +1,96 @@
+"""Where the feet skate: the eval's contact pairs (simulation.motion_quality, the
+same definition as the skating figure) split by what the body is doing.
+
+    python -m training.analysis.skating_phases sit [--model models/sit.onnx] [--trials 128] [--json]
+
+For each group: its share of all contact pairs, the share of its pairs that skate
+(over 0.1 m/s), and its share of all the skating pairs. Phases by the root:
+walking (horizontal speed over motion_quality.MOVING_SPEED), turning in place
+(slower, yaw rate over TURN_RATE), still. Feet: flat (at least FLAT_CORNERS of the
+foot box's 8 corners within FLAT_M of the floor) or touching down / lifting off
+(fewer: an edge or a corner low, the rest of the sole in the air).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+
+import numpy as np
+
+from simulation import humanoid as H
+from simulation import motion_quality as MQ
+
+TURN_RATE = 0.5  # rad/s of root yaw: turning in place
+FLAT_M = 0.005
+FLAT_CORNERS = 3  # a flat sole has its 4 bottom corners down; 3 allows a slight roll
+
+
+def _yaw(qpos: np.ndarray) -> np.ndarray:
+    w, x, y, z = qpos[:, 3], qpos[:, 4], qpos[:, 5], qpos[:, 6]
+    return np.unwrap(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
+
+
+def pair_table(sequences, dt: float) -> dict[str, np.ndarray]:
+    """Per contact pair of all sequences: its slide and what root and foot did."""
+    cols: dict[str, list] = {"slide": [], "root_speed": [], "yaw_rate": [], "flat": []}
+    for qpos in sequences:
+        qpos = np.asarray(qpos, dtype=np.float64)
+        if len(qpos) < 2:
+            continue
+        corners = MQ.foot_corner_positions(MQ._positions(qpos))
+        t, foot, slide = MQ.contact_pairs(corners, dt)
+        root_speed = np.linalg.norm(np.diff(qpos[:, :2], axis=0), axis=1) / dt
+        yaw_rate = np.abs(np.diff(_yaw(qpos))) / dt
+        flat = (corners[:-1, :, :, 2] < FLAT_M).sum(-1) >= FLAT_CORNERS  # (T-1, 2)
+        cols["slide"].append(slide)
+        cols["root_speed"].append(root_speed[t])
+        cols["yaw_rate"].append(yaw_rate[t])
+        cols["flat"].append(flat[t, foot])
+    return {k: np.concatenate(v) if v else np.zeros(0) for k, v in cols.items()}
+
+
+def skating_phases(sequences, dt: float) -> dict:
+    pairs = pair_table(sequences, dt)
+    skate = pairs["slide"] > MQ.SKATE_SPEED
+    walking = pairs["root_speed"] > MQ.MOVING_SPEED
+    turning = ~walking & (pairs["yaw_rate"] > TURN_RATE)
+    groups = {"walking": walking, "turning in place": turning, "still": ~walking & ~turning,
+              "foot flat": pairs["flat"], "foot touching down or lifting off": ~pairs["flat"]}
+    out = {"contact_pairs": int(skate.size), "skating_ratio": round(float(skate.mean()), 4) if skate.size else None}
+    for name, m in groups.items():
+        out[name] = {"share_of_pairs": round(float(m.mean()), 4) if m.size else None,
+                     "skating_within": round(float(skate[m].mean()), 4) if m.any() else None,
+                     "share_of_skating": round(float((skate & m).sum() / max(1, skate.sum())), 4)}
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    from training.evaluate import _model_path, eval_follow, eval_interaction
+    from worker.policy import open_policy
+
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("task", choices=("follow", "sit", "getup"))
+    p.add_argument("--model", default=None)
+    p.add_argument("--trials", type=int, default=128)
+    p.add_argument("--seed", type=int, default=11)
+    p.add_argument("--seated-db", default=None, help="getup: start from these seated states")
+    p.add_argument("--json", action="store_true")
+    a = p.parse_args(argv)
+    policy = open_policy(a.task, _model_path(a.task, a.model), threads=2)
+    result = (eval_follow(policy, a.trials, a.seed, keep_sequences=True) if a.task == "follow"
+              else eval_interaction(policy, a.task, a.trials, a.seed, keep_sequences=True, seated_db=a.seated_db))
+    table = {"task": a.task, "trials": a.trials, **skating_phases(result["sequences"], H.CONTROL_DT)}
+    if a.json:
+        print(json.dumps(table))
+        return 0
+    print(f"{a.task}: {table['contact_pairs']} contact pairs, skating {table['skating_ratio']}")
+    print(f"{'':36s} {'of pairs':>9s} {'skating':>9s} {'of skating':>11s}")
+    for name, row in table.items():
+        if isinstance(row, dict):
+            print(f"{name:36s} {row['share_of_pairs']:9.3f} {row['skating_within'] or 0:9.3f} "
+                  f"{row['share_of_skating']:11.3f}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
