@@ -8,7 +8,8 @@ For each group: its share of all contact pairs, the share of its pairs that skat
 walking (horizontal speed over motion_quality.MOVING_SPEED), turning in place
 (slower, yaw rate over TURN_RATE), still. Feet: flat (at least FLAT_CORNERS of the
 foot box's 8 corners within FLAT_M of the floor) or touching down / lifting off
-(fewer: an edge or a corner low, the rest of the sole in the air).
+(fewer: an edge or a corner low, the rest of the sole in the air). The task's
+reference clips get the same table (their floor), as the eval's figures do.
 """
 from __future__ import annotations
 
@@ -65,7 +66,8 @@ def skating_phases(sequences, dt: float) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from training.evaluate import _model_path, eval_follow, eval_interaction
+    from training.evaluate import REFERENCE_TAGS, _model_path, eval_follow, eval_interaction
+    from training.motion_lib import MotionLibrary
     from worker.policy import open_policy
 
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -79,16 +81,21 @@ def main(argv: list[str] | None = None) -> int:
     policy = open_policy(a.task, _model_path(a.task, a.model), threads=2)
     result = (eval_follow(policy, a.trials, a.seed, keep_sequences=True) if a.task == "follow"
               else eval_interaction(policy, a.task, a.trials, a.seed, keep_sequences=True, seated_db=a.seated_db))
-    table = {"task": a.task, "trials": a.trials, **skating_phases(result["sequences"], H.CONTROL_DT)}
+    clips = MotionLibrary.from_dir(tags=(REFERENCE_TAGS[a.task],)).motions
+    table = {"task": a.task, "trials": a.trials, **skating_phases(result["sequences"], H.CONTROL_DT),
+             "reference": skating_phases([m.qpos for m in clips], 1.0 / clips[0].fps)}
     if a.json:
         print(json.dumps(table))
         return 0
-    print(f"{a.task}: {table['contact_pairs']} contact pairs, skating {table['skating_ratio']}")
-    print(f"{'':36s} {'of pairs':>9s} {'skating':>9s} {'of skating':>11s}")
+    ref = table["reference"]
+    print(f"{a.task}: {table['contact_pairs']} contact pairs, skating {table['skating_ratio']} "
+          f"(reference clips {ref['skating_ratio']})")
+    print(f"{'policy / reference':36s} {'of pairs':>13s} {'skating':>13s} {'of skating':>13s}")
     for name, row in table.items():
-        if isinstance(row, dict):
-            print(f"{name:36s} {row['share_of_pairs']:9.3f} {row['skating_within'] or 0:9.3f} "
-                  f"{row['share_of_skating']:11.3f}")
+        if isinstance(row, dict) and name != "reference":
+            cells = [f"{row[k] or 0:.3f} / {ref[name][k] or 0:.3f}"
+                     for k in ("share_of_pairs", "skating_within", "share_of_skating")]
+            print(f"{name:36s} " + " ".join(f"{c:>13s}" for c in cells))
     return 0
 
 
