@@ -371,32 +371,33 @@ def place_goal_frame(obj_pos: np.ndarray, obj_yaw: float, corners: np.ndarray, w
                      whole_yaw: float, place_center: np.ndarray, place_yaw: float, place_front_offset: float
                      ) -> tuple[np.ndarray, float, np.ndarray]:
     """The object as `object_goal` shows it for a sit on one place of a multi-seat
-    object: a sofa-like box as wide (across the whole seat) as the object, moved and
-    turned so that its middle is the place, and cut off just past the place's front
-    edge. The sit and get-up policies were trained on plain sofas sat on in the
-    middle: a place is sat on as the middle of such a sofa, and a chaise's long seat
-    or an L's other run (beyond the front edge) is left out of the box. On a plain
-    sofa the box is the bounding box moved sideways. The physics keeps the real
-    object. Returns (position (3,), yaw (rad), corners (8, 3): x fastest along the
-    place's facing, then its left, then z), world."""
+    object: a sofa-like box, as wide as the object is across the place's facing and
+    centred on the place, cut off just past the place's front edge. The sit and
+    get-up policies were trained on plain sofas sat on in the middle: a place is sat
+    on as the middle of such a sofa. A chaise's long seat or an L's other run (beyond
+    the front edge) is left out of the box; their width to one side only widens it
+    on both (a box off-centre from the place drew the sit 0.2-0.4 m sideways on chaise
+    and corner sofas, session 21). On a plain sofa the box is the bounding box moved
+    sideways. The physics keeps the real object. Returns (position (3,), yaw (rad),
+    corners (8, 3): x fastest along the place's facing, then its left, then z), world."""
     turn = float(place_yaw) - float(whole_yaw)
     c, s = math.cos(turn), math.sin(turn)
     corners = np.asarray(corners, float)
-    whole_left = np.array([-math.sin(whole_yaw), math.cos(whole_yaw)])
     facing = np.array([math.cos(place_yaw), math.sin(place_yaw)])
     left = np.array([-facing[1], facing[0]])
-    across = (corners[:, :2] - np.asarray(whole_center, float)[:2]) @ whole_left
-    along = (corners[:, :2] - np.asarray(place_center, float)[:2]) @ facing
+    rel = corners[:, :2] - np.asarray(place_center, float)[:2]
+    half_width = 0.5 * float(np.ptp(rel @ left))
+    along = rel @ facing
     u = (along.min(), min(along.max(), float(place_front_offset) + PLACE_BOX_FRONT_MARGIN))
     box = np.array([[uu, vv, zz] for zz in (corners[:, 2].min(), corners[:, 2].max())
-                    for vv in (across.min(), across.max()) for uu in u])
+                    for vv in (-half_width, half_width) for uu in u])
     world = np.empty_like(box)
     world[:, :2] = np.asarray(place_center, float)[:2] + box[:, :1] * facing + box[:, 1:2] * left
     world[:, 2] = box[:, 2]
     pos = np.array(obj_pos, dtype=float)
-    rel = pos[:2] - np.asarray(whole_center, float)[:2]
-    pos[0] = c * rel[0] - s * rel[1] + float(place_center[0])
-    pos[1] = s * rel[0] + c * rel[1] + float(place_center[1])
+    moved = pos[:2] - np.asarray(whole_center, float)[:2]
+    pos[0] = c * moved[0] - s * moved[1] + float(place_center[0])
+    pos[1] = s * moved[0] + c * moved[1] + float(place_center[1])
     return pos, float(obj_yaw) + turn, world
 
 

@@ -147,15 +147,24 @@ def test_place_goal_frame_moves_the_whole_seat_onto_the_place():
     _, _, moved = place_goal_frame(np.zeros(3), 0.0, long, np.zeros(3), 0.0, np.array([0.0, -0.3, 0.4]), 0.0, 0.4)
     np.testing.assert_allclose(moved[:, 0], np.tile([-0.4, 0.45], 4), atol=1e-12)
     np.testing.assert_allclose(moved[:, 1], np.tile([-1.3, -1.3, 0.7, 0.7], 2), atol=1e-12)
-    # a corner sofa's place on its other run, facing +y from (1, -1): the box turns with it
-    pos, yaw, moved = place_goal_frame(np.zeros(3), 0.0, corners, np.zeros(3), 0.0, np.array([1.0, -1.0, 0.4]),
-                                       np.pi / 2, 0.4)
-    np.testing.assert_allclose(pos, [1.0, -1.0, 0.0], atol=1e-12)
-    assert yaw == pytest.approx(np.pi / 2)
-    facing, left = np.array([0.0, 1.0]), np.array([-1.0, 0.0])
-    rel = moved[:, :2] - [1.0, -1.0]
-    np.testing.assert_allclose(rel @ facing, np.tile([0.0, 0.45], 4), atol=1e-12)  # from the back run to the front
-    np.testing.assert_allclose(rel @ left, np.tile([-1.0, -1.0, 1.0, 1.0], 2), atol=1e-12)
+    # a chaise on one side (the bounding box 0.7 m wider to the left): the box is as
+    # wide, but centred on the place
+    wide = long.copy()
+    wide[wide[:, 1] > 0, 1] = 1.7
+    _, _, moved = place_goal_frame(np.zeros(3), 0.0, wide, np.zeros(3), 0.0, np.array([0.0, -0.3, 0.4]), 0.0, 0.4)
+    np.testing.assert_allclose(moved[:, 1], np.tile([-1.65, -1.65, 1.05, 1.05], 2), atol=1e-12)
+    # an L (main run along y facing +x, the other run out along +x at y > 0), a place
+    # on the other run at (1.2, 0.6) facing -y: the box turns with it and spans the
+    # L's extent along x, centred on the place
+    ell = np.array([[x, y, z] for z in (0.0, 0.8) for y in (-1.0, 1.0) for x in (-0.4, 2.0)])
+    pos, yaw, moved = place_goal_frame(np.zeros(3), 0.0, ell, np.zeros(3), 0.0, np.array([1.2, 0.6, 0.4]),
+                                       -np.pi / 2, 0.4)
+    np.testing.assert_allclose(pos, [1.2, 0.6, 0.0], atol=1e-12)
+    assert yaw == pytest.approx(-np.pi / 2)
+    facing, left = np.array([0.0, -1.0]), np.array([1.0, 0.0])
+    rel = moved[:, :2] - [1.2, 0.6]
+    np.testing.assert_allclose(rel @ facing, np.tile([-0.4, 0.45], 4), atol=1e-12)  # from the back to the front
+    np.testing.assert_allclose(rel @ left, np.tile([-1.2, -1.2, 1.2, 1.2], 2), atol=1e-12)
 
 
 @pytest.mark.parametrize("place", [0, 1, 2])
