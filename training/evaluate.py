@@ -6,6 +6,7 @@ line printed is one JSON object with the task's figures.
 """
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import time
@@ -164,6 +165,33 @@ def eval_follow(policy, trials: int, seed: int, seconds: float = 20.0, handover_
             "mean_error_m": round(float(err_sum.sum() / max(err_n.sum(), 1)), 4),
             "fall_rate": round(float(fell.mean()), 4), **motion_figures("follow", recorder),
             **({"sequences": recorder.sequences()} if keep_sequences else {})}
+
+
+def analysis_parser(description: str) -> argparse.ArgumentParser:
+    """The command line of a motion analysis over an eval's rollouts (training.analysis)."""
+    p = argparse.ArgumentParser(description=description)
+    p.add_argument("task", choices=("follow", "sit", "getup"))
+    p.add_argument("--model", default=None, help="ONNX policy (default: the shipped one)")
+    p.add_argument("--trials", type=int, default=128)
+    p.add_argument("--seed", type=int, default=11)
+    p.add_argument("--seated-db", default=None, help="getup: start from these seated states")
+    p.add_argument("--json", action="store_true")
+    return p
+
+
+def rollouts_beside_reference(task_name: str, model: str | None, trials: int, seed: int,
+                              seated_db: str | None = None) -> tuple[dict, list]:
+    """The eval of `task_name`'s policy (`model`, default the shipped one) with every
+    trial's frames kept (the result's "sequences") and the task's reference clips:
+    what the motion analyses compare."""
+    from training.motion_lib import MotionLibrary
+
+    policy = open_policy(task_name, _model_path(task_name, model), threads=2)
+    if task_name == "follow":
+        result = eval_follow(policy, trials, seed, keep_sequences=True)
+    else:
+        result = eval_interaction(policy, task_name, trials, seed, seated_db=seated_db, keep_sequences=True)
+    return result, MotionLibrary.from_dir(tags=(REFERENCE_TAGS[task_name],)).motions
 
 
 def _max_object_penetration(env, state) -> np.ndarray:

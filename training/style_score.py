@@ -137,17 +137,10 @@ def style_cli(task: str, policy_path, trials: int = 1024, seed: int = 11, as_jso
               seated_db: str | None = None) -> int:
     import time
 
-    from training.evaluate import REFERENCE_TAGS, eval_follow, eval_interaction
-    from worker.policy import open_policy
-    from training.motion_lib import MotionLibrary
+    from training.evaluate import rollouts_beside_reference
 
     t0 = time.time()
-    policy = open_policy(task, policy_path, threads=2)
-    if task == "follow":
-        result = eval_follow(policy, trials, seed, keep_sequences=True)
-    else:
-        result = eval_interaction(policy, task, trials, seed, seated_db=seated_db, keep_sequences=True)
-    clips = MotionLibrary.from_dir(tags=(REFERENCE_TAGS[task],)).motions
+    result, clips = rollouts_beside_reference(task, policy_path, trials, seed, seated_db)
     if any(abs(1.0 / c.fps - H.CONTROL_DT) > 1e-6 for c in clips):
         raise SystemExit("the reference clips are not at the control rate: resample them first")
     out = {"task": task, "trials": trials, "seed": seed,

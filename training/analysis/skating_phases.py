@@ -13,7 +13,6 @@ reference clips get the same table (their floor), as the eval's figures do.
 """
 from __future__ import annotations
 
-import argparse
 import json
 
 import numpy as np
@@ -66,22 +65,10 @@ def skating_phases(sequences, dt: float) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from training.evaluate import REFERENCE_TAGS, _model_path, eval_follow, eval_interaction
-    from training.motion_lib import MotionLibrary
-    from worker.policy import open_policy
+    from training.evaluate import analysis_parser, rollouts_beside_reference
 
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("task", choices=("follow", "sit", "getup"))
-    p.add_argument("--model", default=None)
-    p.add_argument("--trials", type=int, default=128)
-    p.add_argument("--seed", type=int, default=11)
-    p.add_argument("--seated-db", default=None, help="getup: start from these seated states")
-    p.add_argument("--json", action="store_true")
-    a = p.parse_args(argv)
-    policy = open_policy(a.task, _model_path(a.task, a.model), threads=2)
-    result = (eval_follow(policy, a.trials, a.seed, keep_sequences=True) if a.task == "follow"
-              else eval_interaction(policy, a.task, a.trials, a.seed, keep_sequences=True, seated_db=a.seated_db))
-    clips = MotionLibrary.from_dir(tags=(REFERENCE_TAGS[a.task],)).motions
+    a = analysis_parser(__doc__.split("\n\n")[0]).parse_args(argv)
+    result, clips = rollouts_beside_reference(a.task, a.model, a.trials, a.seed, a.seated_db)
     table = {"task": a.task, "trials": a.trials, **skating_phases(result["sequences"], H.CONTROL_DT),
              "reference": skating_phases([m.qpos for m in clips], 1.0 / clips[0].fps)}
     if a.json:

@@ -8,7 +8,6 @@ reference clips; one near 0.5 carries nothing the classifier can use.
 """
 from __future__ import annotations
 
-import argparse
 import json
 
 import numpy as np
@@ -33,23 +32,12 @@ def feature_groups() -> dict[str, np.ndarray]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from training.evaluate import REFERENCE_TAGS, _model_path, eval_follow, eval_interaction
-    from training.motion_lib import MotionLibrary
+    from training.evaluate import analysis_parser, rollouts_beside_reference
     from training.style_score import STYLE_SEED, classifier_auc, style_datasets
-    from worker.policy import open_policy
 
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("task", choices=("follow", "sit", "getup"))
-    p.add_argument("--model", default=None)
-    p.add_argument("--trials", type=int, default=128)
-    p.add_argument("--seed", type=int, default=11)
-    p.add_argument("--json", action="store_true")
-    a = p.parse_args(argv)
-    policy = open_policy(a.task, _model_path(a.task, a.model), threads=2)
-    result = (eval_follow(policy, a.trials, a.seed, keep_sequences=True) if a.task == "follow"
-              else eval_interaction(policy, a.task, a.trials, a.seed, keep_sequences=True))
+    a = analysis_parser(__doc__.split("\n\n")[0]).parse_args(argv)
+    result, clips = rollouts_beside_reference(a.task, a.model, a.trials, a.seed, a.seated_db)
     seqs = result["sequences"]
-    clips = MotionLibrary.from_dir(tags=(REFERENCE_TAGS[a.task],)).motions
     ref_train, pol_train, ref_test, pol_test = style_datasets([m.qpos for m in clips], seqs, H.CONTROL_DT,
                                                                 np.random.default_rng(STYLE_SEED))
     rows = {"all features": round(classifier_auc(ref_train, pol_train, ref_test, pol_test), 4)}
