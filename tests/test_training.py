@@ -793,6 +793,35 @@ def test_handover_eval_runs_sit_get_up_and_walk_away_through_the_pipeline():
     assert set(out["failed_at"]) <= {"walk_to_seat", "sit", "getup", "stand", "walk_away", "other"}
 
 
+def test_handover_eval_on_a_family_sits_on_a_chosen_seat_of_a_held_out_mesh_piece():
+    """--family: the object is a test piece sent as a mesh, the sit names one of its
+    seats, the start and the walk-away point lie outside its footprint, and the
+    sit step's figures come from the service's metrics."""
+    import base64
+    import io
+
+    import trimesh
+
+    from simulation import upholstered as U
+    from simulation.furniture import pose_points
+    from training.analysis.handover_eval import family_trial_job, handover_eval
+
+    for i in range(6):
+        scene, instruction, where = family_trial_job(i, 11, "corner_sofa")
+        obj = scene.objects[0]
+        assert obj.kind == "mesh" and where in ("centre", "off_centre", "turned")
+        piece = U.upholstered_split("test", 10, family="corner_sofa")[i].build()
+        assert 0 <= instruction.actions[0].seat < len(piece.seats)
+        mesh = trimesh.load(io.BytesIO(base64.b64decode(obj.mesh.data)), file_type="obj", force="mesh")
+        xy = pose_points(np.asarray(mesh.vertices), list(obj.pose.position), obj.pose.yaw_deg)[:, :2]
+        for p in (np.array(scene.character.position), np.array(instruction.actions[1].position)):
+            assert np.min(np.linalg.norm(xy - p, axis=1)) > 1.0
+    out = handover_eval(2, 11, family="cushion_sofa")
+    assert out["family"] == "cushion_sofa" and out["sit"]["reached"] <= 2
+    assert out["sit"]["success_rate"] >= out["success_rate"]
+    assert sum(out["failed_at"].values()) == len(out["failures"]) == round(2 * (1 - out["success_rate"]))
+
+
 def test_iet_settle_speed_counts_only_the_settled_steps_within_the_radius():
     """With `iet_settle_speed` a root on the target that still moves faster than the
     threshold does not advance the IET count; a still one does, and ends the episode

@@ -754,7 +754,6 @@ class Scheduler:
         self.planner = planner
         self.hold_k = int(round(hold_s / DT))
         self.sit_settle_k = int(round(sit_settle_s / DT))
-        # read at construction, so an experiment can set the module's value
         self.getup_settle_k = int(round((GETUP_SETTLE_S if getup_settle_s is None else getup_settle_s) / DT))
         self.runs = [StepRun(s) for s in self.steps]
         self.index = -1

@@ -1,6 +1,7 @@
 """Sit, get up and walk away, through the service's own pipeline.
 
-    python -m training.analysis.handover_eval --trials 150 --seed 11 [--models DIR] [--getup-settle S] [--json]
+    python -m training.analysis.handover_eval --trials 150 --seed 11 [--models DIR] [--json]
+    python -m training.analysis.handover_eval --family corner_sofa --trials 256 --seed 11 --json
 
 The policy evals (training.evaluate) score each policy alone; the service chains
 them, and a chain fails where one policy hands the character to the next in a
@@ -11,6 +12,14 @@ random yaw, the character standing 1.5-3.5 m away at a random bearing and headin
 and the instruction "sit on it, then walk to a point 2.5 m from it" at a random
 bearing (the scheduler inserts the get-up). Reported: the chain's success and, for
 the trials that failed, which step failed (walk to the seat, sit, get up, stand, walk away).
+
+With `--family F` the object is a held-out piece of an upholstered family
+(simulation.upholstered's test split, the policy evals' pieces) sent as an OBJ mesh
+object, as a user's would be, and the sit is on one of its seats at random
+(`"seat": n`); the character starts 1.5-3.5 m out from the piece's footprint along
+a random bearing and walks to a point 1.5 m out from it. Reported besides: the sit step's success, time
+from the hand-over, error against the chosen seat and penetration, as the service
+measures them (metrics.json's steps), by how that seat stands to the piece's main one.
 """
 from __future__ import annotations
 
@@ -28,6 +37,51 @@ from services.schemas import Instruction, JobOptions, Scene
 
 ROOM = 8.0  # m, square planning bounds with the object at their centre
 OBJECTS_PER_KIND = 10  # the evaluation's test objects (training.evaluate uses the same)
+FAMILY_ROOM = 14.0  # m: a 3.2 m corner sofa with 3.5 m of floor round it
+
+
+def _clear_of(half: np.ndarray, direction: np.ndarray, margin: float) -> float:
+    """How far from a box's centre, along unit `direction` (the box's own frame),
+    a point `margin` m outside its footprint of half-extents `half` lies."""
+    return float(min(h / abs(d) for h, d in zip(half, direction) if abs(d) > 1e-9)) + margin
+
+
+def family_trial_job(i: int, seed: int, family: str) -> tuple[Scene, Instruction, str]:
+    """Trial `i` on a held-out piece of upholstered `family`: scene, instruction
+    ("sit on seat n of it, walk away") and which seat ("centre", "off_centre" or
+    "turned", as the policy evals break places down)."""
+    from simulation import upholstered as U
+    from simulation.furniture import pose_points
+
+    rng = np.random.default_rng([seed, i, 1])
+    piece = U.upholstered_split("test", OBJECTS_PER_KIND, family=family)[i % OBJECTS_PER_KIND].build()
+    lo, hi = piece.visual.bounds[0, :2], piece.visual.bounds[1, :2]
+    half, middle = (hi - lo) / 2, (hi + lo) / 2
+    yaw = float(rng.uniform(-180.0, 180.0))
+    centre = np.array([FAMILY_ROOM / 2, FAMILY_ROOM / 2])
+    # the object frame's origin (under the main seat) placed so the footprint's middle is the room's centre
+    position = centre - pose_points(np.array([[*middle, 0.0]]), [0.0, 0.0, 0.0], yaw)[0, :2]
+
+    def clear_point(margin_lo: float, margin_hi: float) -> np.ndarray:
+        bearing = rng.uniform(-math.pi, math.pi)
+        local = np.array([math.cos(bearing - math.radians(yaw)), math.sin(bearing - math.radians(yaw))])
+        r = _clear_of(half, local, rng.uniform(margin_lo, margin_hi))
+        return centre + r * np.array([math.cos(bearing), math.sin(bearing)])
+
+    start, away = clear_point(1.5, 3.5), clear_point(1.5, 1.5)
+    seat = int(rng.integers(len(piece.seats)))
+    place = piece.seats[seat]
+    turned = abs(((place.facing_yaw_deg - piece.seat.facing_yaw_deg) + 180.0) % 360.0 - 180.0) > 1.0
+    offset = np.hypot(place.center[0] - piece.seat.center[0], place.center[1] - piece.seat.center[1])
+    where = "turned" if turned else ("off_centre" if offset > 0.05 else "centre")
+    scene = Scene.model_validate({
+        "objects": [U.mesh_object(piece, "seat", position=[float(position[0]), float(position[1]), 0.0], yaw_deg=yaw)],
+        "character": {"position": [float(start[0]), float(start[1])], "yaw_deg": float(rng.uniform(-180.0, 180.0))},
+        "bounds": {"min": [0.0, 0.0], "max": [FAMILY_ROOM, FAMILY_ROOM]}})
+    instruction = Instruction.model_validate({"actions": [
+        {"do": "sit", "object": "seat", "seat": seat},
+        {"do": "walk_to", "position": [float(away[0]), float(away[1])]}]})
+    return scene, instruction, where
 
 
 def trial_job(i: int, seed: int) -> tuple[Scene, Instruction, str]:
@@ -69,28 +123,54 @@ def failed_step(metrics: dict) -> str | None:
     return "other"
 
 
-def handover_eval(trials: int, seed: int, models_dir: str | None = None) -> dict:
+def _sit_step(metrics: dict) -> dict | None:
+    return next((st for st in metrics.get("steps") or [] if st.get("kind") == "sit"), None)
+
+
+def handover_eval(trials: int, seed: int, models_dir: str | None = None, family: str | None = None) -> dict:
     from worker.pipeline import run_job
     from worker.policy import PolicySet
 
     policies = PolicySet.load(models_dir or "models")
     fails: Counter = Counter()
-    by_kind: dict[str, list[bool]] = {k: [] for k in F.KINDS}
+    groups: dict[str, list[bool]] = {}
+    sits: list[dict] = []
     falls = 0
     failures = []
     for i in range(trials):
-        scene, instruction, kind = trial_job(i, seed)
+        scene, instruction, group = trial_job(i, seed) if family is None else family_trial_job(i, seed, family)
         result = run_job(scene, instruction, JobOptions(formats=["json"]), policies=policies)
         where = failed_step(result.metrics)
-        by_kind[kind].append(where is None)
+        groups.setdefault(group, []).append(where is None)
         falls += bool(result.metrics.get("fell"))
+        sit = _sit_step(result.metrics)
+        if sit is not None and sit.get("status") is not None:
+            sits.append({**sit, "group": group})
         if where is not None:
             fails[where] += 1
-            failures.append({"trial": i, "kind": kind, "failed_at": where, "reason": result.error})
-    ok = sum(sum(v) for v in by_kind.values())
-    return {"trials": trials, "success_rate": round(ok / max(trials, 1), 4), "fall_rate": round(falls / max(trials, 1), 4),
-            "failed_at": dict(fails), "by_kind": {k: round(float(np.mean(v)), 4) for k, v in by_kind.items() if v},
-            "failures": failures}
+            failures.append({"trial": i, "seat" if family else "kind": group, "failed_at": where, "reason": result.error})
+    ok = sum(sum(v) for v in groups.values())
+    out = {"trials": trials, "success_rate": round(ok / max(trials, 1), 4), "fall_rate": round(falls / max(trials, 1), 4),
+           "failed_at": dict(fails), ("by_seat" if family else "by_kind"): {k: round(float(np.mean(v)), 4)
+                                                                             for k, v in sorted(groups.items())}}
+    if family is not None:
+        out = {"family": family, **out, "sit": _sit_figures(sits, trials)}
+    return {**out, "failures": failures}
+
+
+def _sit_figures(sits: list[dict], trials: int) -> dict:
+    """The service's sit steps as the sit eval's figures: success over all trials (a
+    chain that never reached its sit counts as a miss), and over the successful
+    ones mean time from the hand-over, error against the chosen seat, and the
+    deepest penetration of any sit."""
+    done = [st for st in sits if st.get("success")]
+    def mean(key: str, scale: float = 1.0) -> float | None:
+        return round(float(np.mean([st[key] for st in done])) * scale, 3) if done else None
+    return {"success_rate": round(len(done) / max(trials, 1), 4), "reached": len(sits),
+            "time_s": mean("duration_s"), "error_mm": mean("final_root_target_distance_m", 1000.0),
+            "max_penetration_m": round(max((st.get("max_penetration_m") or 0.0 for st in sits), default=0.0), 4),
+            "by_seat": {g: round(float(np.mean([bool(st.get("success")) for st in sits if st["group"] == g])), 4)
+                        for g in sorted({st["group"] for st in sits})}}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -98,15 +178,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--trials", type=int, default=150)
     p.add_argument("--seed", type=int, default=11)
     p.add_argument("--models", default=None, help="models folder (default: models/)")
-    p.add_argument("--getup-settle", type=float, default=None,
-                   help="seconds the get-up holds inside its radius before the walk (default: the scheduler's)")
+    p.add_argument("--family", default=None, help="a held-out upholstered family (simulation.upholstered.FAMILIES)")
     p.add_argument("--json", action="store_true")
     a = p.parse_args(argv)
-    if a.getup_settle is not None:
-        from worker import scheduler
-
-        scheduler.GETUP_SETTLE_S = a.getup_settle
-    out = handover_eval(a.trials, a.seed, a.models)
+    out = handover_eval(a.trials, a.seed, a.models, a.family)
     print(json.dumps(out) if a.json else "\n".join(f"{k}: {v}" for k, v in out.items()))
     return 0
 
