@@ -807,11 +807,12 @@ def test_handover_eval_on_a_family_sits_on_a_chosen_seat_of_a_held_out_mesh_piec
     from training.analysis.handover_eval import family_trial_job, handover_eval
 
     for i in range(6):
-        scene, instruction, where = family_trial_job(i, 11, "corner_sofa")
+        scene, instruction, where, height = family_trial_job(i, 11, "corner_sofa")
         obj = scene.objects[0]
         assert obj.kind == "mesh" and where in ("centre", "off_centre", "turned")
         piece = U.upholstered_split("test", 10, family="corner_sofa")[i].build()
         assert 0 <= instruction.actions[0].seat < len(piece.seats)
+        assert height == piece.seats[instruction.actions[0].seat].height
         mesh = trimesh.load(io.BytesIO(base64.b64decode(obj.mesh.data)), file_type="obj", force="mesh")
         xy = pose_points(np.asarray(mesh.vertices), list(obj.pose.position), obj.pose.yaw_deg)[:, :2]
         for p in (np.array(scene.character.position), np.array(instruction.actions[1].position)):

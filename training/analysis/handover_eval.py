@@ -11,7 +11,8 @@ checkpoint: the walk after a get-up spun round and fell). Each trial here is one
 random yaw, the character standing 1.5-3.5 m away at a random bearing and heading,
 and the instruction "sit on it, then walk to a point 2.5 m from it" at a random
 bearing (the scheduler inserts the get-up). Reported: the chain's success and, for
-the trials that failed, which step failed (walk to the seat, sit, get up, stand, walk away).
+the trials that failed, which step failed (walk to the seat, sit, get up, stand, walk away;
+"refused": the job would be a 422 at submit).
 
 With `--family F` the object is a held-out piece of an upholstered family
 (simulation.upholstered's test split, the policy evals' pieces) sent as an OBJ mesh
@@ -38,6 +39,7 @@ from services.schemas import Instruction, JobOptions, Scene
 ROOM = 8.0  # m, square planning bounds with the object at their centre
 OBJECTS_PER_KIND = 10  # the evaluation's test objects (training.evaluate uses the same)
 FAMILY_ROOM = 14.0  # m: a 3.2 m corner sofa with 3.5 m of floor round it
+HEIGHT_BINS = (0.0, 0.35, 0.40, 0.45, 1.0)  # m, the family sit figures by seat height (0.35: the procedural lowest)
 
 
 def _clear_of(half: np.ndarray, direction: np.ndarray, margin: float) -> float:
@@ -46,10 +48,10 @@ def _clear_of(half: np.ndarray, direction: np.ndarray, margin: float) -> float:
     return float(min(h / abs(d) for h, d in zip(half, direction) if abs(d) > 1e-9)) + margin
 
 
-def family_trial_job(i: int, seed: int, family: str) -> tuple[Scene, Instruction, str]:
+def family_trial_job(i: int, seed: int, family: str) -> tuple[Scene, Instruction, str, float]:
     """Trial `i` on a held-out piece of upholstered `family`: scene, instruction
-    ("sit on seat n of it, walk away") and which seat ("centre", "off_centre" or
-    "turned", as the policy evals break places down)."""
+    ("sit on seat n of it, walk away"), which seat ("centre", "off_centre" or
+    "turned", as the policy evals break places down) and its height."""
     from simulation import upholstered as U
     from simulation.furniture import pose_points
 
@@ -81,7 +83,11 @@ def family_trial_job(i: int, seed: int, family: str) -> tuple[Scene, Instruction
     instruction = Instruction.model_validate({"actions": [
         {"do": "sit", "object": "seat", "seat": seat},
         {"do": "walk_to", "position": [float(away[0]), float(away[1])]}]})
-    return scene, instruction, where
+    return scene, instruction, where, float(place.height)
+
+
+def seat_height_bin(height: float) -> str:
+    return next(f"{lo:.2f}-{hi:.2f} m" for lo, hi in zip(HEIGHT_BINS, HEIGHT_BINS[1:]) if height < hi)
 
 
 def trial_job(i: int, seed: int) -> tuple[Scene, Instruction, str]:
@@ -128,6 +134,7 @@ def _sit_step(metrics: dict) -> dict | None:
 
 
 def handover_eval(trials: int, seed: int, models_dir: str | None = None, family: str | None = None) -> dict:
+    from services.errors import InputError
     from worker.pipeline import run_job
     from worker.policy import PolicySet
 
@@ -138,17 +145,29 @@ def handover_eval(trials: int, seed: int, models_dir: str | None = None, family:
     falls = 0
     failures = []
     for i in range(trials):
-        scene, instruction, group = trial_job(i, seed) if family is None else family_trial_job(i, seed, family)
-        result = run_job(scene, instruction, JobOptions(formats=["json"]), policies=policies)
+        if family is None:
+            scene, instruction, group = trial_job(i, seed)
+            height = None
+        else:
+            scene, instruction, group, height = family_trial_job(i, seed, family)
+        try:
+            result = run_job(scene, instruction, JobOptions(formats=["json"]), policies=policies)
+        except InputError as exc:  # what the API answers with a 422 at submit
+            groups.setdefault(group, []).append(False)
+            fails["refused"] += 1
+            failures.append({"trial": i, "seat" if family else "kind": group, "failed_at": "refused",
+                             "reason": exc.msg, **({"seat_height_m": round(height, 3)} if height is not None else {})})
+            continue
         where = failed_step(result.metrics)
         groups.setdefault(group, []).append(where is None)
         falls += bool(result.metrics.get("fell"))
         sit = _sit_step(result.metrics)
         if sit is not None and sit.get("status") is not None:
-            sits.append({**sit, "group": group})
+            sits.append({**sit, "group": group, "height": height})
         if where is not None:
             fails[where] += 1
-            failures.append({"trial": i, "seat" if family else "kind": group, "failed_at": where, "reason": result.error})
+            failures.append({"trial": i, "seat" if family else "kind": group, "failed_at": where, "reason": result.error,
+                             **({"seat_height_m": round(height, 3)} if height is not None else {})})
     ok = sum(sum(v) for v in groups.values())
     out = {"trials": trials, "success_rate": round(ok / max(trials, 1), 4), "fall_rate": round(falls / max(trials, 1), 4),
            "failed_at": dict(fails), ("by_seat" if family else "by_kind"): {k: round(float(np.mean(v)), 4)
@@ -164,13 +183,18 @@ def _sit_figures(sits: list[dict], trials: int) -> dict:
     ones mean time from the hand-over, error against the chosen seat, and the
     deepest penetration of any sit."""
     done = [st for st in sits if st.get("success")]
+
     def mean(key: str, scale: float = 1.0) -> float | None:
         return round(float(np.mean([st[key] for st in done])) * scale, 3) if done else None
+
+    def rates(label) -> dict:
+        groups = sorted({label(st) for st in sits})
+        return {g: round(float(np.mean([bool(st.get("success")) for st in sits if label(st) == g])), 4) for g in groups}
+
     return {"success_rate": round(len(done) / max(trials, 1), 4), "reached": len(sits),
             "time_s": mean("duration_s"), "error_mm": mean("final_root_target_distance_m", 1000.0),
             "max_penetration_m": round(max((st.get("max_penetration_m") or 0.0 for st in sits), default=0.0), 4),
-            "by_seat": {g: round(float(np.mean([bool(st.get("success")) for st in sits if st["group"] == g])), 4)
-                        for g in sorted({st["group"] for st in sits})}}
+            "by_seat": rates(lambda st: st["group"]), "by_height": rates(lambda st: seat_height_bin(st["height"]))}
 
 
 def main(argv: list[str] | None = None) -> int:
