@@ -77,6 +77,12 @@ RANGES: dict[str, dict[str, Any]] = {
 # meshes are held to these (simulation.meshes).
 TRAINED_SEAT_HEIGHTS: tuple[float, float] = (min(r["seat_height"][0] for r in RANGES.values()),
                                              max(r["seat_height"][1] for r in RANGES.values()))
+# The seat heights the service accepts on a user's mesh: the trained range, and below
+# it the upholstered families' low seats (simulation.upholstered: club armchairs from
+# 0.30 m, cushion sofas from 0.32 m), on which the shipped sit and get-up were
+# measured through the service (`python -m training.analysis.handover_eval --family F`;
+# docs/training-log.md, "Sessions 21-22").
+SUPPORTED_SEAT_HEIGHTS: tuple[float, float] = (0.30, TRAINED_SEAT_HEIGHTS[1])
 TRAINED_SEAT_DEPTH_MAX: float = max(r["seat_depth"][1] for r in RANGES.values())
 TRAINED_SINGLE_SEAT_WIDTH_MAX: float = max(RANGES[k]["seat_width"][1] for k in ("chair", "stool"))
 
@@ -559,7 +565,8 @@ def furniture_split(split: Literal["train", "test"], count: int, seed_base: int 
 
 
 __all__ = [
-    "KINDS", "RANGES", "LIMITS", "SIT_TARGET_OFFSET", "TRAINED_SEAT_HEIGHTS", "TRAINED_SEAT_DEPTH_MAX",
+    "KINDS", "RANGES", "LIMITS", "SIT_TARGET_OFFSET", "TRAINED_SEAT_HEIGHTS", "SUPPORTED_SEAT_HEIGHTS",
+    "TRAINED_SEAT_DEPTH_MAX",
     "TRAINED_SINGLE_SEAT_WIDTH_MAX", "FurnitureDims", "Part", "Seat", "Furniture",
     "FurnitureSample", "default_dims", "dims_from_spec", "dims_problems", "build_furniture",
     "random_furniture", "furniture_split", "split_rng", "as_rng", "convex_hull_2d", "pose_points", "yaw_quat",

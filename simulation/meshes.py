@@ -24,8 +24,8 @@ the mesh (and a given seat) so its lowest vertex is on the floor.
 
 Seats are searched relative to the floor (`find_seat_layout`: the whole seat and
 every place on it, one per cushion of a sofa, each facing its own way on an
-L-shaped one), and a seat is only accepted where the sit policy was trained
-(`seat_problem`: heights from simulation.furniture.TRAINED_SEAT_HEIGHTS; a backless
+L-shaped one), and a seat is only accepted where the sit policy works
+(`seat_problem`: heights from simulation.furniture.SUPPORTED_SEAT_HEIGHTS; a backless
 top deeper and wider than any trained seat is a table). Results are memoised
 in-process by mesh content and placement.
 
@@ -547,9 +547,9 @@ def seat_problem(seat: Seat, floor_z: float = 0.0, *, backed: bool | None = None
                 f"{h:.2f} m with no back or arms; no seat the sit policy was trained on is deeper than "
                 f"{F.TRAINED_SEAT_DEPTH_MAX:.2f} m, nor one person's seat wider than "
                 f"{F.TRAINED_SINGLE_SEAT_WIDTH_MAX:.2f} m (give \"seat\" explicitly to sit on it anyway)")
-    lo, hi = F.TRAINED_SEAT_HEIGHTS
+    lo, hi = F.SUPPORTED_SEAT_HEIGHTS
     if not lo - SEAT_HEIGHT_TOL <= h <= hi + SEAT_HEIGHT_TOL:
-        return (f"the seat is {h:.2f} m above the floor; the sit policy was trained on seats "
+        return (f"the seat is {h:.2f} m above the floor; the sit and get-up policies work on seats "
                 f"{lo:.2f}-{hi:.2f} m high (check the scale, pose z and up_axis)")
     return None
 

@@ -20,6 +20,7 @@ from PIL import Image
 
 from simulation import furniture as F
 from simulation import meshes as M
+from simulation import upholstered as U
 from simulation.clip import Clip
 
 with warnings.catch_warnings():
@@ -316,20 +317,32 @@ def test_tables_are_not_seats(client):
     assert r.status_code == 200 and r.json()["meshes"][0]["seat"]["source"] == "given"
     # not on the dining table: 0.74 m is above the trained heights
     (err,) = detail(validate(client, {**dining, "seat": {"position": [0.0, 0.0, 0.74]}}))
-    assert err["loc"] == ["scene", "objects", 0, "seat", "position"] and "0.35-0.60 m" in err["msg"]
+    assert err["loc"] == ["scene", "objects", 0, "seat", "position"] and "0.30-0.60 m" in err["msg"]
 
 
-def test_seat_heights_are_the_trained_ones(client):
-    lo, hi = F.TRAINED_SEAT_HEIGHTS
-    assert (lo, hi) == (min(r["seat_height"][0] for r in F.RANGES.values()),
-                        max(r["seat_height"][1] for r in F.RANGES.values()))
-    for h, ok in ((lo, True), (hi, True), (lo - 0.03, False), (hi + 0.05, False)):
+def test_seat_heights_are_the_trained_ones_and_the_low_upholstered_ones(client):
+    """Accepted: the procedural training range, and below it down to the lowest
+    upholstered seats the policies were measured on (a 0.32 m chair passes)."""
+    trained_lo, trained_hi = F.TRAINED_SEAT_HEIGHTS
+    assert (trained_lo, trained_hi) == (min(r["seat_height"][0] for r in F.RANGES.values()),
+                                        max(r["seat_height"][1] for r in F.RANGES.values()))
+    lo, hi = F.SUPPORTED_SEAT_HEIGHTS
+    assert lo < trained_lo and hi == trained_hi
+    assert lo <= min(U.random_params("club_armchair", k)["seat_height"] for k in range(200))
+    for h, ok in ((lo, True), (0.32, True), (hi, True), (hi + 0.05, False)):
         r = validate(client, mesh_object(source(chair(seat_h=h), "stl")))
         if ok:
             assert r.status_code == 200, (h, r.text)
         else:
             (err,) = detail(r)
             assert f"{lo:.2f}-{hi:.2f} m high" in err["msg"] and err["loc"] == ["scene", "objects", 0, "mesh"]
+    # lower than that, the seat search itself starts at the lowest accepted height
+    assert M.SEAT_BAND[0] >= lo - M.SEAT_HEIGHT_TOL
+    low = chair(seat_h=lo - 0.03)
+    r = validate(client, mesh_object(source(low, "stl")), IDLE)
+    assert r.status_code == 200 and "no seat surface found" in r.json()["meshes"][0]["seat_error"]
+    (err,) = detail(validate(client, mesh_object(source(low, "stl"), seat={"position": [0.0, 0.0, lo - 0.03]})))
+    assert f"{lo:.2f}-{hi:.2f} m high" in err["msg"] and err["loc"] == ["scene", "objects", 0, "seat", "position"]
 
 
 def test_a_chair_at_a_table_sits_on_the_chair():
