@@ -2,6 +2,7 @@
 
     python -m training.analysis.handover_eval --trials 150 --seed 11 [--models DIR] [--json]
     python -m training.analysis.handover_eval --family corner_sofa --trials 256 --seed 11 --json
+    python -m training.analysis.handover_eval --family club_armchair --seat-height 0.30 --trials 40 --json
 
 The policy evals (training.evaluate) score each policy alone; the service chains
 them, and a chain fails where one policy hands the character to the next in a
@@ -48,15 +49,18 @@ def _clear_of(half: np.ndarray, direction: np.ndarray, margin: float) -> float:
     return float(min(h / abs(d) for h, d in zip(half, direction) if abs(d) > 1e-9)) + margin
 
 
-def family_trial_job(i: int, seed: int, family: str) -> tuple[Scene, Instruction, str, float]:
-    """Trial `i` on a held-out piece of upholstered `family`: scene, instruction
-    ("sit on seat n of it, walk away"), which seat ("centre", "off_centre" or
-    "turned", as the policy evals break places down) and its height."""
+def family_trial_job(i: int, seed: int, family: str,
+                     seat_height: float | None = None) -> tuple[Scene, Instruction, str, float]:
+    """Trial `i` on a held-out piece of upholstered `family` (its seat top moved to
+    `seat_height` when given): scene, instruction ("sit on seat n of it, walk
+    away"), which seat ("centre", "off_centre" or "turned", as the policy evals
+    break places down) and its height."""
     from simulation import upholstered as U
     from simulation.furniture import pose_points
 
     rng = np.random.default_rng([seed, i, 1])
-    piece = U.upholstered_split("test", OBJECTS_PER_KIND, family=family)[i % OBJECTS_PER_KIND].build()
+    sample = U.upholstered_split("test", OBJECTS_PER_KIND, family=family)[i % OBJECTS_PER_KIND]
+    piece = U.build_piece(family, {**sample.params, **({} if seat_height is None else {"seat_height": seat_height})})
     lo, hi = piece.visual.bounds[0, :2], piece.visual.bounds[1, :2]
     half, middle = (hi - lo) / 2, (hi + lo) / 2
     yaw = float(rng.uniform(-180.0, 180.0))
@@ -133,7 +137,8 @@ def _sit_step(metrics: dict) -> dict | None:
     return next((st for st in metrics.get("steps") or [] if st.get("kind") == "sit"), None)
 
 
-def handover_eval(trials: int, seed: int, models_dir: str | None = None, family: str | None = None) -> dict:
+def handover_eval(trials: int, seed: int, models_dir: str | None = None, family: str | None = None,
+                  seat_height: float | None = None) -> dict:
     from services.errors import InputError
     from worker.pipeline import run_job
     from worker.policy import PolicySet
@@ -149,7 +154,7 @@ def handover_eval(trials: int, seed: int, models_dir: str | None = None, family:
             scene, instruction, group = trial_job(i, seed)
             height = None
         else:
-            scene, instruction, group, height = family_trial_job(i, seed, family)
+            scene, instruction, group, height = family_trial_job(i, seed, family, seat_height)
         try:
             result = run_job(scene, instruction, JobOptions(formats=["json"]), policies=policies)
         except InputError as exc:  # what the API answers with a 422 at submit
@@ -203,9 +208,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=11)
     p.add_argument("--models", default=None, help="models folder (default: models/)")
     p.add_argument("--family", default=None, help="a held-out upholstered family (simulation.upholstered.FAMILIES)")
+    p.add_argument("--seat-height", type=float, default=None,
+                   help="--family: every piece with its seat top at this height (m)")
     p.add_argument("--json", action="store_true")
     a = p.parse_args(argv)
-    out = handover_eval(a.trials, a.seed, a.models, a.family)
+    out = handover_eval(a.trials, a.seed, a.models, a.family, a.seat_height)
     print(json.dumps(out) if a.json else "\n".join(f"{k}: {v}" for k, v in out.items()))
     return 0
 
