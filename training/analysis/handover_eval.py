@@ -81,11 +81,11 @@ def family_trial_job(i: int, seed: int, family: str,
     offset = np.hypot(place.center[0] - piece.seat.center[0], place.center[1] - piece.seat.center[1])
     where = "turned" if turned else ("off_centre" if offset > 0.05 else "centre")
     scene = Scene.model_validate({
-        "objects": [U.mesh_object(piece, "seat", position=[float(position[0]), float(position[1]), 0.0], yaw_deg=yaw)],
+        "objects": [U.mesh_object(piece, "piece", position=[float(position[0]), float(position[1]), 0.0], yaw_deg=yaw)],
         "character": {"position": [float(start[0]), float(start[1])], "yaw_deg": float(rng.uniform(-180.0, 180.0))},
         "bounds": {"min": [0.0, 0.0], "max": [FAMILY_ROOM, FAMILY_ROOM]}})
     instruction = Instruction.model_validate({"actions": [
-        {"do": "sit", "object": "seat", "seat": seat},
+        {"do": "sit", "object": "piece", "seat": seat},
         {"do": "walk_to", "position": [float(away[0]), float(away[1])]}]})
     return scene, instruction, where, float(place.height)
 
