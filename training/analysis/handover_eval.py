@@ -19,9 +19,10 @@ With `--family F` the object is a held-out piece of an upholstered family
 (simulation.upholstered's test split, the policy evals' pieces) sent as an OBJ mesh
 object, as a user's would be, and the sit is on one of its seats at random
 (`"seat": n`); the character starts 1.5-3.5 m out from the piece's footprint along
-a random bearing and walks to a point 1.5 m out from it. Reported besides: the sit step's success, time
-from the hand-over, error against the chosen seat and penetration, as the service
-measures them (metrics.json's steps), by how that seat stands to the piece's main one.
+a random bearing and walks to a point 1.5 m out from it. Reported besides: the sit
+step's success, time from the hand-over, error against the chosen seat and
+penetration, as the service measures them (metrics.json's steps), by how that seat
+stands to the piece's main one and by its height.
 """
 from __future__ import annotations
 
@@ -91,7 +92,8 @@ def family_trial_job(i: int, seed: int, family: str,
 
 
 def seat_height_bin(height: float) -> str:
-    return next(f"{lo:.2f}-{hi:.2f} m" for lo, hi in zip(HEIGHT_BINS, HEIGHT_BINS[1:]) if height < hi)
+    lo, hi = next((lo, hi) for lo, hi in zip(HEIGHT_BINS, HEIGHT_BINS[1:]) if height < hi or hi == HEIGHT_BINS[-1])
+    return f"{lo:.2f}-{hi:.2f} m"
 
 
 def trial_job(i: int, seed: int) -> tuple[Scene, Instruction, str]:
@@ -157,21 +159,18 @@ def handover_eval(trials: int, seed: int, models_dir: str | None = None, family:
             scene, instruction, group, height = family_trial_job(i, seed, family, seat_height)
         try:
             result = run_job(scene, instruction, JobOptions(formats=["json"]), policies=policies)
+            where, reason = failed_step(result.metrics), result.error
         except InputError as exc:  # what the API answers with a 422 at submit
-            groups.setdefault(group, []).append(False)
-            fails["refused"] += 1
-            failures.append({"trial": i, "seat" if family else "kind": group, "failed_at": "refused",
-                             "reason": exc.msg, **({"seat_height_m": round(height, 3)} if height is not None else {})})
-            continue
-        where = failed_step(result.metrics)
+            result, where, reason = None, "refused", exc.msg
         groups.setdefault(group, []).append(where is None)
-        falls += bool(result.metrics.get("fell"))
-        sit = _sit_step(result.metrics)
-        if sit is not None and sit.get("status") is not None:
-            sits.append({**sit, "group": group, "height": height})
+        if result is not None:
+            falls += bool(result.metrics.get("fell"))
+            sit = _sit_step(result.metrics)
+            if sit is not None and sit.get("status") is not None:
+                sits.append({**sit, "group": group, "height": height})
         if where is not None:
             fails[where] += 1
-            failures.append({"trial": i, "seat" if family else "kind": group, "failed_at": where, "reason": result.error,
+            failures.append({"trial": i, "seat" if family else "kind": group, "failed_at": where, "reason": reason,
                              **({"seat_height_m": round(height, 3)} if height is not None else {})})
     ok = sum(sum(v) for v in groups.values())
     out = {"trials": trials, "success_rate": round(ok / max(trials, 1), 4), "fall_rate": round(falls / max(trials, 1), 4),
