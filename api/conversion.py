@@ -13,6 +13,8 @@ import asyncio
 import logging
 import multiprocessing
 import os
+import threading
+import time
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 
@@ -24,6 +26,7 @@ from services.storage import Storage, get_storage, result_name
 log = logging.getLogger("interscene.api")
 
 RENDER_NICENESS = 10  # below the API's own work: status reads and submits come first
+PARENT_POLL_S = 1.0  # how often the render child checks that the API process is still there
 
 _child_storage: Storage | None = None
 
@@ -55,8 +58,18 @@ def convert_stored_clip(storage: Storage, job_id: str, prefix: str, src_fmt: str
     return None
 
 
-def _start_child(settings: Settings) -> None:
+def _exit_with_parent(parent_pid: int, poll_s: float = PARENT_POLL_S) -> None:
+    # A pool worker blocks on its call queue, whose write end it holds itself, so a
+    # parent killed outright (SIGKILL, out of memory) never wakes it: it would sit
+    # there for good, orphaned, holding its memory.
+    while os.getppid() == parent_pid:
+        time.sleep(poll_s)
+    os._exit(0)
+
+
+def _start_child(settings: Settings, parent_pid: int) -> None:
     global _child_storage
+    threading.Thread(target=_exit_with_parent, args=(parent_pid,), name="exit-with-parent", daemon=True).start()
     os.nice(RENDER_NICENESS)
     _child_storage = get_storage(settings)
 
@@ -78,7 +91,7 @@ class ClipConverter:
         if self._pool is None:
             # spawn, not fork: the API process runs threads and an event loop.
             self._pool = ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("spawn"),
-                                             initializer=_start_child, initargs=(self.settings,))
+                                             initializer=_start_child, initargs=(self.settings, os.getpid()))
         return self._pool
 
     async def convert(self, storage: Storage, job_id: str, prefix: str, src_fmt: str, fmt: str, name: str,

@@ -79,3 +79,39 @@ def test_a_render_process_that_dies_fails_that_request_and_the_next_render_works
     assert not storage.exists(JOB, "clip.noscene.mp4")
     _convert(converter, storage, "mp4", "clip.noscene.mp4")
     assert storage.exists(JOB, "clip.noscene.mp4")
+
+
+def _alive(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            return "\nState:\tZ" not in f.read()  # a zombie has exited; only its parent's reaping is left
+    except FileNotFoundError:
+        return False
+
+
+def test_the_render_process_exits_when_the_api_process_is_killed(stored, tmp_path):
+    """A render child outlives nothing: its API process SIGKILLed (out of memory, a
+    supervisor's kill), it exits within a few seconds instead of waiting forever."""
+    import subprocess
+    import sys
+
+    script = tmp_path / "api_process.py"
+    script.write_text(
+        "import os, signal\n"
+        "from api.conversion import ClipConverter\n"
+        "from services.config import Settings\n"
+        "if __name__ == '__main__':  # the spawned child imports this file too\n"
+        f"    converter = ClipConverter(Settings(storage_dir={str(tmp_path / 'results')!r}))\n"
+        "    print(converter._render_pool().submit(os.getpid).result(timeout=60), flush=True)\n"
+        "    os.kill(os.getpid(), signal.SIGKILL)\n")
+    repo = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    log = tmp_path / "api_process.log"
+    with open(log, "w") as f:  # a file, not a pipe: an orphaned child holding a pipe would hold up the read
+        code = subprocess.run([sys.executable, str(script)], stdout=f, stderr=subprocess.STDOUT, timeout=120,
+                              cwd=repo, env={**os.environ, "PYTHONPATH": repo}).returncode
+    assert code == -signal.SIGKILL, log.read_text()
+    child = int(log.read_text().split()[0])
+    deadline = time.monotonic() + 10
+    while _alive(child) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not _alive(child), f"the render process {child} outlived its API process"
