@@ -19,15 +19,11 @@ import numpy as np
 
 from simulation import humanoid as H
 from simulation import motion_quality as MQ
+from simulation import observations as O
 
 TURN_RATE = 0.5  # rad/s of root yaw: turning in place
 FLAT_M = 0.005
 FLAT_CORNERS = 3  # a flat sole has its 4 bottom corners down; 3 allows a slight roll
-
-
-def _yaw(qpos: np.ndarray) -> np.ndarray:
-    w, x, y, z = qpos[:, 3], qpos[:, 4], qpos[:, 5], qpos[:, 6]
-    return np.unwrap(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
 
 
 def pair_table(sequences, dt: float) -> dict[str, np.ndarray]:
@@ -37,10 +33,11 @@ def pair_table(sequences, dt: float) -> dict[str, np.ndarray]:
         qpos = np.asarray(qpos, dtype=np.float64)
         if len(qpos) < 2:
             continue
-        corners = MQ.foot_corner_positions(MQ._positions(qpos))
+        bs = MQ._positions(qpos)
+        corners = MQ.foot_corner_positions(bs)
         t, foot, slide = MQ.contact_pairs(corners, dt)
         root_speed = np.linalg.norm(np.diff(qpos[:, :2], axis=0), axis=1) / dt
-        yaw_rate = np.abs(np.diff(_yaw(qpos))) / dt
+        yaw_rate = np.abs(np.diff(np.unwrap(O.heading_yaw(bs.rot[:, 0])))) / dt
         flat = (corners[:-1, :, :, 2] < FLAT_M).sum(-1) >= FLAT_CORNERS  # (T-1, 2)
         cols["slide"].append(slide)
         cols["root_speed"].append(root_speed[t])
