@@ -1028,3 +1028,67 @@ def test_the_posture_term_s_height_is_the_walk_clips_root_height():
     clips = MotionLibrary.from_dir(tags=("locomotion",)).motions
     height = np.concatenate([m.qpos[:, 2] for m in clips]).mean()
     assert abs(height - REFERENCE_WALK_HEIGHT) < 0.005, height
+
+
+def _walk_route(route, start: np.ndarray, centre: np.ndarray, step: float = 0.05, steps: int = 400) -> np.ndarray:
+    """The points of a walk that takes `step`-long steps towards route(here)'s heading."""
+    here, path = start.astype(float), [start.astype(float)]
+    for _ in range(steps):
+        heading, _ = route(here[None])
+        to = heading[0] - here
+        here = here + step * to / max(np.linalg.norm(to), 1e-9)
+        path.append(here)
+        if np.linalg.norm(here - centre) < 0.1:
+            break
+    return np.array(path)
+
+
+def test_route_field_walks_round_a_chaise_deck_where_the_box_route_crosses_it():
+    """route_field on a held-out chaise sofa: from 16 bearings 3.5 m out, the walk down
+    the field reaches every place's centre and keeps 20 cm off every part until it is
+    within the seat's own entry corridor; approach_route's footprint box, for the
+    same starts, crosses some part on the way (what the field is for). In front of a
+    plain chair the field heads straight for the seat, its length the distance
+    (within the 8-connected grid's 8 %)."""
+    from planner.grid import polygon_distance
+    from simulation import upholstered as U
+    from training.tasks.route_field import RouteFields, part_polygons
+    from training.tasks.sit import ROUTE_CLEARANCE, SeatObject, approach_route, seat_frame_box
+
+    piece = U.upholstered_split("test", 1, family="chaise_sofa")[0].build()
+    objects = [SeatObject.at_origin(piece, place) for place in piece.seats]
+    fields = RouteFields.build(objects, ROUTE_CLEARANCE)
+    polygons = part_polygons(piece, np.zeros(3), 0.0)
+
+    def clearance(points):
+        return np.min([polygon_distance(points, p) for p in polygons], axis=0)
+
+    box_crossings = 0
+    for k, obj in enumerate(objects):
+        centre, facing, box = seat_frame_box(obj)
+        seat = obj.seat
+        for bearing in np.linspace(0, 2 * np.pi, 16, endpoint=False):
+            start = centre + 3.5 * np.array([np.cos(bearing), np.sin(bearing)])
+            path = _walk_route(lambda xy: fields.route(np.array([k]), xy, centre[None]), start, centre)
+            assert np.linalg.norm(path[-1] - centre) < 0.1, (k, bearing)
+            rel = path - centre
+            u, v = rel @ facing, rel @ np.array([-facing[1], facing[0]])
+            outside = ~((u <= seat.front_offset + 0.6) & (np.abs(v) <= seat.width / 2 + 0.1))
+            assert clearance(path[outside]).min() > 0.2, (k, bearing)
+            boxed = _walk_route(lambda xy: approach_route(xy, centre[None], facing[None], box[None],
+                                                          np.ones(1, bool)), start, centre)
+            rel = boxed - centre
+            u, v = rel @ facing, rel @ np.array([-facing[1], facing[0]])
+            outside = ~((u <= seat.front_offset + 0.6) & (np.abs(v) <= seat.width / 2 + 0.1))
+            box_crossings += bool(outside.any() and clearance(boxed[outside]).min() == 0.0)
+    assert box_crossings > 0
+
+    task = SitTask(objects_per_kind=1, clip_init_prob=0.0, route_reward=True, route_field=True)
+    assert task._fields.fields.shape[0] == len(task.objects)
+    k = next(i for i, o in enumerate(task.objects) if o.furniture.kind == "chair")
+    centre, facing, _ = seat_frame_box(task.objects[k])
+    ahead = centre + np.outer([1.0, 2.0, 3.0], facing)
+    heading, length = task._fields.route(np.full(3, k), ahead, np.tile(centre, (3, 1)))
+    to = (heading - ahead) / np.linalg.norm(heading - ahead, axis=1)[:, None]
+    assert np.allclose(to @ facing, -1.0, atol=0.02)
+    assert np.allclose(length, [1.0, 2.0, 3.0], rtol=0.08)

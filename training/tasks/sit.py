@@ -9,7 +9,8 @@ r_far = exp(-2 (1.5 - d.v_root)_+^2), r_near = exp(-10 ||target - x_root||^2), t
 target 10 cm above the seat-top centre. Interaction early termination (IET) ends an
 episode once the root has spent `iet_steps` steps within 20 cm of the target. With
 `route_reward`, d and the near/far distance follow the way round a chair's or sofa's
-back to its front (approach_route) instead of the straight line to the object.
+back to its front (approach_route) instead of the straight line to the object;
+with `route_field` as well, the way round each piece's own parts (route_field).
 """
 from __future__ import annotations
 
@@ -27,6 +28,7 @@ from simulation import upholstered as U
 from simulation.motion import Motion
 from training.tasks.common import (CORNER_CONTACT, HEAD, PELVIS, SLIP_SCALE, foot_slip_term, place_states,
                                    pose_term, root_term)
+from training.tasks.route_field import RouteFields
 
 SUCCESS_RADIUS = 0.2
 TARGET_SPEED = 1.5
@@ -361,6 +363,12 @@ class SitTask:
     # policy took from 88 % of the starts behind a sofa. In front of the seat the
     # two are the same.
     route_reward: bool = False
+    # With route_reward: the way round follows a walk-length field round the piece's
+    # own parts (training.tasks.route_field) instead of its footprint box. The box's
+    # front corner on a chaise or corner sofa is the far end of the deck or the
+    # other run, and the line from there to the seat crosses it: the session-22 sit
+    # fell on 0.45 of the side starts at held-out chaises (front starts: none).
+    route_field: bool = False
     # Weight of a horizontal precision term added within the near distance,
     # exp(-PRECISION_SCALE ||target_xy - root_xy||^2): r_near's kernel barely tells
     # 2 cm from 6 cm (0.996 against 0.965), and the session-9 policy sat 45 mm off
@@ -450,6 +458,7 @@ class SitTask:
         self._route = (np.array([c for c, _, _ in frames]), np.array([f for _, f, _ in frames]),
                        np.array([b for _, _, b in frames]),
                        np.array([o.furniture.kind not in UNWALLED_KINDS for o in self.objects]))
+        self._fields = RouteFields.build(self.objects, ROUTE_CLEARANCE) if self.route_field else None
 
     def _set_reference_clips(self, clips: list[Motion], tracked=lambda m: True) -> None:
         """The clips whose frames start episodes; for each start frame the pose term
@@ -767,6 +776,11 @@ class SitTask:
         if self.route_reward:
             k = task["obj_index"]
             heading_to, d_obj = approach_route(root[:, :2], *(a[k] for a in self._route))
+            if self._fields is not None:  # walled seats round their parts; stools still straight
+                walled = self._route[3][k]
+                field_to, field_d = self._fields.route(k, root[:, :2], self._route[0][k])
+                heading_to = np.where(walled[:, None], field_to, heading_to)
+                d_obj = np.where(walled, field_d, d_obj)
         else:
             heading_to = pos[:, :2]
             d_obj = np.linalg.norm(heading_to - root[:, :2], axis=1)
