@@ -1092,3 +1092,17 @@ def test_route_field_walks_round_a_chaise_deck_where_the_box_route_crosses_it():
     to = (heading - ahead) / np.linalg.norm(heading - ahead, axis=1)[:, None]
     assert np.allclose(to @ facing, -1.0, atol=0.02)
     assert np.allclose(length, [1.0, 2.0, 3.0], rtol=0.08)
+
+
+def test_walk_bound_of_the_sit_eval_goes_round_a_corner_sofa():
+    """training.analysis.walk_bound: the eval's walks round a corner sofa are no
+    shorter than the straight line, longest from behind, and take at least their
+    length less the success radius over the speed."""
+    from training.analysis.walk_bound import walk_bound
+
+    out = walk_bound("corner_sofa", trials=48, seed=11, speed=1.5)
+    assert out["walk_m"] >= out["straight_m"]
+    starts = out["by_start"]
+    assert starts["behind"]["walk_m"] > starts["behind"]["straight_m"] + 1.0
+    assert starts["behind"]["walk_m"] > starts["front"]["walk_m"]
+    assert out["walk_s"] >= (out["walk_m"] - 0.2) / 1.5 - 1e-6
