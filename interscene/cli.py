@@ -117,7 +117,7 @@ def _eval(args: argparse.Namespace) -> int:
         return eval_cli(task=args.task, trials=args.trials, seed=args.seed,
                         as_json=args.json, model=model, start_distance=args.start_distance,
                         front_start=args.front, seated_db=args.seated_db, handover_db=args.handover_db,
-                        seat_places=args.seat_places, family=args.family)
+                        seat_places=args.seat_places, family=args.family, target_offset=args.target_offset)
 
     if not args.checkpoint:
         return run(args.model)
@@ -240,6 +240,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seat-places", action="store_true",
                    help="sit, getup: every place of a held-out sofa (its cushions) is a trial object, "
                         "measured against that place")
+    p.add_argument("--target-offset", type=float, default=None, metavar="M",
+                   help="sit: the root target M metres above the seat top instead of the service's "
+                        "(simulation.furniture.SIT_TARGET_OFFSET; a policy trained with another task.target_offset)")
     p.add_argument("--family", default=None, metavar="FAMILY",
                    help="sit, getup: only this family's held-out objects: chair, stool or sofa (today's objects "
                         "of that kind), or an upholstered family of simulation.upholstered (cushion_sofa, loveseat, "

@@ -1106,3 +1106,37 @@ def test_walk_bound_of_the_sit_eval_goes_round_a_corner_sofa():
     assert starts["behind"]["walk_m"] > starts["behind"]["straight_m"] + 1.0
     assert starts["behind"]["walk_m"] > starts["front"]["walk_m"]
     assert out["walk_s"] >= (out["walk_m"] - 0.2) / 1.5 - 1e-6
+
+
+def test_feet_up_term_is_zero_standing_and_grows_as_the_feet_leave_the_floor():
+    """training.tasks.common.feet_up_term (the sit task's seated_feet_penalty): 0 for a
+    standing reference frame, (lift - 2 cm) / 8 cm for the same pose lifted, 1 beyond."""
+    from simulation import observations as O
+    from training.tasks.common import FEET_DOWN_M, FEET_UP_SCALE, feet_up_term
+
+    m = MotionLibrary.from_dir(tags=("idle",)).motions[0]
+    q, v = m.qpos[:1].copy(), m.qvel()[:1]
+    assert feet_up_term(O.body_states(q, v))[0] == pytest.approx(0.0, abs=1e-6)
+    lifted = np.repeat(q, 3, axis=0)
+    lifted[:, 2] += [0.05, 0.08, 0.3]
+    got = feet_up_term(O.body_states(lifted, np.repeat(v, 3, axis=0)))
+    want = np.clip((np.array([0.05, 0.08]) - FEET_DOWN_M) / FEET_UP_SCALE, 0, 1)
+    assert np.allclose(got[:2], want, atol=0.01) and got[2] == pytest.approx(1.0)
+
+
+def test_sit_target_offset_moves_the_target_and_the_eval_measures_against_it():
+    """SitTask.target_offset: every object's target that far above its seat-top
+    centre (the service's F.SIT_TARGET_OFFSET by default), and the demo goals
+    (the discriminator's conditioning) built with it."""
+    from simulation import furniture as F
+
+    default = SitTask(objects_per_kind=1, clip_init_prob=0.0)
+    low = SitTask(objects_per_kind=1, clip_init_prob=0.0, target_offset=0.05)
+    for a, b in zip(default.objects, low.objects):
+        top = a.seat.center[2]
+        assert a.target[2] == pytest.approx(top + F.SIT_TARGET_OFFSET)
+        assert b.target[2] == pytest.approx(top + 0.05)
+        assert np.allclose(a.target[:2], b.target[:2])
+    clip = default.clips[0]
+    goal_default, goal_low = default.demo_goals(clip), low.demo_goals(clip)
+    assert goal_default.shape == goal_low.shape and not np.allclose(goal_default, goal_low)

@@ -110,13 +110,14 @@ def family_objects(family: str | None) -> dict:
 
 def interaction_task(task_name: str, seconds: float, start_distance: tuple[float, float] = (1.0, 5.0),
                      front_start: bool = False, seated_db: str | None = None, seat_places: bool = False,
-                     family: str | None = None):
+                     family: str | None = None, target_offset: float | None = None):
     """Held-out sit / get-up trials: each a random test object (never trained on);
     sit trials start standing `start_distance` m from it (the issue's 1-5 m), or with
     `front_start` just in front of its seat at any heading (SitTask.front_start_m),
     where the service's walk hands over to the sit policy; with `seat_places` every
     place of a sofa is a trial object of its own, measured against that place; with
-    `family` the objects are that family's alone (`family_objects`). Get-up trials start from
+    `family` the objects are that family's alone (`family_objects`); `target_offset` (sit):
+the root target this far above the seat top instead of the service's. Get-up trials start from
     the seated clip frames aligned to the object or, with `seated_db`, from the sit
     policy's seated states on it (`python -m training.seated_poses --split test`)."""
     from training.tasks.sit import TEST_OBJECTS_PER_KIND, GetUpTask, SitTask
@@ -125,7 +126,8 @@ def interaction_task(task_name: str, seconds: float, start_distance: tuple[float
     if task_name == "sit":
         task = SitTask(split="test", objects_per_kind=TEST_OBJECTS_PER_KIND, iet_steps=None, clip_init_prob=0.0,
                        episode_s=seconds + 1.0, start_distance=tuple(start_distance),
-                       front_start_share=1.0 if front_start else 0.0, seat_places=seat_places, **objects)
+                       front_start_share=1.0 if front_start else 0.0, seat_places=seat_places, **objects,
+                       **({} if target_offset is None else {"target_offset": float(target_offset)}))
     else:
         task = GetUpTask(split="test", objects_per_kind=TEST_OBJECTS_PER_KIND, iet_steps=None, episode_s=seconds + 1.0,
                          seated_db=seated_db, seat_places=seat_places, **objects)
@@ -216,7 +218,8 @@ def _max_object_penetration(env, state) -> np.ndarray:
 def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: float = 10.0,
                      penetration_every: int = 5, start_distance: tuple[float, float] = (1.0, 5.0),
                      front_start: bool = False, seated_db: str | None = None,
-                     keep_sequences: bool = False, seat_places: bool = False, family: str | None = None) -> dict:
+                     keep_sequences: bool = False, seat_places: bool = False, family: str | None = None,
+                     target_offset: float | None = None) -> dict:
     """Sit: a random test object 1-5 m away at a random orientation, character standing.
     Get-up: a seated start on a test object. Success: root within 20 cm of the target,
     without a fall. A sit trial runs its full time (in the service the sit policy also
@@ -225,7 +228,8 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
     from training.tasks.sit import SUCCESS_RADIUS
     from worker import scheduler
 
-    task = interaction_task(task_name, seconds, start_distance, front_start, seated_db, seat_places, family)
+    task = interaction_task(task_name, seconds, start_distance, front_start, seated_db, seat_places, family,
+                            target_offset if task_name == "sit" else None)
     task.assignment_seed = EVAL_SEED_OFFSET + seed  # each trial: a random test object
     env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
     start_xy = state.qpos[:, :2].copy()
@@ -358,8 +362,10 @@ def _breakdown(task, obj_index, start_xy, final_offset, success, fell, first_suc
 def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = False,
              model: str | None = None, start_distance: tuple[float, float] | None = None,
              front_start: bool = False, seated_db: str | None = None, handover_db: str | None = None,
-             seat_places: bool = False, family: str | None = None) -> int:
+             seat_places: bool = False, family: str | None = None, target_offset: float | None = None) -> int:
     """`start_distance` (sit only): other standing distances than the issue's 1-5 m;
+    `target_offset` (sit only): the root target this far above the seat top (a policy
+    trained on another offset than the service's, SitTask.target_offset);
     `seat_places` (sit, get-up): every place of a sofa a trial object of its own;
     `family` (sit, get-up): one family's held-out objects only (`family_objects`);
     `front_start` (sit only): just in front of the seat, where the service starts
@@ -385,13 +391,15 @@ def eval_cli(task: str, trials: int = 1024, seed: int = 11, as_json: bool = Fals
                                   start_distance=tuple(start_distance or (1.0, 5.0)),
                                   front_start=front_start and task == "sit",
                                   seated_db=seated_db if task == "getup" else None, seat_places=seat_places,
-                                  family=family)
+                                  family=family, target_offset=target_offset)
         if seat_places:
             result["seat_places"] = True
         if family is not None:
             result["family"] = family
         if start_distance:
             result["start_distance_m"] = list(start_distance)
+        if target_offset is not None and task == "sit":
+            result["target_offset_m"] = float(target_offset)
         if front_start and task == "sit":
             result["start"] = "front"
         if seated_db and task == "getup":

@@ -57,6 +57,20 @@ POSTURE_SCALE = 0.02
 CORNER_CONTACT = 0.01  # a foot-box corner this close to the floor counts for the slip term
 
 
+FEET_DOWN_M = 0.02  # a foot whose lowest corner is this close to the floor is down (motion_quality's contact)
+FEET_UP_SCALE = 0.08  # m above that at which feet_up_term reaches 1
+
+
+def feet_up_term(bs, down_m: float = FEET_DOWN_M, scale: float = FEET_UP_SCALE) -> np.ndarray:
+    """(N,) in [0, 1]: how far the feet are off the floor, each foot's lowest
+    foot-box corner above `down_m`, over `scale`, clipped to 1, averaged over both feet."""
+    from simulation.motion_quality import foot_corner_arms
+
+    feet = list(H.FOOT_BODY_IDS)
+    lowest = (bs.pos[:, feet][:, :, None, 2] + foot_corner_arms(bs)[..., 2]).min(axis=2)  # (N, 2)
+    return np.clip((lowest - down_m) / scale, 0.0, 1.0).mean(axis=1)
+
+
 def foot_slip_term(bs, contact_m: float = CORNER_CONTACT, scale: float = SLIP_SCALE) -> np.ndarray:
     """(N,) in [0, 1): 1 - exp(-(s / scale)^2), s the mean horizontal speed of the
     foot-box corners within `contact_m` of the floor (0 when none is): the stance

@@ -6,9 +6,9 @@ heading (equivalent to randomising the object's pose, since every observation is
 the character's heading frame). Reward (the paper's): 0.7 r_near + 0.3 r_far while
 the root is farther than sqrt(0.5) m from the object, 0.7 r_near + 0.3 when nearer;
 r_far = exp(-2 (1.5 - d.v_root)_+^2), r_near = exp(-10 ||target - x_root||^2), the
-target 10 cm above the seat-top centre. Interaction early termination (IET) ends an
-episode once the root has spent `iet_steps` steps within 20 cm of the target. With
-`route_reward`, d and the near/far distance follow the way round a chair's or sofa's
+target 10 cm above the seat-top centre (`target_offset`). Interaction early
+termination (IET) ends an episode once the root has spent `iet_steps` steps within
+20 cm of the target. With `route_reward`, d and the near/far distance follow the way round a chair's or sofa's
 back to its front (approach_route) instead of the straight line to the object;
 with `route_field` as well, the way round each piece's own parts (route_field).
 """
@@ -26,8 +26,8 @@ from simulation import observations as O
 from simulation import scene_model as SM
 from simulation import upholstered as U
 from simulation.motion import Motion
-from training.tasks.common import (CORNER_CONTACT, HEAD, PELVIS, SLIP_SCALE, foot_slip_term, place_states,
-                                   pose_term, root_term)
+from training.tasks.common import (CORNER_CONTACT, HEAD, PELVIS, SLIP_SCALE, feet_up_term, foot_slip_term,
+                                   place_states, pose_term, root_term)
 from training.tasks.route_field import RouteFields
 
 SUCCESS_RADIUS = 0.2
@@ -113,7 +113,7 @@ class SeatObject:
     position: np.ndarray  # object frame origin in the world (floor under the seat centre)
     yaw: float  # radians
     bbox_corners: np.ndarray  # (8, 3) world
-    target: np.ndarray  # (3,) sit target, 10 cm above the seat-top centre
+    target: np.ndarray  # (3,) sit target, F.SIT_TARGET_OFFSET above the seat-top centre
     place: F.Seat | None = None  # one of furniture.seats (object frame); None: the whole seat
 
     @property
@@ -135,20 +135,21 @@ class SeatObject:
                                   np.radians(place.facing_yaw_deg), place.front_offset)
 
     @staticmethod
-    def at_origin(furniture: Piece, place: F.Seat | None = None) -> "SeatObject":
+    def at_origin(furniture: Piece, place: F.Seat | None = None,
+                  target_offset: float = F.SIT_TARGET_OFFSET) -> "SeatObject":
         seat = place if place is not None else furniture.seat
         return SeatObject(furniture, np.zeros(3), 0.0, furniture.bounding_box_corners(),
-                          np.asarray(seat.sit_target(), dtype=float), place)
+                          np.asarray(seat.sit_target(target_offset), dtype=float), place)
 
     @staticmethod
-    def from_clip_meta(meta: dict) -> "SeatObject":
+    def from_clip_meta(meta: dict, target_offset: float = F.SIT_TARGET_OFFSET) -> "SeatObject":
         """The object a reference clip was made for, posed as in the clip."""
         o = meta["object"]
         furniture = F.build_furniture(o["kind"], F.dims_from_spec(o["kind"], o["dims"]))
         pos, yaw_deg = np.asarray(o["position"], dtype=float), float(o["yaw_deg"])
         corners = F.pose_points(furniture.bounding_box_corners(), pos, yaw_deg)
         seat = furniture.seat.posed(pos, yaw_deg)
-        return SeatObject(furniture, pos, np.radians(yaw_deg), corners, np.asarray(seat.sit_target()))
+        return SeatObject(furniture, pos, np.radians(yaw_deg), corners, np.asarray(seat.sit_target(target_offset)))
 
     def features(self, bs: O.BodyStates) -> np.ndarray:
         """object_goal of this one object for every state in `bs`."""
@@ -403,11 +404,24 @@ class SitTask:
     # trials (success 0.99 on chairs and stools in the same run). The objects list
     # then holds one entry per place, so object indices differ from the default's.
     seat_places: bool = False
+    # How far above the seat-top centre the root target is (the observation's target
+    # and every reward and success test against it). The service's is
+    # F.SIT_TARGET_OFFSET, 10 cm, which no seated body reaches: the thighs hold the
+    # pelvis 4.5-8.7 cm up (training.analysis.error_floor), so 40-60 mm of every
+    # sit's error is that gap. A policy trained on another offset ships with the
+    # constant changed to it.
+    target_offset: float = F.SIT_TARGET_OFFSET
     # Weight of follow's penalty on feet sliding on the floor
     # (training.tasks.common.foot_slip_term), in the approach, the lowering and the
     # rise: the session-17 sit skated on 0.180 of its contact pairs, the get-up on
     # 0.338 (reference clips 0.003 / 0.000). 0: the paper's reward.
     slip_penalty: float = 0.0
+    # Weight of a penalty on feet off the floor (training.tasks.common.feet_up_term)
+    # while the root is within the success radius of the target (sitting down and
+    # seated). With the target lowered to a seated pelvis's height (session 23) the
+    # fine-tuned policy lifted its feet to tilt the thighs and drop the pelvis the
+    # last centimetre: frames with no foot on the floor 0.17 -> 0.48 in 1.4M env-steps.
+    seated_feet_penalty: float = 0.0
     slip_contact_m: float = CORNER_CONTACT
     slip_scale: float = SLIP_SCALE
     # The procedural kinds (simulation.furniture.KINDS) the objects are drawn from, and
@@ -437,16 +451,16 @@ class SitTask:
                        for s in F.furniture_split(self.split, self.objects_per_kind, kind=kind)]
             pieces = [s.build() for s in samples]
             if self.seat_places:  # every place of a sofa is an object of its own (same geometry)
-                self.objects = [SeatObject.at_origin(f, place if len(f.seats) > 1 else None)
+                self.objects = [SeatObject.at_origin(f, place if len(f.seats) > 1 else None, self.target_offset)
                                 for f in pieces for place in f.seats]
             else:
-                self.objects = [SeatObject.at_origin(f) for f in pieces]
+                self.objects = [SeatObject.at_origin(f, None, self.target_offset) for f in pieces]
             per_family = self.pieces_per_family if self.pieces_per_family is not None else self.objects_per_kind
             for family in self.families:
                 for sample in U.upholstered_split(self.split, per_family, family=family):
                     piece = sample.build()
-                    self.objects += [SeatObject.at_origin(piece, place if len(piece.seats) > 1 else None)
-                                     for place in piece.seats]
+                    self.objects += [SeatObject.at_origin(piece, place if len(piece.seats) > 1 else None,
+                                                          self.target_offset) for place in piece.seats]
         if not self.objects:
             raise ValueError("the task has no objects: give kinds or families")
         self.slots = MESH_SLOTS if any(isinstance(o.furniture, U.UpholsteredPiece) for o in self.objects) \
@@ -764,7 +778,7 @@ class SitTask:
     def demo_goals(self, motion: Motion) -> np.ndarray:
         """The goal a sit clip implies: its own seat and sit target."""
         bs = O.body_states(motion.qpos, motion.qvel())
-        return SeatObject.from_clip_meta(motion.meta).features(bs)
+        return SeatObject.from_clip_meta(motion.meta, self.target_offset).features(bs)
 
     def amp_condition(self, task, bs):
         """The discriminator also sees the object (features without the target)."""
@@ -798,6 +812,8 @@ class SitTask:
                 reward = reward + weights[name] * terms[name]
         reward = reward + self._imitation(task, steps, qpos) - self._slip(bs)
         success = err < SUCCESS_RADIUS
+        if self.seated_feet_penalty > 0.0:
+            reward = reward - self.seated_feet_penalty * success * feet_up_term(bs)
         counted = success if self.iet_settle_speed is None else \
             success & (np.linalg.norm(bs.linvel[:, PELVIS], axis=1) < self.iet_settle_speed)
         task["near_steps"] += counted
