@@ -116,9 +116,9 @@ def interaction_task(task_name: str, seconds: float, start_distance: tuple[float
     `front_start` just in front of its seat at any heading (SitTask.front_start_m),
     where the service's walk hands over to the sit policy; with `seat_places` every
     place of a sofa is a trial object of its own, measured against that place; with
-    `family` the objects are that family's alone (`family_objects`); `target_offset` (sit):
-the root target this far above the seat top instead of the service's. Get-up trials start from
-    the seated clip frames aligned to the object or, with `seated_db`, from the sit
+    `family` the objects are that family's alone (`family_objects`); with
+    `target_offset` (sit) the root target is this far above the seat top instead of
+    the service's. Get-up trials start from the seated clip frames aligned to the object or, with `seated_db`, from the sit
     policy's seated states on it (`python -m training.seated_poses --split test`)."""
     from training.tasks.sit import TEST_OBJECTS_PER_KIND, GetUpTask, SitTask
 
