@@ -118,8 +118,9 @@ def interaction_task(task_name: str, seconds: float, start_distance: tuple[float
     place of a sofa is a trial object of its own, measured against that place; with
     `family` the objects are that family's alone (`family_objects`); with
     `target_offset` (sit) the root target is this far above the seat top instead of
-    the service's. Get-up trials start from the seated clip frames aligned to the object or, with `seated_db`, from the sit
-    policy's seated states on it (`python -m training.seated_poses --split test`)."""
+    the service's. Get-up trials start from the seated clip frames aligned to the
+    object or, with `seated_db`, from the sit policy's seated states on it
+    (`python -m training.seated_poses --split test`)."""
     from training.tasks.sit import TEST_OBJECTS_PER_KIND, GetUpTask, SitTask
 
     objects = family_objects(family)
