@@ -6,8 +6,7 @@ walk from each start to its seat that keeps clear of the piece's parts
 (training.tasks.route_field, the sit reward's own way round), and the time a walk at
 `--speed` m/s (the sit reward's target speed) needs to come within the eval's success
 radius of the seat centre in the plane. The eval's exec time also counts the sitting
-down (the root must come within that radius in 3D: 0.4-0.6 s in the shipped policy's
-front starts), so it is higher still.
+down (the root must come within that radius in 3D), so it is higher still.
 """
 from __future__ import annotations
 
