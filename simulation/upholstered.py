@@ -212,6 +212,14 @@ class ConvexPart:
     def mesh(self) -> trimesh.Trimesh:
         return self.hull.copy()
 
+    @property
+    def z_range(self) -> tuple[float, float]:
+        return (float(self.points[:, 2].min()), float(self.points[:, 2].max()))
+
+    def footprint(self) -> np.ndarray:
+        """Counter-clockwise floor polygon (N, 2) of the part, as simulation.furniture.Part's."""
+        return F.convex_hull_2d(self.points[:, :2])
+
     def posed(self, position: Sequence[float], yaw_deg: float) -> "ConvexPart":
         """The part moved by an object pose (a rigid move keeps the hull: no new qhull)."""
         position = list(position) + [0.0] * (3 - len(position))
@@ -293,7 +301,7 @@ class UpholsteredPiece:
 
     def footprint(self) -> np.ndarray:
         """Counter-clockwise convex floor polygon (N, 2) covering every part."""
-        return F.convex_hull_2d(np.concatenate([p.points[:, :2] for p in self.parts]))
+        return F.convex_hull_2d(np.concatenate([p.footprint() for p in self.parts]))
 
 
 @dataclass(frozen=True)

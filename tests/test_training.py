@@ -1063,6 +1063,12 @@ def test_route_field_walks_round_a_chaise_deck_where_the_box_route_crosses_it():
     def clearance(points):
         return np.min([polygon_distance(points, p) for p in polygons], axis=0)
 
+    def outside_entry(points, centre, facing, seat):
+        """Points not in the seat's own entry strip (its width, out to 60 cm past its front)."""
+        rel = points - centre
+        u, v = rel @ facing, rel @ np.array([-facing[1], facing[0]])
+        return ~((u <= seat.front_offset + 0.6) & (np.abs(v) <= seat.width / 2 + 0.1))
+
     box_crossings = 0
     for k, obj in enumerate(objects):
         centre, facing, box = seat_frame_box(obj)
@@ -1071,15 +1077,11 @@ def test_route_field_walks_round_a_chaise_deck_where_the_box_route_crosses_it():
             start = centre + 3.5 * np.array([np.cos(bearing), np.sin(bearing)])
             path = _walk_route(lambda xy: fields.route(np.array([k]), xy, centre[None]), start, centre)
             assert np.linalg.norm(path[-1] - centre) < 0.1, (k, bearing)
-            rel = path - centre
-            u, v = rel @ facing, rel @ np.array([-facing[1], facing[0]])
-            outside = ~((u <= seat.front_offset + 0.6) & (np.abs(v) <= seat.width / 2 + 0.1))
+            outside = outside_entry(path, centre, facing, seat)
             assert clearance(path[outside]).min() > 0.2, (k, bearing)
             boxed = _walk_route(lambda xy: approach_route(xy, centre[None], facing[None], box[None],
                                                           np.ones(1, bool)), start, centre)
-            rel = boxed - centre
-            u, v = rel @ facing, rel @ np.array([-facing[1], facing[0]])
-            outside = ~((u <= seat.front_offset + 0.6) & (np.abs(v) <= seat.width / 2 + 0.1))
+            outside = outside_entry(boxed, centre, facing, seat)
             box_crossings += bool(outside.any() and clearance(boxed[outside]).min() == 0.0)
     assert box_crossings > 0
 

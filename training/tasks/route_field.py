@@ -31,15 +31,11 @@ def part_polygons(furniture, position, yaw_deg: float, band=DEFAULT_BAND) -> lis
     """World floor polygons (each (K, 2)) of the parts of a procedural or upholstered
     piece that reach into the height band a walking body occupies."""
     out = []
-    for part in furniture.parts:
-        if hasattr(part, "z_range"):  # simulation.furniture.Part
-            lo, hi = part.z_range
-            poly = part.footprint()
-        else:  # simulation.upholstered.ConvexPart
-            lo, hi = float(part.points[:, 2].min()), float(part.points[:, 2].max())
-            poly = F.convex_hull_2d(part.points[:, :2])
+    for part in furniture.parts:  # simulation.furniture.Part or simulation.upholstered.ConvexPart
+        lo, hi = part.z_range
         if hi + position[2] < band[0] or lo + position[2] > band[1]:
             continue
+        poly = part.footprint()
         out.append(F.pose_points(np.c_[poly, np.zeros(len(poly))], position, yaw_deg)[:, :2])
     return out
 
