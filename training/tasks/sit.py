@@ -8,9 +8,10 @@ the root is farther than sqrt(0.5) m from the object, 0.7 r_near + 0.3 when near
 r_far = exp(-2 (1.5 - d.v_root)_+^2), r_near = exp(-10 ||target - x_root||^2), the
 target 10 cm above the seat-top centre (`target_offset`). Interaction early
 termination (IET) ends an episode once the root has spent `iet_steps` steps within
-20 cm of the target. With `route_reward`, d and the near/far distance follow the way round a chair's or sofa's
-back to its front (approach_route) instead of the straight line to the object;
-with `route_field` as well, the way round each piece's own parts (route_field).
+20 cm of the target. With `route_reward`, d and the near/far distance follow the
+way round a chair's or sofa's back to its front (approach_route) instead of the
+straight line to the object; with `route_field` as well, the way round each piece's
+own parts (route_field).
 """
 from __future__ import annotations
 
@@ -113,7 +114,7 @@ class SeatObject:
     position: np.ndarray  # object frame origin in the world (floor under the seat centre)
     yaw: float  # radians
     bbox_corners: np.ndarray  # (8, 3) world
-    target: np.ndarray  # (3,) sit target, F.SIT_TARGET_OFFSET above the seat-top centre
+    target: np.ndarray  # (3,) sit target, the task's target_offset above the seat-top centre
     place: F.Seat | None = None  # one of furniture.seats (object frame); None: the whole seat
 
     @property
