@@ -29,7 +29,11 @@ import trimesh
 
 KINDS: tuple[str, ...] = ("chair", "stool", "sofa")
 
-SIT_TARGET_OFFSET = 0.10  # the sit policy's root target sits 10 cm above the seat-top centre
+# The sit policy's root target sits 5 cm above the seat-top centre, where a seated
+# pelvis rests (the thighs hold it 4.5-8.7 cm up, training.analysis.error_floor). It
+# was 10 cm to session 23, which no seated body reaches: 40-60 mm of every sit's error
+# was that gap. The shipped sit policy was trained on this value (task.target_offset).
+SIT_TARGET_OFFSET = 0.05
 
 
 # ---------------------------------------------------------------------------

@@ -9,7 +9,7 @@ Object geoms sit directly in the worldbody, so MuJoCo body ids stay humanoid ind
 
 Per object a `SceneObjectInfo` records the world pose, the 8 world bounding-box
 corners, the floor footprint (for blocked-path checks) and, for seatable objects, the
-world seat record with the sit target 10 cm above the seat-top centre and the
+world seat record with the sit target 5 cm above the seat-top centre and the
 records of its places (a sofa's cushions; a mesh's as simulation.meshes finds them).
 
 Built models are cached in-process by the content hash of the scene's objects (the

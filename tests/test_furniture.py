@@ -33,7 +33,7 @@ def test_seat_target_geometry(kind):
     assert s.center == (0.0, 0.0, d.seat_height)
     assert s.facing == (1.0, 0.0)
     assert s.front_offset == pytest.approx(d.seat_depth / 2)
-    assert s.sit_target()[2] == pytest.approx(d.seat_height + 0.10)
+    assert s.sit_target()[2] == pytest.approx(d.seat_height + 0.05)
     # the seat top is the highest surface straight above the seat centre: nothing
     # else of the object lies over the seat area
     top = max(p.z_range[1] for p in f.parts if p.name in ("seat", "cushion"))

@@ -204,7 +204,7 @@ def test_centred_textured_obj_lifted_by_pose_z_is_sat_on(tmp_path, monkeypatch):
     assert report["hulls"] == CHAIR_PARTS
     clip = Clip.from_npz_bytes((out / "clip.npz").read_bytes())
     assert clip.meta["meshes"] == metrics["meshes"]
-    # the pelvis ends seated on this seat (its target is 10 cm above the seat top)
+    # the pelvis ends seated on this seat (its target is 5 cm above the seat top)
     pelvis = clip.root_pos[-1]
     assert np.linalg.norm(pelvis[:2] - np.array(seat["position"][:2])) < 0.15
     assert abs(pelvis[2] - (SEAT_H + F.SIT_TARGET_OFFSET)) < 0.1

@@ -184,7 +184,7 @@ def test_sit_clips_carry_a_matching_seat(path):
     seated = m.qpos[-1] if m.name.startswith(("sit_down", "seated")) else m.qpos[0]
     above = seated[2] - seat["height"]
     assert 0.04 <= above <= 0.10, above
-    # On the centre (the sit target is 10 cm above it), whatever the seat height:
+    # On the centre (the sit target is above it), whatever the seat height:
     # high seats are sat on with the heels up or the feet hanging, not perched.
     assert np.linalg.norm(seated[:2] - np.array(seat["center"][:2])) <= 0.06 + 1e-9
     w, z = seated[3], seated[6]

@@ -77,7 +77,7 @@ def test_rotated_chair_seat_and_bbox_in_world():
     info = sm.objects["chair_1"]
     seat = info.seat
     np.testing.assert_allclose(seat.center, [2.0, 1.0, 0.5], atol=1e-12)
-    np.testing.assert_allclose(seat.sit_target, [2.0, 1.0, 0.6], atol=1e-12)  # 10 cm above the seat top
+    np.testing.assert_allclose(seat.sit_target, [2.0, 1.0, 0.55], atol=1e-12)  # 5 cm above the seat top
     np.testing.assert_allclose(seat.facing, [0.0, 1.0], atol=1e-12)  # the chair's +x turned by 90 deg
     assert seat.facing_yaw == pytest.approx(math.pi / 2)
     np.testing.assert_allclose(seat.front_center, [2.0, 1.24], atol=1e-12)
@@ -115,7 +115,7 @@ def test_seat_with_an_elevated_pose_and_a_sofa():
     sm = SM.build_scene_model(s, use_cache=False)
     c = sm.objects["chair_1"].seat
     np.testing.assert_allclose(c.center, [0.0, -2.0, 0.55], atol=1e-12)
-    np.testing.assert_allclose(c.sit_target[2], 0.65)
+    np.testing.assert_allclose(c.sit_target[2], 0.60)
     sofa = sm.objects["sofa"].seat
     np.testing.assert_allclose(sofa.facing, [-1.0, 0.0], atol=1e-12)
     np.testing.assert_allclose(sofa.front_center, [1.0 - 0.30, 2.0], atol=1e-12)
@@ -154,7 +154,7 @@ def test_mesh_object_becomes_hull_geoms_with_a_seat():
     assert info.seat is not None
     np.testing.assert_allclose(info.seat.center[:2], [1.0, 2.0], atol=0.03)
     assert info.seat.center[2] == pytest.approx(0.46, abs=0.01)
-    assert info.seat.sit_target[2] == pytest.approx(info.seat.center[2] + 0.1)
+    assert info.seat.sit_target[2] == pytest.approx(info.seat.center[2] + 0.05)
     np.testing.assert_allclose(info.goal_pos[:2], info.seat.center[:2])
     # the hulls sit where the mesh is: world AABB of the geoms matches the posed bbox
     d = mujoco.MjData(m)

@@ -199,7 +199,7 @@ def test_distill_with_clips_mixes_in_the_clip_frames(tmp_path):
 
 def test_aligned_seated_frames_sit_near_the_target_on_every_training_object():
     """Each training object's mid-seated clip frame, aligned to it, puts the pelvis
-    within 8 cm of the sit target (10 cm above the seat-top centre): on high seats
+    within 8 cm of the sit target (5 cm above the seat-top centre): on high seats
     and deep sofas too."""
     from training.tasks.sit import align_to_seat, clips_for_seat, seated_frames
 
@@ -764,20 +764,24 @@ def test_fill_database_tops_up_only_the_objects_short_of_the_quota():
 
 def test_clip_error_floor_is_the_aligned_clips_final_offset():
     """training.analysis.error_floor: per kind, the reference clips' own final root error on
-    the seats; the seated pelvis rests below the 10 cm target (thighs on the seat),
-    never above it, and never more than 10 cm off."""
+    the seats. As drawn, the seated pelvis rests 4-10 cm above the seat top (thighs on
+    the seat); held in physics it settles no higher, within 3 cm of the service's
+    target height (F.SIT_TARGET_OFFSET, 5 cm), which is why the target is there."""
+    from simulation import furniture as F
     from training.analysis.error_floor import clip_error_floor
 
     floor = clip_error_floor(objects_per_kind=1)
     assert set(floor) == {"chair", "stool", "sofa", "all"} and floor["all"]["objects"] == 3
     for row in floor.values():
-        assert 0.0 < row["error_mm"] < 100.0 and row["up_mm"] < 0.0
+        assert 0.0 < row["error_mm"] < 100.0
+        assert 40.0 <= row["up_mm"] + 1000.0 * F.SIT_TARGET_OFFSET <= 100.0
         assert abs(row["up_mm"]) <= row["error_mm"] + 1e-6
     # held in physics by their PD targets the seated poses stay seated (within the
     # success radius) and settle no higher than drawn
     held = clip_error_floor(objects_per_kind=1, physical=True)
     for kind, row in held.items():
         assert 0.0 < row["error_mm"] < 200.0 and row["up_mm"] <= floor[kind]["up_mm"] + 5.0
+        assert abs(row["up_mm"]) < 30.0
 
 
 def test_handover_eval_runs_sit_get_up_and_walk_away_through_the_pipeline():
@@ -1133,12 +1137,12 @@ def test_sit_target_offset_moves_the_target_and_the_eval_measures_against_it():
     from simulation import furniture as F
 
     default = SitTask(objects_per_kind=1, clip_init_prob=0.0)
-    low = SitTask(objects_per_kind=1, clip_init_prob=0.0, target_offset=0.05)
-    for a, b in zip(default.objects, low.objects):
+    high = SitTask(objects_per_kind=1, clip_init_prob=0.0, target_offset=0.10)  # to session 23
+    for a, b in zip(default.objects, high.objects):
         top = a.seat.center[2]
         assert a.target[2] == pytest.approx(top + F.SIT_TARGET_OFFSET)
-        assert b.target[2] == pytest.approx(top + 0.05)
+        assert b.target[2] == pytest.approx(top + 0.10)
         assert np.allclose(a.target[:2], b.target[:2])
     clip = default.clips[0]
-    goal_default, goal_low = default.demo_goals(clip), low.demo_goals(clip)
-    assert goal_default.shape == goal_low.shape and not np.allclose(goal_default, goal_low)
+    goal_default, goal_high = default.demo_goals(clip), high.demo_goals(clip)
+    assert goal_default.shape == goal_high.shape and not np.allclose(goal_default, goal_high)

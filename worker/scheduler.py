@@ -5,7 +5,7 @@ Expansion (`expand_actions`) tracks where the character will be (standing at a
 point, or seated on an object) and inserts what the user left out:
 
 - `sit X [seat n]`: get up first if seated elsewhere, walk (A* via the planner) to
-  the standing spot in front of the seat, then sit (sit policy, root target 10 cm
+  the standing spot in front of the seat, then sit (sit policy, root target 5 cm
   above the seat-top centre). The seat is X's seat n (a sofa's cushions, numbered
   from the sitter's left) or, without n, X's seat nearest the character; the sit
   and get-up policies see a seat of several as the middle of the object moved onto

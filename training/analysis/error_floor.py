@@ -2,8 +2,8 @@
 
 `python -m training.analysis.error_floor`: on each held-out test object, the final seated
 root of every sit clip that fits the seat (aligned to it as for reference state
-init, `training.tasks.sit.aligned_clips`) against the eval's target, 10 cm above
-the seat-top centre. The thighs (capsules of radius 5.5 cm through the hips) hold
+init, `training.tasks.sit.aligned_clips`) against the eval's target, 5 cm above
+the seat-top centre (10 cm to session 23). The thighs (capsules of radius 5.5 cm through the hips) hold
 a seated pelvis 4.5-8.7 cm above the seat top, lower on low seats, where they rise
 towards the knees; a shallow clip aligned to a deep seat also leaves the pelvis
 ahead of its centre. So part of `interscene eval sit`'s error_mm is in the

@@ -6,7 +6,7 @@ heading (equivalent to randomising the object's pose, since every observation is
 the character's heading frame). Reward (the paper's): 0.7 r_near + 0.3 r_far while
 the root is farther than sqrt(0.5) m from the object, 0.7 r_near + 0.3 when nearer;
 r_far = exp(-2 (1.5 - d.v_root)_+^2), r_near = exp(-10 ||target - x_root||^2), the
-target 10 cm above the seat-top centre (`target_offset`). Interaction early
+target 5 cm above the seat-top centre (`target_offset`). Interaction early
 termination (IET) ends an episode once the root has spent `iet_steps` steps within
 20 cm of the target. With `route_reward`, d and the near/far distance follow the
 way round a chair's or sofa's back to its front (approach_route) instead of the
@@ -407,10 +407,10 @@ class SitTask:
     seat_places: bool = False
     # How far above the seat-top centre the root target is (the observation's target
     # and every reward and success test against it). The service's is
-    # F.SIT_TARGET_OFFSET, 10 cm, which no seated body reaches: the thighs hold the
-    # pelvis 4.5-8.7 cm up (training.analysis.error_floor), so 40-60 mm of every
-    # sit's error is that gap. A policy trained on another offset ships with the
-    # constant changed to it.
+    # F.SIT_TARGET_OFFSET, 5 cm, where the thighs hold a seated pelvis (4.5-8.7 cm
+    # up, training.analysis.error_floor); at the earlier 10 cm, 40-60 mm of every
+    # sit's error was the gap to a height no seated body reaches. A policy trained on
+    # another offset ships with the constant changed to it.
     target_offset: float = F.SIT_TARGET_OFFSET
     # Weight of follow's penalty on feet sliding on the floor
     # (training.tasks.common.foot_slip_term), in the approach, the lowering and the
