@@ -870,11 +870,11 @@ def test_penetration_penalty_reads_the_object_contact_depth_from_sensors():
     plain.build_models(1)
     assert model.nsensordata == 2 * sum(1 for i in range(model.ngeom) if model.geom(i).name.startswith("obj:"))
     data = mujoco.MjData(model)
-    target = task.object_arrays(np.zeros(1, int))[3][0]
+    seat_top = task.object_arrays(np.zeros(1, int))[3][0] - np.array([0.0, 0.0, task.target_offset])
     depths = []
     for sink in (0.0, 0.05):
         data.qpos[:] = H.standing_qpos()
-        data.qpos[:3] = target - np.array([0.0, 0.0, 0.55 + sink])  # standing in the seat, feet below it
+        data.qpos[:3] = seat_top - np.array([0.0, 0.0, 0.45 + sink])  # standing in the seat, feet below it
         mujoco.mj_forward(model, data)
         obj = {i for i in range(model.ngeom) if model.geom(i).name.startswith("obj:")}
         walked = max([-c.dist for c in data.contact[:data.ncon] if c.geom1 in obj or c.geom2 in obj], default=0.0)
