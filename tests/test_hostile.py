@@ -49,7 +49,9 @@ def hostile(redis_url, tmp_path_factory, hold_models):
     (mesh_dir / "escape.obj").symlink_to("/etc/passwd")
     env = {"INTERSCENE_MESH_DIR": str(mesh_dir), "INTERSCENE_MAX_MESH_B64_BYTES": str(1024 * 1024),
            "INTERSCENE_MAX_TOTAL_MESH_B64_BYTES": str(2 * 1024 * 1024), "INTERSCENE_MESH_MAX_FACES": "1000",
-           "INTERSCENE_JOB_WALL_CLOCK_S": "2", "INTERSCENE_JOB_KILL_GRACE_S": "2",
+           # the grace covers writing the partial clip: 2 s of idle simulated ~19,000
+           # frames, whose clip and metrics took another 1.7 s (the default grace is 30 s)
+           "INTERSCENE_JOB_WALL_CLOCK_S": "2", "INTERSCENE_JOB_KILL_GRACE_S": "10",
            # room for a job that cannot finish in 2 s on any machine (CI ran 9 minutes of idle in under 2 s)
            "INTERSCENE_MAX_SIM_SECONDS": "3840", "INTERSCENE_MAX_ACTIONS": "64"}
     with start_stack(redis_url, tmp, hold_models, env=env, workers=1) as st:
