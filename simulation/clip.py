@@ -55,12 +55,18 @@ def _finite_or_none(x: Any) -> Any:
     return x
 
 
-def _rounded(a: np.ndarray, decimals: int) -> list:
-    a = np.asarray(a, dtype=np.float64)
-    out = np.round(a, decimals)
-    if np.isfinite(out).all():
-        return out.tolist()
-    return _finite_or_none(out)
+def _json_array(a: np.ndarray, decimals: int) -> str:
+    """`a` rounded to `decimals` as JSON nested arrays. Finite values are written
+    fixed-point with one %-format over the whole array: they parse to the same floats
+    as json.dumps of the rounded array's lists at about a third of its cost (that
+    JSON took half as long as the clip's simulation). Non-finite values are nulls."""
+    out = np.round(np.asarray(a, dtype=np.float64), decimals)
+    if not np.isfinite(out).all():
+        return json.dumps(_finite_or_none(out), separators=(",", ":"))
+    fmt = f"%.{decimals}f"
+    for n in reversed(out.shape):
+        fmt = "[" + ",".join([fmt] * n) + "]"
+    return fmt % tuple(out.ravel().tolist())
 
 
 @dataclass
@@ -174,19 +180,22 @@ class Clip:
         for f, b, o in self.contacts.tolist():
             if 0 <= f < self.num_frames:
                 per_frame[f].append([int(b), self.other_name(o)])
-        doc = self._header()
-        doc["frames"] = {
-            "time": _rounded(self.time, 6),
-            "action_index": self.action_index.astype(int).tolist(),
-            "step_index": self.step_index.astype(int).tolist(),
-            "root_pos": _rounded(self.root_pos, 4),
-            "root_quat": _rounded(self.root_quat, 5),
-            "joints": _rounded(self.joints, 5),
-            "body_pos": _rounded(self.body_pos, 4),
-            "body_quat": _rounded(self.body_quat, 5),
-            "contacts": per_frame,  # per frame: [[body index, "floor" | "self" | object id], ...]
+        compact = {"separators": (",", ":"), "allow_nan": False}
+        frames = {  # written in this order, after the header, as the last key of the document
+            "time": _json_array(self.time, 6),
+            "action_index": json.dumps(self.action_index.astype(int).tolist(), **compact),
+            "step_index": json.dumps(self.step_index.astype(int).tolist(), **compact),
+            "root_pos": _json_array(self.root_pos, 4),
+            "root_quat": _json_array(self.root_quat, 5),
+            "joints": _json_array(self.joints, 5),
+            "body_pos": _json_array(self.body_pos, 4),
+            "body_quat": _json_array(self.body_quat, 5),
+            # per frame: [[body index, "floor" | "self" | object id], ...]
+            "contacts": json.dumps(per_frame, **compact),
         }
-        return json.dumps(doc, separators=(",", ":"), allow_nan=False).encode()
+        header = json.dumps(self._header(), **compact)
+        body = ",".join(f'"{k}":{v}' for k, v in frames.items())
+        return (header[:-1] + ',"frames":{' + body + "}}").encode()
 
     @classmethod
     def from_json_bytes(cls, data: bytes) -> "Clip":

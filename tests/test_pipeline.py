@@ -120,6 +120,37 @@ def test_clip_round_trips_through_npz_and_json():
     assert json.loads(clip.metrics_json_bytes())["d"] is None
 
 
+def test_clip_json_holds_the_rounded_values_json_dumps_would_write():
+    """Clip.to_json_bytes writes the frame arrays fixed-point in one %-format: the
+    document parses to exactly what json.dumps of the rounded lists gives (nulls for
+    non-finite values), header first, frames last."""
+    rng = np.random.default_rng(3)
+    rec = ClipRecorder(8, ["sofa_1"])
+    for f in range(7):
+        q = H.standing_qpos(*rng.normal(size=2), rng.normal())
+        q[7:] = rng.uniform(H.JOINT_LOWER, H.JOINT_UPPER)
+        quat = rng.normal(size=(15, 4))
+        rec.record(f / 30, 0, 0, q, rng.normal(size=(15, 3)) * 3.0, quat / np.linalg.norm(quat, axis=1, keepdims=True))
+    clip = rec.finish(contacts=np.array([[1, 0, 0], [3, 11, OTHER_FLOOR]], dtype=np.int32), actions=[], steps=[],
+                      paths=[], metrics={}, meta={})
+    clip.body_pos[2, 4, 1] = np.nan  # a non-finite value: that array is written with nulls
+    clip.joints[0, 0] = -1e-7  # rounds to -0.0
+
+    def rounded(a, d):
+        r = np.round(np.asarray(a, float), d)
+        return [None if not np.isfinite(v) else v for v in r.ravel().tolist()], r.shape
+
+    doc = json.loads(clip.to_json_bytes())
+    assert list(doc)[-1] == "frames" and doc["num_frames"] == 7
+    fr = doc["frames"]
+    for key, d in (("time", 6), ("root_pos", 4), ("root_quat", 5), ("joints", 5), ("body_pos", 4), ("body_quat", 5)):
+        want, shape = rounded(getattr(clip, key), d)
+        got = np.array(fr[key], dtype=object)
+        assert got.shape == shape and got.ravel().tolist() == want, key
+    assert fr["body_pos"][2][4][1] is None and fr["contacts"][3] == [[11, "floor"]]
+    assert fr["action_index"] == clip.action_index.tolist()
+
+
 @pytest.mark.parametrize("sc,acts,loc,words", [
     (scene(CHAIR), [{"do": "sit", "object": "chair_9"}], ["instruction", "actions", 0, "object"], "unknown object"),
     (scene(CRATE), [{"do": "sit", "object": "crate"}], ["instruction", "actions", 0, "object"], "box"),
