@@ -18,6 +18,8 @@ from pathlib import Path
 
 import pytest
 
+import simulation  # noqa: F401  (MuJoCo's OpenGL backend, EGL, chosen before a test module imports mujoco)
+
 REPO = Path(__file__).resolve().parents[1]
 REDIS_SERVER = shutil.which("redis-server") or "/usr/bin/redis-server"
 
