@@ -10,6 +10,7 @@ bad input (schema errors, cross-field checks, services.errors.InputError),
 """
 from __future__ import annotations
 
+import gc
 import logging
 import os
 from contextlib import asynccontextmanager
@@ -108,6 +109,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             await aqueue.ensure_group()
         except redis.RedisError as exc:  # /readyz reports it; do not crash-loop
             log.warning("redis not reachable at startup: %s", exc)
+        # Take what startup loaded (numpy, MuJoCo, the schemas, the app) out of the
+        # collector's generations: full collections over that heap stalled the event
+        # loop for tens of ms, the submits' p99 (bench/bench_api.py: 48 -> 6 ms).
+        gc.collect()
+        gc.freeze()
         yield
         converter.close()
         await aqueue.close()

@@ -37,6 +37,15 @@ def client(service_env):
         yield c
 
 
+def test_startup_freezes_the_loaded_heap_out_of_the_collector(client):
+    """The app's startup moves what it loaded out of the GC's generations (full
+    collections over it stalled submits for tens of ms: bench/bench_api.py)."""
+    import gc
+
+    assert gc.get_freeze_count() > 10_000
+    assert client.get("/healthz").status_code == 200
+
+
 def finish_job(job_id: str, files: dict[str, bytes], error: str | None = None):
     """Complete a queued job the way a worker does (without a pipeline)."""
     from worker.main import Worker
