@@ -106,10 +106,10 @@ def tree_cpu_seconds(pid: int) -> float:
     return total
 
 
-def paced_delay_ms(connections: int, rate: float) -> float:
-    """wrk's per-connection pause for about `rate` requests/s (less the ~1.5 ms a
-    request takes on loopback)."""
-    return max(connections / rate * 1000.0 - 1.5, 0.0)
+def paced_delay_ms(connections: int, rate: float, latency_ms: float = 1.5) -> float:
+    """wrk's per-connection pause for about `rate` requests/s, less `latency_ms`, what
+    a request takes (~1.5 ms on an idle loopback; the paced run measures it)."""
+    return max(connections / rate * 1000.0 - latency_ms, 0.0)
 
 
 def synthesize_mp4_job(base: str, env: dict, tmp: Path) -> str:
@@ -229,10 +229,17 @@ def main(argv: list[str] | None = None) -> int:
         cpu1 = tree_cpu_seconds(api_pid), cpu_seconds(redis_pid)
         res["api_cpu_ms"] = (cpu1[0] - cpu0[0]) * 1000.0 / max(res["requests"] or 1, 1)
         res["redis_cpu_ms"] = (cpu1[1] - cpu0[1]) * 1000.0 / max(res["requests"] or 1, 1)
-        # 2. paced at about the target rate: latency where the service should run
-        conns = 10
-        paced_lua = lua_script(tmp / "paced.lua", delay_ms=paced_delay_ms(conns, args.rate))
+        # 2. paced at about the target rate: latency where the service should run.
+        # wrk paces each connection by a pause after each response, in whole ms, so
+        # the rate is connections / (pause + latency): 20 connections make a 1 ms step
+        # about 10 % of the rate, and a 3 s run measures the latency the pause allows for.
+        conns = 20
+        probe = run_wrk(base + "/v1/jobs", lua_script(tmp / "probe.lua", delay_ms=paced_delay_ms(conns, args.rate)),
+                        3, conns, args.threads)
+        pause = float(round(paced_delay_ms(conns, args.rate, probe.get("p50_ms", 1.5))))
+        paced_lua = lua_script(tmp / "paced.lua", delay_ms=pause)
         paced = run_wrk(base + "/v1/jobs", paced_lua, args.duration, conns, args.threads)
+        paced["pause_ms"] = pause
         mp4 = None if mp4_job is None else status_during_mp4(base, mp4_job, tmp, args.duration,
                                                               args.status_rate, args.threads)
 
@@ -261,7 +268,7 @@ def main(argv: list[str] | None = None) -> int:
           f"load average {os.getloadavg()[0]:.2f}")
     print(f"  saturation ({args.connections} connections): {res['rps']:8.1f} submits/s; "
           f"p50 {res.get('p50_ms', nan):.2f} ms, p90 {res.get('p90_ms', nan):.2f} ms, p99 {res.get('p99_ms', nan):.2f} ms")
-    print(f"  paced ({conns} connections, ~{args.rate:.0f}/s): {paced['rps']:8.1f} submits/s "
+    print(f"  paced ({conns} connections, ~{args.rate:.0f}/s, pause {paced['pause_ms']:.2f} ms): {paced['rps']:8.1f} submits/s "
           f"(target >= {TARGET_RPS:.0f}) {'OK' if ok_rate else 'MISSED'}; "
           f"p50 {paced.get('p50_ms', nan):.2f} ms, p90 {paced.get('p90_ms', nan):.2f} ms, "
           f"p99 {paced.get('p99_ms', nan):.2f} ms  (target <= {TARGET_P99_MS:.0f} ms) {'OK' if ok_p99 else 'MISSED'}")
