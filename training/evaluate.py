@@ -230,7 +230,7 @@ def eval_interaction(policy, task_name: str, trials: int, seed: int, seconds: fl
     from worker import scheduler
 
     task = interaction_task(task_name, seconds, start_distance, front_start, seated_db, seat_places, family,
-                            target_offset if task_name == "sit" else None)
+                            target_offset)
     task.assignment_seed = EVAL_SEED_OFFSET + seed  # each trial: a random test object
     env, state, obs, rng, steps = _start_trials(task, trials, seed, seconds)
     start_xy = state.qpos[:, :2].copy()

@@ -64,10 +64,9 @@ FEET_UP_SCALE = 0.08  # m above that at which feet_up_term reaches 1
 def feet_up_term(bs, down_m: float = FEET_DOWN_M, scale: float = FEET_UP_SCALE) -> np.ndarray:
     """(N,) in [0, 1]: how far the feet are off the floor, each foot's lowest
     foot-box corner above `down_m`, over `scale`, clipped to 1, averaged over both feet."""
-    from simulation.motion_quality import foot_corner_arms
+    from simulation.motion_quality import foot_corner_positions
 
-    feet = list(H.FOOT_BODY_IDS)
-    lowest = (bs.pos[:, feet][:, :, None, 2] + foot_corner_arms(bs)[..., 2]).min(axis=2)  # (N, 2)
+    lowest = foot_corner_positions(bs)[..., 2].min(axis=2)  # (N, 2)
     return np.clip((lowest - down_m) / scale, 0.0, 1.0).mean(axis=1)
 
 

@@ -407,10 +407,8 @@ class SitTask:
     seat_places: bool = False
     # How far above the seat-top centre the root target is (the observation's target
     # and every reward and success test against it). The service's is
-    # F.SIT_TARGET_OFFSET, 5 cm, where the thighs hold a seated pelvis (4.5-8.7 cm
-    # up, training.analysis.error_floor); at the earlier 10 cm, 40-60 mm of every
-    # sit's error was the gap to a height no seated body reaches. A policy trained on
-    # another offset ships with the constant changed to it.
+    # F.SIT_TARGET_OFFSET (why 5 cm: its comment there); a policy trained on another
+    # offset ships with the constant changed to it.
     target_offset: float = F.SIT_TARGET_OFFSET
     # Weight of follow's penalty on feet sliding on the floor
     # (training.tasks.common.foot_slip_term), in the approach, the lowering and the
