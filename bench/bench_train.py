@@ -1,10 +1,15 @@
 """Training-loop throughput: env-steps/s of the full AMP+PPO loop (collect + learn)
-beside the bare physics + observation rate of the same environments.
+beside the bare physics + observation rate of the same environments, for the
+learner as configured today (`AmpPpoConfig()`) and for the pre-overlap baseline
+(sequential collect then learn, discriminator and BC steps on the whole PPO
+minibatch), in one run.
 
-    .venv/bin/python bench/bench_train.py [--task sit] [--iterations 5] [--envs 512]
+    .venv/bin/python bench/bench_train.py [--task sit] [--iterations 10] [--envs 512]
+        [--set overlap_collection=false ...]
 
-The sit and get-up envs each hold one furniture object; their models are stepped in
-groups of equal mjData layout (training/env.py), and `layout_groups` says how many.
+`--set KEY=VALUE` changes a field of the configured learner (TOML values). The sit
+and get-up envs each hold one furniture object; their models are stepped in groups
+of equal mjData layout (training/env.py), and `layout_groups` says how many.
 
 Run it on an otherwise idle machine; the figures go in the README.
 """
@@ -14,47 +19,81 @@ import argparse
 import json
 import tempfile
 import time
+import tomllib
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
+# The loop before session 25: collection then learning in turn, the discriminator
+# and behaviour-cloning terms on the whole PPO minibatch.
+BASELINE = dict(overlap_collection=False, disc_minibatch=0, bc_minibatch=0, torch_threads=1)
+
+
+def loop_rate(task: str, cfg, iterations: int) -> float:
+    from training.train import build_trainer
+
+    with tempfile.TemporaryDirectory() as tmp:
+        trainer = build_trainer(task, Path(tmp), cfg=cfg)
+        trainer.train(iterations=2)  # warm-up
+        t0 = time.perf_counter()
+        trainer.train(iterations=iterations)
+        dt = time.perf_counter() - t0
+        trainer.env.close()
+    return iterations * cfg.horizon * cfg.num_envs / dt
+
+
+def physics_rate(task: str, cfg, seconds: float = 5.0) -> tuple[float, int]:
+    """Env-steps/s of the same envs stepped with zero actions: physics, observations,
+    rewards and resets, no policy."""
+    from training.train import build_trainer
+
+    with tempfile.TemporaryDirectory() as tmp:
+        env = build_trainer(task, Path(tmp), cfg=cfg).env
+        rng = np.random.default_rng(0)
+        state = env.initial_state(rng)
+        action = np.zeros((cfg.num_envs, 28))
+        steps = 0
+        t0 = time.perf_counter()
+        while time.perf_counter() - t0 < seconds:
+            state, _ = env.step(rng, state, action)
+            steps += cfg.num_envs
+        rate = steps / (time.perf_counter() - t0)
+        groups = len(getattr(env, "_groups", [0]))
+        env.close()
+    return rate, groups
+
 
 def main() -> None:
     parser = argparse.ArgumentParser()
-    parser.add_argument("--iterations", type=int, default=5)
+    parser.add_argument("--iterations", type=int, default=10)
     parser.add_argument("--envs", type=int, default=512)
     parser.add_argument("--task", choices=["follow", "sit", "getup"], default="sit")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     args = parser.parse_args()
 
-    from training.ppo_amp import AmpPpoConfig
-    from training.train import build_trainer
-
-    cfg = AmpPpoConfig(num_envs=args.envs)
-    with tempfile.TemporaryDirectory() as tmp:
-        trainer = build_trainer(args.task, Path(tmp), cfg=cfg)
-        env = trainer.env
-        # Bare physics + observations: the same envs stepped with zero-noise actions.
-        rng = np.random.default_rng(0)
-        state = env.initial_state(rng)
-        action = np.zeros((args.envs, 28))
-        steps = 0
-        t0 = time.perf_counter()
-        while time.perf_counter() - t0 < 5.0:
-            state, _ = env.step(rng, state, action)
-            steps += args.envs
-        physics_rate = steps / (time.perf_counter() - t0)
-        trainer.train(iterations=1)  # warm-up
-        t0 = time.perf_counter()
-        trainer.train(iterations=args.iterations)
-        dt = time.perf_counter() - t0
-        loop_rate = args.iterations * cfg.horizon * cfg.num_envs / dt
-        env.close()
     import mujoco
 
+    from training.ppo_amp import AmpPpoConfig
+
+    changes = {k: v for item in args.set for k, v in tomllib.loads(item).items()}
+    configured = replace(AmpPpoConfig(num_envs=args.envs), **changes)
+    baseline = replace(configured, **BASELINE)
+    physics, groups = physics_rate(args.task, configured)
     result = {"bench": "train_loop", "task": args.task, "mujoco": mujoco.__version__,
-              "layout_groups": len(getattr(env, "_groups", [0])), "envs": args.envs, "full_loop_env_steps_per_s": round(loop_rate),
-              "physics_plus_obs_env_steps_per_s": round(physics_rate),
-              "loop_over_physics": round(loop_rate / physics_rate, 3)}
+              "layout_groups": groups, "envs": args.envs,
+              "physics_plus_obs_env_steps_per_s": round(physics)}
+    # Alternated, so that a change in the machine's load shows as a spread.
+    rates = {"baseline": [], "configured": []}
+    for _ in range(2):
+        for name, cfg in (("baseline", baseline), ("configured", configured)):
+            rates[name].append(loop_rate(args.task, cfg, args.iterations))
+    for name, values in rates.items():
+        result[f"{name}_env_steps_per_s"] = [round(v) for v in values]
+        result[f"{name}_over_physics"] = round(max(values) / physics, 3)
+    result["configured"] = {k: getattr(configured, k) for k in
+                            ("overlap_collection", "disc_minibatch", "bc_minibatch", "torch_threads",
+                             "epochs", "minibatches")}
     print(json.dumps(result))
 
 

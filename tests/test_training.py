@@ -301,6 +301,36 @@ def test_front_start_sit_trials_stand_just_in_front_of_the_seat():
     assert interaction_task("sit", 1.0).front_start_share == 0.0
 
 
+def test_overlapped_collection_learns_every_batch_and_reproduces_its_run(tmp_path):
+    """With overlap_collection the learner updates on one batch while the next is
+    collected; every collected batch is learned by the end, and the run is the same
+    run again from the same seed (the two threads draw from separate generators)."""
+    lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
+
+    def run(name, **cfg):
+        env = BatchedEnv(FollowTask(), lib, SMALL["num_envs"], nthread=1)
+        trainer = AmpPpo(AmpPpoConfig(**{**SMALL, **cfg}), env, lib.amp_transitions(), tmp_path / name)
+        updates = []
+        learn = trainer.update
+        trainer.update = lambda batch: updates.append(trainer.env_steps) or learn(batch)
+        trainer.train(iterations=3)
+        env.close()
+        log = [json.loads(line) for line in (tmp_path / name / "log.jsonl").read_text().splitlines()]
+        return trainer, updates, log
+
+    a, updates, log = run("a", overlap_collection=True, disc_minibatch=8, bc_minibatch=8)
+    assert len(updates) == 3 and a.env_steps == 3 * SMALL["num_envs"] * SMALL["horizon"]
+    assert "disc_loss" not in log[0] and all(np.isfinite(r["disc_loss"]) for r in log[1:])
+    # Acted by the policy one update behind: the weight is the start policy's
+    # probability over the acting one's, no longer exactly 1.
+    assert log[2]["is_weight"] != 1.0
+    b, _, _ = run("b", overlap_collection=True, disc_minibatch=8, bc_minibatch=8)
+    for x, y in zip(a.actor.state_dict().values(), b.actor.state_dict().values()):
+        assert torch.equal(x, y)
+    _, updates, log = run("sequential")
+    assert len(updates) == 3 and all(abs(r["is_weight"] - 1.0) < 1e-5 for r in log)
+
+
 def test_a_resumed_run_keeps_its_hyperparameters(tmp_path):
     from training.train import run_config
 

@@ -10,9 +10,11 @@ the task is any object from training/tasks/.
 """
 from __future__ import annotations
 
+import copy
 import functools
 import json
 import math
+import threading
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -77,6 +79,19 @@ class AmpPpoConfig:
     # the actor: bf16's 8-bit mantissa turns the PPO ratio of a 28-D Gaussian with
     # std 0.055 into noise.
     disc_bf16: bool = True
+    # Samples per minibatch for the discriminator step (as many policy as reference
+    # transitions) and for the behaviour-cloning term; 0: the PPO minibatch. The
+    # discriminator step with its gradient penalty cost as much as the PPO step at the
+    # full minibatch, and its inputs are 197-D where a few thousand samples suffice.
+    disc_minibatch: int = 0
+    bc_minibatch: int = 0
+    # Collect the next batch while the learner updates on the last one (a second
+    # thread: MuJoCo's rollout and torch release the GIL). Each batch is then acted by
+    # the policy from one update earlier; the update clips its step against the policy
+    # it starts from and weights each sample by that policy's probability over the
+    # acting one's (decoupled PPO, Hilton et al. 2021), which in sequential mode is 1.
+    overlap_collection: bool = False
+    is_weight_max: float = 2.0  # cap on that weight
     seed: int = 0
     torch_threads: int = 1  # the learner on one core: robust when the other core is busy
     checkpoint_minutes: float = 10.0
@@ -170,41 +185,45 @@ class Discriminator(nn.Module):
 
 @dataclass
 class Rollout:
-    """Storage for one iteration of experience, (horizon, num_envs, ...)."""
+    """Storage for one iteration of experience, (horizon, num_envs, ...), with what
+    the update needs of the policy that acted (its log-probabilities and noise) and
+    the observation the batch ended on (to bootstrap from)."""
 
     obs: torch.Tensor
     actions: torch.Tensor
-    means: torch.Tensor  # action means at collection, for the KL of each update
-    logp: torch.Tensor
-    values: torch.Tensor
-    rewards: torch.Tensor
+    logp: torch.Tensor  # log-probability of each action under the acting policy
+    rewards: torch.Tensor  # task reward; the update adds the style reward
     dones: torch.Tensor  # episode ended after this step (for GAE)
     terminal_values: torch.Tensor  # bootstrap value added on truncation
     amp_obs: torch.Tensor
+    last_obs: torch.Tensor  # (num_envs, obs_dim)
+    action_std: torch.Tensor  # (act_dim,) the acting policy's noise
 
     @staticmethod
     def allocate(horizon, n, obs_dim, act_dim, amp_dim) -> "Rollout":
         z = lambda *s: torch.zeros(*s)
-        return Rollout(z(horizon, n, obs_dim), z(horizon, n, act_dim), z(horizon, n, act_dim),
-                       z(horizon, n), z(horizon, n),
-                       z(horizon, n), z(horizon, n), z(horizon, n), z(horizon, n, amp_dim))
+        return Rollout(z(horizon, n, obs_dim), z(horizon, n, act_dim), z(horizon, n),
+                       z(horizon, n), z(horizon, n), z(horizon, n), z(horizon, n, amp_dim),
+                       z(n, obs_dim), z(act_dim))
 
 
-def compute_gae(r: Rollout, last_value: torch.Tensor, gamma: float, lam: float
-                ) -> tuple[torch.Tensor, torch.Tensor]:
-    horizon = r.rewards.shape[0]
-    adv = torch.zeros_like(r.rewards)
+def compute_gae(r: Rollout, rewards: torch.Tensor, values: torch.Tensor, last_value: torch.Tensor,
+                gamma: float, lam: float) -> tuple[torch.Tensor, torch.Tensor]:
+    """Advantages and returns of `r` with `rewards` and the critic's `values`, both
+    (horizon, num_envs)."""
+    horizon = rewards.shape[0]
+    adv = torch.zeros_like(rewards)
     next_adv = torch.zeros_like(last_value)
     next_value = last_value
     for t in reversed(range(horizon)):
         not_done = 1.0 - r.dones[t]
         # Truncated steps bootstrap from the value of their final observation.
-        reward = r.rewards[t] + gamma * r.terminal_values[t]
-        delta = reward + gamma * next_value * not_done - r.values[t]
+        reward = rewards[t] + gamma * r.terminal_values[t]
+        delta = reward + gamma * next_value * not_done - values[t]
         next_adv = delta + gamma * lam * not_done * next_adv
         adv[t] = next_adv
-        next_value = r.values[t]
-    return adv, adv + r.values
+        next_value = values[t]
+    return adv, adv + values
 
 
 class AmpPpo:
@@ -230,7 +249,12 @@ class AmpPpo:
         self.replay = torch.zeros(cfg.disc_replay_size, amp_dim)
         self.replay_fill = 0
         self.replay_next = 0
-        self.storage = Rollout.allocate(cfg.horizon, cfg.num_envs, obs_dim, act_dim, amp_dim)
+        # Two buffers: with overlap_collection one fills while the learner reads the other.
+        self.buffers = [Rollout.allocate(cfg.horizon, cfg.num_envs, obs_dim, act_dim, amp_dim)
+                        for _ in range(2 if cfg.overlap_collection else 1)]
+        # The acting noise has its own generator: the learner's shuffles use torch's
+        # global one, possibly at the same time in the other thread.
+        self.action_rng = torch.Generator().manual_seed(cfg.seed)
         self.bc_obs = self.bc_actions = None
         if cfg.bc_weight > 0.0:
             if not hasattr(env.task, "bc_pairs"):
@@ -251,31 +275,31 @@ class AmpPpo:
         self.finished_lens: list[float] = []
 
     # -- acting -----------------------------------------------------------------------
-    def _std(self) -> torch.Tensor:
+    def _std(self, actor: Actor | None = None) -> torch.Tensor:
         lo, hi = self.cfg.std_bounds
-        return torch.exp(torch.clamp(self.actor.log_std, float(np.log(lo)), float(np.log(hi))))
-
-    def _dist(self, obs: torch.Tensor) -> torch.distributions.Normal:
-        return torch.distributions.Normal(self.actor(obs), self._std())
+        log_std = (actor or self.actor).log_std
+        return torch.exp(torch.clamp(log_std, float(np.log(lo)), float(np.log(hi))))
 
     def imitation_weight(self) -> float:
         cfg = self.cfg
         return max(0.0, cfg.imitation_weight * (1.0 - self.env_steps / cfg.imitation_anneal_steps))
 
     @torch.no_grad()
-    def collect(self) -> dict:
-        cfg, s = self.cfg, self.storage
+    def collect(self, s: Rollout, actor: Actor, critic: Critic) -> dict:
+        """One batch of experience into `s`, acted by `actor` (bootstrapped by `critic`
+        on truncation): the learner's own networks, or copies of them while it learns."""
+        cfg = self.cfg
         if hasattr(self.env.task, "imitation_weight"):
             self.env.task.imitation_weight = self.imitation_weight()
+        std = self._std(actor)
+        s.action_std.copy_(std)
         task_r, success = [], []
         for t in range(cfg.horizon):
-            dist = self._dist(self.obs)
-            action = dist.sample()
+            mean = actor(self.obs)
+            action = mean + std * torch.randn(mean.shape, generator=self.action_rng)
             s.obs[t] = self.obs
             s.actions[t] = action
-            s.means[t] = dist.mean
-            s.logp[t] = dist.log_prob(action).sum(-1)
-            s.values[t] = self._value(self.obs)
+            s.logp[t] = torch.distributions.Normal(mean, std).log_prob(action).sum(-1)
             self.state, out = self.env.step(self.rng, self.state, action.numpy().astype(np.float64))
             s.amp_obs[t] = torch.as_tensor(out.amp_obs, dtype=torch.float32)
             s.rewards[t] = torch.as_tensor(out.task_reward, dtype=torch.float32)
@@ -284,7 +308,7 @@ class AmpPpo:
             tv = torch.zeros(cfg.num_envs)
             if out.truncated.any():
                 idx = np.flatnonzero(out.truncated)
-                tv[idx] = self._value(torch.as_tensor(out.final_obs[idx], dtype=torch.float32))
+                tv[idx] = self._value(torch.as_tensor(out.final_obs[idx], dtype=torch.float32), critic)
             s.terminal_values[t] = tv
             self.obs = torch.as_tensor(out.obs, dtype=torch.float32)
             task_r.append(out.task_reward.mean())
@@ -296,39 +320,48 @@ class AmpPpo:
                 self.finished_lens.append(self.ep_len[i])
                 self.ep_return[i] = 0.0
                 self.ep_len[i] = 0
-        style = self.disc.style_reward(s.amp_obs.reshape(-1, s.amp_obs.shape[-1])).reshape(s.rewards.shape)
-        stats = {"task_reward": float(np.mean(task_r)), "style_reward": float(style.mean()),
-                 "success": float(np.mean(success))}
-        s.rewards.mul_(cfg.task_reward_weight).add_(cfg.style_reward_weight * style)
+        s.last_obs.copy_(self.obs)
         self.env_steps += cfg.horizon * cfg.num_envs
-        return stats
+        return {"task_reward": float(np.mean(task_r)), "success": float(np.mean(success))}
 
-    def _value(self, obs: torch.Tensor) -> torch.Tensor:
-        return self.critic(obs) * self.critic.ret_std + self.critic.ret_mean
+    def _value(self, obs: torch.Tensor, critic: Critic | None = None) -> torch.Tensor:
+        critic = critic or self.critic
+        return critic(obs) * critic.ret_std + critic.ret_mean
 
     # -- learning ---------------------------------------------------------------------
     def _autocast(self):
         return torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.disc_bf16 and cpu_has_amx())
 
-    def update(self) -> dict:
-        cfg, s = self.cfg, self.storage
+    def update(self, s: Rollout) -> dict:
+        """Learn from the batch `s`: its style reward from the discriminator as it
+        stands, then PPO epochs with a discriminator step per minibatch."""
+        cfg = self.cfg
+        n = cfg.horizon * cfg.num_envs
+        flat = lambda x: x.reshape(n, *x.shape[2:])
+        obs, actions, acting_logp, amp_policy = flat(s.obs), flat(s.actions), flat(s.logp), flat(s.amp_obs)
         with torch.no_grad():
-            last_value = self._value(self.obs)
-        adv, returns = compute_gae(s, last_value, cfg.gamma, cfg.gae_lambda)
+            style = self.disc.style_reward(amp_policy).reshape(s.rewards.shape)
+            rewards = cfg.task_reward_weight * s.rewards + cfg.style_reward_weight * style
+            # The policy and critic the update starts from (in sequential mode, the ones
+            # that acted): the proximal point of each step and the values for GAE.
+            start_means = self.actor(obs)
+            start_std = self._std().detach()
+            start_logp = torch.distributions.Normal(start_means, start_std).log_prob(actions).sum(-1)
+            values = self._value(obs).reshape(s.rewards.shape)
+            last_value = self._value(s.last_obs)
+        adv, returns = compute_gae(s, rewards, values, last_value, cfg.gamma, cfg.gae_lambda)
         with torch.no_grad():
             self.critic.ret_mean.copy_(0.9 * self.critic.ret_mean + 0.1 * returns.mean())
             self.critic.ret_std.copy_(0.9 * self.critic.ret_std + 0.1 * returns.std().clamp(min=1e-2))
-        n = cfg.horizon * cfg.num_envs
-        flat = lambda x: x.reshape(n, *x.shape[2:])
-        obs, actions, old_logp, old_means = flat(s.obs), flat(s.actions), flat(s.logp), flat(s.means)
-        old_std = self._std().detach()
-        old_values, adv, returns = flat(s.values), flat(adv), flat(returns)
+        is_weight = torch.exp(start_logp - acting_logp).clamp(max=cfg.is_weight_max)
+        old_values, adv, returns = flat(values), flat(adv), flat(returns)
         adv = (adv - adv.mean()) / (adv.std() + 1e-8)
-        amp_policy = flat(s.amp_obs)
         v_scale, v_shift = self.critic.ret_std, self.critic.ret_mean
         old_values_n = (old_values - v_shift) / v_scale
         returns_n = (returns - v_shift) / v_scale
         mb = n // cfg.minibatches
+        disc_mb = min(mb, cfg.disc_minibatch or mb)
+        bc_mb = cfg.bc_minibatch or mb
         log = {"policy_loss": 0.0, "value_loss": 0.0, "disc_loss": 0.0, "disc_demo": 0.0,
                "disc_policy": 0.0, "grad_penalty": 0.0, "clip_frac": 0.0, "kl": 0.0, "bc_loss": 0.0}
         count = 0
@@ -339,8 +372,8 @@ class AmpPpo:
                 mean = self.actor(obs[idx])
                 std = self._std()
                 with torch.no_grad():
-                    # KL(old || new) of diagonal Gaussians; adapt the step to it.
-                    kl = (torch.log(std / old_std) + (old_std ** 2 + (old_means[idx] - mean) ** 2)
+                    # KL(start || new) of diagonal Gaussians; adapt the step to it.
+                    kl = (torch.log(std / start_std) + (start_std ** 2 + (start_means[idx] - mean) ** 2)
                           / (2 * std ** 2) - 0.5).sum(-1).mean()
                     lo, hi = cfg.lr_bounds
                     if kl > 2.0 * cfg.desired_kl:
@@ -351,9 +384,9 @@ class AmpPpo:
                         group["lr"] = self.lr
                 log["kl"] += float(kl)
                 logp = torch.distributions.Normal(mean, std).log_prob(actions[idx]).sum(-1)
-                ratio = torch.exp(logp - old_logp[idx])
+                ratio = torch.exp(logp - start_logp[idx])
                 a = adv[idx]
-                pl = -torch.min(ratio * a, torch.clamp(ratio, 1 - cfg.clip, 1 + cfg.clip) * a).mean()
+                pl = -(is_weight[idx] * torch.min(ratio * a, torch.clamp(ratio, 1 - cfg.clip, 1 + cfg.clip) * a)).mean()
                 v = self.critic(obs[idx])
                 v_clipped = old_values_n[idx] + torch.clamp(v - old_values_n[idx], -cfg.value_clip, cfg.value_clip)
                 vl = torch.max((v - returns_n[idx]) ** 2, (v_clipped - returns_n[idx]) ** 2).mean()
@@ -361,7 +394,7 @@ class AmpPpo:
                 bound = torch.clamp(mean.abs() - 1.0, min=0.0).pow(2).sum(-1).mean()
                 loss = pl + 0.5 * vl + 10.0 * bound
                 if self.bc_obs is not None:
-                    pick = torch.randint(0, self.bc_obs.shape[0], (len(idx),))
+                    pick = torch.randint(0, self.bc_obs.shape[0], (bc_mb,))
                     bc = (self.actor(self.bc_obs[pick]) - self.bc_actions[pick]).pow(2).mean()
                     loss = loss + cfg.bc_weight * bc
                     log["bc_loss"] += float(bc.detach())
@@ -371,7 +404,7 @@ class AmpPpo:
                 nn.utils.clip_grad_norm_(list(self.actor.parameters()) + list(self.critic.parameters()),
                                          cfg.max_grad_norm)
                 self.opt.step()
-                d = self._disc_step(amp_policy[idx])
+                d = self._disc_step(amp_policy[idx[:disc_mb]])
                 for key, val in d.items():
                     log[key] += val
                 log["policy_loss"] += pl.item()
@@ -382,7 +415,8 @@ class AmpPpo:
         # Normalisers move between iterations only, so each collection is one policy.
         self.actor.norm.update(obs)
         self.critic.norm.update(obs)
-        return {k: v / count for k, v in log.items()}
+        return {**{k: v / count for k, v in log.items()},
+                "style_reward": float(style.mean()), "is_weight": float(is_weight.mean())}
 
     def _add_replay(self, amp: torch.Tensor) -> None:
         size = self.replay.shape[0]
@@ -433,6 +467,7 @@ class AmpPpo:
         deadline = time.time() + hours * 3600 if hours else math.inf
         try:
             self._loop(iterations, deadline, stop, on_checkpoint)
+            self._finish_pending()
         finally:
             for sig, handler in previous.items():
                 signal.signal(sig, handler)
@@ -440,15 +475,59 @@ class AmpPpo:
         if on_checkpoint:
             on_checkpoint(self)
 
+    def _acting_copy(self) -> tuple[Actor, Critic]:
+        """Frozen copies of the actor and critic for a collection that runs while the
+        learner updates the originals."""
+        return copy.deepcopy(self.actor), copy.deepcopy(self.critic)
+
+    def _iterate(self) -> tuple[dict, float, float]:
+        """One iteration: (stats, collect seconds, update seconds). In overlap mode the
+        update (of the batch collected last time) runs in a thread beside the
+        collection, and the update seconds are how long the collection then waited."""
+        if not self.cfg.overlap_collection:
+            t0 = time.time()
+            stats = self.collect(self.buffers[0], self.actor, self.critic)
+            t1 = time.time()
+            stats.update(self.update(self.buffers[0]))
+            return stats, t1 - t0, time.time() - t1
+        pending, filling = self._pending, self.buffers[self.iteration % 2]
+        acting = self._acting_copy()
+        learned: dict = {}
+
+        def learn() -> None:
+            try:
+                learned["stats"] = self.update(pending)
+            except BaseException as error:  # re-raised in the loop's thread
+                learned["error"] = error
+
+        learner = threading.Thread(target=learn) if pending is not None else None
+        if learner is not None:
+            learner.start()
+        t0 = time.time()
+        stats = self.collect(filling, *acting)
+        t1 = time.time()
+        if learner is not None:
+            learner.join()
+            if "error" in learned:
+                raise learned["error"]
+            stats.update(learned["stats"])
+        self._pending = filling
+        return stats, t1 - t0, time.time() - t1
+
+    def _finish_pending(self) -> None:
+        """Learn from the batch an overlapped loop collected last, before saving."""
+        if getattr(self, "_pending", None) is not None:
+            self.update(self._pending)
+            self._pending = None
+
     def _loop(self, iterations, deadline, stop, on_checkpoint) -> None:
         last_ckpt = time.time()
         done_iters = 0
+        self._pending = None
         while ((iterations is None or done_iters < iterations) and time.time() < deadline
                and not stop["now"]):
             t0 = time.time()
-            stats = self.collect()
-            t1 = time.time()
-            stats.update(self.update())
+            stats, collect_s, update_s = self._iterate()
             t2 = time.time()
             self.iteration += 1
             done_iters += 1
@@ -459,13 +538,14 @@ class AmpPpo:
                 "episode_return": float(np.mean(recent)) if recent else float("nan"),
                 "episode_length": float(np.mean(self.finished_lens[-200:])) if recent else float("nan"),
                 "env_steps_per_s": self.cfg.horizon * self.cfg.num_envs / (t2 - t0),
-                "collect_s": t1 - t0, "update_s": t2 - t1, "wall_hours": self.train_seconds / 3600,
+                "collect_s": collect_s, "update_s": update_s, "wall_hours": self.train_seconds / 3600,
                 "lr": self.lr, "action_std": float(self._std().detach().mean()),
             })
             self.finished_returns = self.finished_returns[-200:]
             self.finished_lens = self.finished_lens[-200:]
             self._log(stats)
             if time.time() - last_ckpt > self.cfg.checkpoint_minutes * 60:
+                self._finish_pending()
                 self.save()
                 if on_checkpoint:
                     on_checkpoint(self)
@@ -476,11 +556,13 @@ class AmpPpo:
         with open(path, "a") as f:
             f.write(json.dumps({k: (round(v, 5) if isinstance(v, float) else v) for k, v in stats.items()}) + "\n")
         if self.iteration % 10 == 0 or self.iteration <= 3:
+            # An overlapped loop's first iteration has collected but not learned yet.
+            learned = lambda key: stats.get(key, math.nan)
             print(f"it {stats['iteration']:5d} steps {stats['env_steps']:>11,d} "
-                  f"task {stats['task_reward']:.3f} style {stats['style_reward']:.3f} "
+                  f"task {stats['task_reward']:.3f} style {learned('style_reward'):.3f} "
                   f"succ {stats['success']:.3f} ep_len {stats['episode_length']:.1f} "
-                  f"D(demo) {stats['disc_demo']:.2f} D(pol) {stats['disc_policy']:.2f} "
-                  f"kl {stats['kl']:.3f} lr {stats['lr']:.1e} std {stats['action_std']:.3f} "
+                  f"D(demo) {learned('disc_demo'):.2f} D(pol) {learned('disc_policy'):.2f} "
+                  f"kl {learned('kl'):.3f} lr {stats['lr']:.1e} std {stats['action_std']:.3f} "
                   f"sps {stats['env_steps_per_s']:.0f} (collect {stats['collect_s']:.2f}s "
                   f"update {stats['update_s']:.2f}s)", flush=True)
 
