@@ -35,7 +35,9 @@ def test_a_few_iterations_export_and_resume(tmp_path, name, capsys):
     trainer.train(iterations=2)
     log = [json.loads(line) for line in (tmp_path / "run" / "log.jsonl").read_text().splitlines()]
     assert [r["iteration"] for r in log] == [1, 2]
-    assert all(np.isfinite(r["policy_loss"]) and np.isfinite(r["disc_loss"]) for r in log)
+    # Overlapped (the default), iteration 1 only collects; its batch is learned in 2.
+    assert "policy_loss" not in log[0]
+    assert np.isfinite(log[1]["policy_loss"]) and np.isfinite(log[1]["disc_loss"])
     assert (tmp_path / "run" / "checkpoint.pt").exists()
 
     entry = export_policy(trainer, name, tmp_path / "models")
@@ -327,7 +329,7 @@ def test_overlapped_collection_learns_every_batch_and_reproduces_its_run(tmp_pat
     b, _, _ = run("b", overlap_collection=True, disc_minibatch=8, bc_minibatch=8)
     for x, y in zip(a.actor.state_dict().values(), b.actor.state_dict().values()):
         assert torch.equal(x, y)
-    _, updates, log = run("sequential")
+    _, updates, log = run("sequential", overlap_collection=False)
     assert len(updates) == 3 and all(abs(r["is_weight"] - 1.0) < 1e-5 for r in log)
 
 
@@ -703,7 +705,7 @@ def test_sit_bc_pairs_are_observed_as_the_policy_observes_them(tmp_path):
     trainer = AmpPpo(AmpPpoConfig(**SMALL, bc_weight=1.0), env, task.demo_amp(lib), tmp_path / "run")
     trainer.train(iterations=2)
     log = [json.loads(line) for line in (tmp_path / "run" / "log.jsonl").read_text().splitlines()]
-    assert all(r["bc_loss"] > 0.0 for r in log)
+    assert log[-1]["bc_loss"] > 0.0
     env.close()
     with pytest.raises(ValueError, match="bc_pairs"):
         AmpPpo(AmpPpoConfig(**SMALL, bc_weight=1.0), BatchedEnv(FollowTask(), lib, 4, nthread=1),

@@ -39,7 +39,7 @@ class AmpPpoConfig:
     horizon: int = 32  # control steps per env per iteration
     gamma: float = 0.99
     gae_lambda: float = 0.95
-    epochs: int = 2  # the learner is ~60 % of the loop on 2 cores: fewer passes, more samples
+    epochs: int = 2  # overlapped, 1 makes the learner hide behind collection (bench/bench_train.py)
     minibatches: int = 4
     clip: float = 0.2
     value_clip: float = 0.2
@@ -80,17 +80,18 @@ class AmpPpoConfig:
     # std 0.055 into noise.
     disc_bf16: bool = True
     # Samples per minibatch for the discriminator step (as many policy as reference
-    # transitions) and for the behaviour-cloning term; 0: the PPO minibatch. The
-    # discriminator step with its gradient penalty cost as much as the PPO step at the
-    # full minibatch, and its inputs are 197-D where a few thousand samples suffice.
-    disc_minibatch: int = 0
-    bc_minibatch: int = 0
+    # transitions) and for the behaviour-cloning term; 0: the PPO minibatch. At the
+    # full 4,096 the discriminator step with its gradient penalty cost as much as the
+    # whole PPO step (1.48 of 2.98 s an update on one core).
+    disc_minibatch: int = 1024
+    bc_minibatch: int = 1024
     # Collect the next batch while the learner updates on the last one (a second
-    # thread: MuJoCo's rollout and torch release the GIL). Each batch is then acted by
-    # the policy from one update earlier; the update clips its step against the policy
-    # it starts from and weights each sample by that policy's probability over the
-    # acting one's (decoupled PPO, Hilton et al. 2021), which in sequential mode is 1.
-    overlap_collection: bool = False
+    # thread: MuJoCo's rollout and torch release the GIL; keep torch_threads at 1).
+    # Each batch is then acted by the policy from one update earlier; the update clips
+    # its step against the policy it starts from and weights each sample by that
+    # policy's probability over the acting one's (decoupled PPO, Hilton et al. 2021),
+    # which in sequential mode is 1.
+    overlap_collection: bool = True
     is_weight_max: float = 2.0  # cap on that weight
     seed: int = 0
     torch_threads: int = 1  # the learner on one core: robust when the other core is busy

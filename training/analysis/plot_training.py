@@ -57,8 +57,10 @@ def plot(rows: list[dict], out: Path, title: str, window: int = 20) -> None:
         draw.text((at(x, y0)[0] - 20, bottom + 8), f"{x / 1e6:.1f}M", fill="black")
     draw.rectangle([left, top, right, bottom], outline="black")
     for k, (key, label, colour) in enumerate(SERIES):
-        values = smooth([float(r.get(key, 0.0)) for r in rows], window)
-        draw.line([at(x, y) for x, y in zip(steps, values)], fill=colour, width=2)
+        # An overlapped run's first iteration after a start has collected but not learned.
+        learned = [r for r in rows if key in r]
+        values = smooth([float(r[key]) for r in learned], window)
+        draw.line([at(r["env_steps"], y) for r, y in zip(learned, values)], fill=colour, width=2)
         draw.text((left + 10 + 150 * k, bottom + 28), label, fill=colour)
     draw.text((left + 10, top + 6), f"{title} (mean of {window} iterations)", fill="black")
     out.parent.mkdir(parents=True, exist_ok=True)
