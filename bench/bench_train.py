@@ -25,9 +25,10 @@ from pathlib import Path
 
 import numpy as np
 
-# The loop before session 25: collection then learning in turn, the discriminator
-# and behaviour-cloning terms on the whole PPO minibatch.
-BASELINE = dict(overlap_collection=False, disc_minibatch=0, bc_minibatch=0, torch_threads=1)
+# The loop before session 25: collection then learning in turn, two epochs of four
+# minibatches, the discriminator and behaviour-cloning terms on the whole minibatch.
+BASELINE = dict(overlap_collection=False, disc_minibatch=0, bc_minibatch=0, torch_threads=1,
+                epochs=2, minibatches=4)
 
 
 def loop_rate(task: str, cfg, iterations: int) -> float:
@@ -78,7 +79,7 @@ def main() -> None:
 
     changes = {k: v for item in args.set for k, v in tomllib.loads(item).items()}
     configured = replace(AmpPpoConfig(num_envs=args.envs), **changes)
-    baseline = replace(configured, **BASELINE)
+    baseline = replace(AmpPpoConfig(num_envs=args.envs), **BASELINE)
     physics, groups = physics_rate(args.task, configured)
     result = {"bench": "train_loop", "task": args.task, "mujoco": mujoco.__version__,
               "layout_groups": groups, "envs": args.envs,

@@ -39,7 +39,7 @@ class AmpPpoConfig:
     horizon: int = 32  # control steps per env per iteration
     gamma: float = 0.99
     gae_lambda: float = 0.95
-    epochs: int = 2  # overlapped, 1 makes the learner hide behind collection (bench/bench_train.py)
+    epochs: int = 2  # the learner is ~60 % of the loop on 2 cores: fewer passes, more samples
     minibatches: int = 4
     clip: float = 0.2
     value_clip: float = 0.2
@@ -81,10 +81,12 @@ class AmpPpoConfig:
     disc_bf16: bool = True
     # Samples per minibatch for the discriminator step (as many policy as reference
     # transitions) and for the behaviour-cloning term; 0: the PPO minibatch. At the
-    # full 4,096 the discriminator step with its gradient penalty cost as much as the
-    # whole PPO step (1.48 of 2.98 s an update on one core).
-    disc_minibatch: int = 1024
-    bc_minibatch: int = 1024
+    # full 4,096 the discriminator step with its gradient penalty costs as much as the
+    # whole PPO step (1.48 of 2.98 s an update on one core), but three sit runs with
+    # 1,024 drifted from 32 to 37-46 mm seated error in 6.5M env-steps where the full
+    # minibatch held 31-33 mm (docs/training-log.md, "Session 25").
+    disc_minibatch: int = 0
+    bc_minibatch: int = 0
     # Collect the next batch while the learner updates on the last one (a second
     # thread: MuJoCo's rollout and torch release the GIL; keep torch_threads at 1).
     # Each batch is then acted by the policy from one update earlier; the update clips
