@@ -188,9 +188,9 @@ class Discriminator(nn.Module):
 
 @dataclass
 class Rollout:
-    """Storage for one iteration of experience, (horizon, num_envs, ...), with what
-    the update needs of the policy that acted (its log-probabilities and noise) and
-    the observation the batch ended on (to bootstrap from)."""
+    """Storage for one iteration of experience, (horizon, num_envs, ...), with the
+    acting policy's log-probabilities and the observation the batch ended on (to
+    bootstrap from)."""
 
     obs: torch.Tensor
     actions: torch.Tensor
@@ -200,14 +200,13 @@ class Rollout:
     terminal_values: torch.Tensor  # bootstrap value added on truncation
     amp_obs: torch.Tensor
     last_obs: torch.Tensor  # (num_envs, obs_dim)
-    action_std: torch.Tensor  # (act_dim,) the acting policy's noise
 
     @staticmethod
     def allocate(horizon, n, obs_dim, act_dim, amp_dim) -> "Rollout":
         z = lambda *s: torch.zeros(*s)
         return Rollout(z(horizon, n, obs_dim), z(horizon, n, act_dim), z(horizon, n),
                        z(horizon, n), z(horizon, n), z(horizon, n), z(horizon, n, amp_dim),
-                       z(n, obs_dim), z(act_dim))
+                       z(n, obs_dim))
 
 
 def compute_gae(r: Rollout, rewards: torch.Tensor, values: torch.Tensor, last_value: torch.Tensor,
@@ -258,6 +257,7 @@ class AmpPpo:
         # The acting noise has its own generator: the learner's shuffles use torch's
         # global one, possibly at the same time in the other thread.
         self.action_rng = torch.Generator().manual_seed(cfg.seed)
+        self._pending: Rollout | None = None  # collected, not yet learned (overlap_collection)
         self.bc_obs = self.bc_actions = None
         if cfg.bc_weight > 0.0:
             if not hasattr(env.task, "bc_pairs"):
@@ -295,7 +295,6 @@ class AmpPpo:
         if hasattr(self.env.task, "imitation_weight"):
             self.env.task.imitation_weight = self.imitation_weight()
         std = self._std(actor)
-        s.action_std.copy_(std)
         task_r, success = [], []
         for t in range(cfg.horizon):
             mean = actor(self.obs)
@@ -519,14 +518,13 @@ class AmpPpo:
 
     def _finish_pending(self) -> None:
         """Learn from the batch an overlapped loop collected last, before saving."""
-        if getattr(self, "_pending", None) is not None:
+        if self._pending is not None:
             self.update(self._pending)
             self._pending = None
 
     def _loop(self, iterations, deadline, stop, on_checkpoint) -> None:
         last_ckpt = time.time()
         done_iters = 0
-        self._pending = None
         while ((iterations is None or done_iters < iterations) and time.time() < deadline
                and not stop["now"]):
             t0 = time.time()
