@@ -26,9 +26,11 @@ from pathlib import Path
 import numpy as np
 
 # The loop before session 25: collection then learning in turn, two epochs of four
-# minibatches, the discriminator and behaviour-cloning terms on the whole minibatch.
+# minibatches, the discriminator and behaviour-cloning terms on the whole minibatch,
+# the discriminator's gradient penalty on every reference sample, the discriminator
+# in float32.
 BASELINE = dict(overlap_collection=False, disc_minibatch=0, bc_minibatch=0, torch_threads=1,
-                epochs=2, minibatches=4)
+                epochs=2, minibatches=4, disc_gp_samples=0, disc_bf16=False)
 
 
 def loop_rate(task: str, cfg, iterations: int) -> float:
@@ -94,7 +96,7 @@ def main() -> None:
         result[f"{name}_over_physics"] = round(max(values) / physics, 3)
     result["configured"] = {k: getattr(configured, k) for k in
                             ("overlap_collection", "disc_minibatch", "bc_minibatch", "torch_threads",
-                             "epochs", "minibatches")}
+                             "epochs", "minibatches", "disc_gp_samples", "disc_bf16")}
     print(json.dumps(result))
 
 

@@ -333,6 +333,30 @@ def test_overlapped_collection_learns_every_batch_and_reproduces_its_run(tmp_pat
     assert len(updates) == 3 and all(abs(r["is_weight"] - 1.0) < 1e-5 for r in log)
 
 
+def test_discriminator_gradient_penalty_on_a_subset_of_the_reference_samples(tmp_path):
+    """disc_gp_samples: the gradient penalty is the mean squared input gradient over
+    the first k reference samples, while the least-squares loss still scores all of
+    them."""
+    lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
+    env = BatchedEnv(FollowTask(), lib, SMALL["num_envs"], nthread=1)
+    cfg = AmpPpoConfig(**SMALL, disc_gp_samples=5, disc_bf16=False)
+    trainer = AmpPpo(cfg, env, lib.amp_transitions(), tmp_path / "run")
+    m, k = 16, 5
+    torch.manual_seed(3)
+    demo = trainer.demo[torch.randint(0, trainer.demo.shape[0], (m,))].clone().requires_grad_(True)
+    scores = trainer.disc(demo)
+    grads = torch.autograd.grad(scores.sum(), demo)[0]  # one row's score depends on its row only
+    per_sample = grads.pow(2).sum(-1)
+    policy = torch.randn(m, env.amp_dim)
+    torch.manual_seed(3)
+    step = trainer._disc_step(policy)
+    assert step["grad_penalty"] == pytest.approx(float(per_sample[:k].mean()), rel=1e-4)
+    assert step["grad_penalty"] != pytest.approx(float(per_sample.mean()), rel=1e-2)
+    assert step["disc_demo"] == pytest.approx(float(scores.mean()), rel=1e-4, abs=1e-6)
+
+    env.close()
+
+
 def test_a_resumed_run_keeps_its_hyperparameters(tmp_path):
     from training.train import run_config
 

@@ -25,12 +25,15 @@ from torch import nn
 
 
 @functools.cache
-def cpu_has_amx() -> bool:
-    """Whether this CPU multiplies bf16 in hardware (Linux: the amx_bf16 flag)."""
+def cpu_has_bf16() -> bool:
+    """Whether this CPU multiplies bf16 in hardware (Linux: the amx_bf16 or avx512_bf16
+    flag; the AMD EPYC of sessions 18-26 has the second: the discriminator step runs
+    2.7-3.2x faster in bf16 than in float32 there)."""
     try:
-        return "amx_bf16" in Path("/proc/cpuinfo").read_text()
+        flags = Path("/proc/cpuinfo").read_text()
     except OSError:
         return False
+    return "amx_bf16" in flags or "avx512_bf16" in flags
 
 
 @dataclass
@@ -74,8 +77,9 @@ class AmpPpoConfig:
     # the clips' while PPO explores: RL alone settled on stiff legs on the seat.
     bc_weight: float = 0.0
     obs_clip: float = 5.0
-    # Autocast the discriminator to bf16 where the CPU has AMX (elsewhere bf16 is
-    # emulated: on an AMD EPYC without it the update took 37 s instead of 8). Never
+    # Autocast the discriminator to bf16 where the CPU multiplies it in hardware
+    # (elsewhere bf16 is emulated: on an older AMD EPYC the update took 37 s instead of
+    # 8). Never
     # the actor: bf16's 8-bit mantissa turns the PPO ratio of a 28-D Gaussian with
     # std 0.055 into noise.
     disc_bf16: bool = True
@@ -87,6 +91,12 @@ class AmpPpoConfig:
     # minibatch held 31-33 mm (docs/training-log.md, "Session 25").
     disc_minibatch: int = 0
     bc_minibatch: int = 0
+    # The gradient penalty on this many of a step's reference samples (0: all of
+    # them), forwarded apart from the rest so that the double backward runs over the
+    # subset only: it is a mean over samples, so the subset estimates it unbiased,
+    # while the least-squares loss keeps the whole minibatch. 1,024 of 4,096 halves
+    # the step (194 -> 104 ms on one core).
+    disc_gp_samples: int = 1024
     # Collect the next batch while the learner updates on the last one (a second
     # thread: MuJoCo's rollout and torch release the GIL; keep torch_threads at 1).
     # Each batch is then acted by the policy from one update earlier; the update clips
@@ -332,7 +342,7 @@ class AmpPpo:
 
     # -- learning ---------------------------------------------------------------------
     def _autocast(self):
-        return torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.disc_bf16 and cpu_has_amx())
+        return torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.disc_bf16 and cpu_has_bf16())
 
     def update(self, s: Rollout) -> dict:
         """Learn from the batch `s`: its style reward from the discriminator as it
@@ -435,13 +445,16 @@ class AmpPpo:
             half = m // 2
             rep = self.replay[torch.randint(0, self.replay_fill, (m - half,))]
             amp_policy = torch.cat([amp_policy[:half], rep], 0)
-        demo = self.demo[torch.randint(0, self.demo.shape[0], (m,))].clone().requires_grad_(True)
+        demo = self.demo[torch.randint(0, self.demo.shape[0], (m,))]
+        gp_n = min(m, cfg.disc_gp_samples or m)
+        demo_gp = demo[:gp_n].clone().requires_grad_(True)
         with self._autocast():
-            d_demo = self.disc(demo).float()
+            d_demo_gp = self.disc(demo_gp).float()
+            d_demo = torch.cat([d_demo_gp, self.disc(demo[gp_n:]).float()]) if gp_n < m else d_demo_gp
             d_pol = self.disc(amp_policy).float()
         loss_demo = ((d_demo - 1.0) ** 2).mean()
         loss_pol = ((d_pol + 1.0) ** 2).mean()
-        grad = torch.autograd.grad(d_demo.sum(), demo, create_graph=True)[0]
+        grad = torch.autograd.grad(d_demo_gp.sum(), demo_gp, create_graph=True)[0]
         gp = grad.pow(2).sum(-1).mean()
         logit_w = self.disc.head.weight
         loss = 0.5 * (loss_demo + loss_pol) + cfg.disc_grad_penalty * gp \
