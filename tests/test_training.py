@@ -357,6 +357,33 @@ def test_discriminator_gradient_penalty_on_a_subset_of_the_reference_samples(tmp
     env.close()
 
 
+def test_step_observations_after_resets_are_the_observation_of_the_state():
+    """BatchedEnv.step reuses the reset's body states for restarted rows and the
+    task's stacked object table: its observations equal observe() of the state, and
+    the table equals each object's own goal frame."""
+    task = SitTask(objects_per_kind=2)
+    lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
+    env = BatchedEnv(task, lib, 16, nthread=1)
+    rng = np.random.default_rng(0)
+    state = env.initial_state(rng)
+    action = np.random.default_rng(1).uniform(-1, 1, (16, 28))  # falls soon: resets
+    restarted = 0
+    for _ in range(40):
+        state, out = env.step(rng, state, action)
+        restarted += int((out.terminated | out.truncated).sum())
+        np.testing.assert_allclose(out.obs, env.observe(state), atol=1e-12)
+    assert restarted > 0
+    index = np.array([3, 0, 3, len(task.objects) - 1])
+    pos, yaw, corners, target = task.object_arrays(index)
+    for row, k in enumerate(index):
+        frame = task.objects[k].goal_frame
+        np.testing.assert_array_equal(pos[row], frame[0])
+        assert yaw[row] == frame[1]
+        np.testing.assert_array_equal(corners[row], frame[2])
+        np.testing.assert_array_equal(target[row], task.objects[k].target)
+    env.close()
+
+
 def test_a_resumed_run_keeps_its_hyperparameters(tmp_path):
     from training.train import run_config
 

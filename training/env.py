@@ -135,6 +135,7 @@ class BatchedEnv:
             if k not in state.task:
                 state.task[k] = np.zeros((self.num_envs,) + v.shape[1:], dtype=v.dtype)
             state.task[k][idx] = v
+        self._reset_rows = (idx, bs)
         return state
 
     def observe(self, state: EnvState, bs: O.BodyStates | None = None) -> np.ndarray:
@@ -185,5 +186,11 @@ class BatchedEnv:
         obs = final_obs
         if done.any():
             state = self.reset(rng, state, done)
-            obs = self.observe(state)
+            # bs becomes the state after the reset: the restarted rows' body states are
+            # the reset's own, the other rows' are unchanged.
+            idx, rows = self._reset_rows
+            for mine, new in zip((bs.pos, bs.rot, bs.linvel, bs.angvel),
+                                 (rows.pos, rows.rot, rows.linvel, rows.angvel)):
+                mine[idx] = new
+            obs = self.observe(state, bs)
         return state, StepOut(obs, reward, amp_obs, terminated, truncated, success, final_obs)

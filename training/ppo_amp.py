@@ -84,11 +84,11 @@ class AmpPpoConfig:
     # std 0.055 into noise.
     disc_bf16: bool = True
     # Samples per minibatch for the discriminator step (as many policy as reference
-    # transitions) and for the behaviour-cloning term; 0: the PPO minibatch. At the
-    # full 4,096 the discriminator step with its gradient penalty costs as much as the
-    # whole PPO step (1.48 of 2.98 s an update on one core), but three sit runs with
-    # 1,024 drifted from 32 to 37-46 mm seated error in 6.5M env-steps where the full
-    # minibatch held 31-33 mm (docs/training-log.md, "Session 25").
+    # transitions) and for the behaviour-cloning term; 0: the PPO minibatch. Three sit
+    # runs with 1,024 drifted from 32 to 37-46 mm seated error in 6.5M env-steps where
+    # the full minibatch held 31-33 mm (docs/training-log.md, "Session 25"); the
+    # penalty subset and bf16 below made the whole-minibatch step cheap instead
+    # (185 -> 40 ms a 4,096 minibatch on one core).
     disc_minibatch: int = 0
     bc_minibatch: int = 0
     # The gradient penalty on this many of a step's reference samples (0: all of

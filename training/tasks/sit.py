@@ -437,6 +437,7 @@ class SitTask:
     max_init_penetration: float = 0.01  # reference frames deeper into the object are skipped
     goal_dim: int = O.OBJECT_GOAL_DIM
     objects: list[SeatObject] = field(default_factory=list)
+    _object_table: tuple | None = field(default=None, init=False, repr=False, compare=False)
     assignment_seed: int | None = None  # None: env i holds object i mod count
     # Weight of a pose-tracking term of the rest of the start clip, for episodes
     # started from a reference frame (set by the trainer's annealed curriculum, as
@@ -620,9 +621,17 @@ class SitTask:
     def object_arrays(self, index: np.ndarray):
         """(position, yaw, bbox corners, target) of each object as the interaction goal
         shows it (SeatObject.goal_frame)."""
-        frames = [self.objects[i].goal_frame for i in index]
-        return (np.stack([f[0] for f in frames]), np.array([f[1] for f in frames]),
-                np.stack([f[2] for f in frames]), np.stack([self.objects[i].target for i in index]))
+        table = self._object_table
+        if table is None or table[0] is not self.objects or table[1] != len(self.objects):
+            # Stacked once for all objects: gathered per env on every step (0.25 s of a
+            # training collection as a per-env list).
+            frames = [obj.goal_frame for obj in self.objects]
+            columns = (np.stack([f[0] for f in frames]), np.array([f[1] for f in frames]),
+                       np.stack([f[2] for f in frames]), np.stack([obj.target for obj in self.objects]))
+            table = (self.objects, len(self.objects), columns)
+            self._object_table = table
+        index = np.asarray(index)
+        return tuple(column[index] for column in table[2])
 
     def reset(self, rng, env_ids, motion_lib):
         n = len(env_ids)
