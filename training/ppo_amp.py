@@ -42,7 +42,10 @@ class AmpPpoConfig:
     horizon: int = 32  # control steps per env per iteration
     gamma: float = 0.99
     gae_lambda: float = 0.95
-    epochs: int = 2  # the learner is ~60 % of the loop on 2 cores: fewer passes, more samples
+    # One pass over each batch: on 6.5M env-steps of the shipped sit's recipe it sat
+    # as precisely as two (27.8-35.9 against 32.7-39.8 mm over two seeds each) and
+    # 1.3x sooner in wall time (docs/training-log.md, "Session 26").
+    epochs: int = 1
     minibatches: int = 4
     clip: float = 0.2
     value_clip: float = 0.2
@@ -85,10 +88,11 @@ class AmpPpoConfig:
     disc_bf16: bool = True
     # Samples per minibatch for the discriminator step (as many policy as reference
     # transitions) and for the behaviour-cloning term; 0: the PPO minibatch. Three sit
-    # runs with 1,024 drifted from 32 to 37-46 mm seated error in 6.5M env-steps where
-    # the full minibatch held 31-33 mm (docs/training-log.md, "Session 25"); the
-    # penalty subset and bf16 below made the whole-minibatch step cheap instead
-    # (185 -> 40 ms a 4,096 minibatch on one core).
+    # runs with 1,024 ended at 37-46 mm seated error after 6.5M env-steps where the
+    # full minibatch ended at 32-33 mm (docs/training-log.md, "Session 25"); repeats
+    # with another seed later spread such runs over 28-40 mm ("Session 26"), so that
+    # was within noise. The penalty subset and bf16 below make the whole-minibatch
+    # step cheap anyway (185 -> 40 ms a 4,096 minibatch on one core).
     disc_minibatch: int = 0
     bc_minibatch: int = 0
     # The gradient penalty on this many of a step's reference samples (0: all of
