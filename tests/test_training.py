@@ -353,7 +353,6 @@ def test_discriminator_gradient_penalty_on_a_subset_of_the_reference_samples(tmp
     assert step["grad_penalty"] == pytest.approx(float(per_sample[:k].mean()), rel=1e-4)
     assert step["grad_penalty"] != pytest.approx(float(per_sample.mean()), rel=1e-2)
     assert step["disc_demo"] == pytest.approx(float(scores.mean()), rel=1e-4, abs=1e-6)
-
     env.close()
 
 

@@ -82,9 +82,8 @@ class AmpPpoConfig:
     obs_clip: float = 5.0
     # Autocast the discriminator to bf16 where the CPU multiplies it in hardware
     # (elsewhere bf16 is emulated: on an older AMD EPYC the update took 37 s instead of
-    # 8). Never
-    # the actor: bf16's 8-bit mantissa turns the PPO ratio of a 28-D Gaussian with
-    # std 0.055 into noise.
+    # 8). Never the actor: bf16's 8-bit mantissa turns the PPO ratio of a 28-D Gaussian
+    # with std 0.055 into noise.
     disc_bf16: bool = True
     # Samples per minibatch for the discriminator step (as many policy as reference
     # transitions) and for the behaviour-cloning term; 0: the PPO minibatch. Three sit
