@@ -40,8 +40,8 @@ from simulation import humanoid as H  # noqa: E402
 from services.schemas import Instruction, JobOptions, Scene  # noqa: E402
 from worker import pipeline as PL  # noqa: E402
 
-TARGET_REALTIME = 100.0
-TARGET_RATIO = 1.5
+TARGET_REALTIME = 200.0  # issue 25: real time per core for a 30 s clip
+TARGET_RATIO = 1.3  # issue 25: per control step against bare physics
 
 
 def load_example(name: str, seconds: float) -> tuple[Scene, Instruction]:
