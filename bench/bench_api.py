@@ -324,7 +324,8 @@ def main(argv: list[str] | None = None) -> int:
     for r in (res, paced, jittered) + ((mp4["alone"], mp4["during"]) if mp4 else ()):
         if r["socket_errors"]:
             print(f"  {r['socket_errors']}")
-    if args.strict and not (ok_rate and ok_p99 and ok_mp4 and res["non_2xx"] == 0 and jittered["non_2xx"] == 0):
+    if args.strict and not (ok_rate and ok_p99 and ok_mp4 and res["non_2xx"] == 0 and paced["non_2xx"] == 0
+                            and jittered["non_2xx"] == 0):
         return 1
     return 0
 

@@ -122,8 +122,12 @@ class BatchedEnv:
 
     def reset(self, rng: np.random.Generator, state: EnvState, mask: np.ndarray) -> EnvState:
         idx = np.flatnonzero(mask)
-        if idx.size == 0:
-            return state
+        if idx.size:
+            self._reset_rows(rng, state, idx)
+        return state
+
+    def _reset_rows(self, rng: np.random.Generator, state: EnvState, idx: np.ndarray) -> O.BodyStates:
+        """Restart rows `idx` of `state` in place; their new body states."""
         qpos, qvel, task_part = self.task.reset(rng, idx, self.motion_lib)
         state.physics[idx] = 0.0
         state.physics[idx, _QPOS] = qpos
@@ -135,8 +139,7 @@ class BatchedEnv:
             if k not in state.task:
                 state.task[k] = np.zeros((self.num_envs,) + v.shape[1:], dtype=v.dtype)
             state.task[k][idx] = v
-        self._reset_rows = (idx, bs)
-        return state
+        return bs
 
     def observe(self, state: EnvState, bs: O.BodyStates | None = None) -> np.ndarray:
         if bs is None:
@@ -185,10 +188,10 @@ class BatchedEnv:
         done = terminated | truncated
         obs = final_obs
         if done.any():
-            state = self.reset(rng, state, done)
             # bs becomes the state after the reset: the restarted rows' body states are
             # the reset's own, the other rows' are unchanged.
-            idx, rows = self._reset_rows
+            idx = np.flatnonzero(done)
+            rows = self._reset_rows(rng, state, idx)
             for mine, new in zip((bs.pos, bs.rot, bs.linvel, bs.angvel),
                                  (rows.pos, rows.rot, rows.linvel, rows.angvel)):
                 mine[idx] = new
