@@ -1054,6 +1054,32 @@ def test_foot_slip_term_counts_only_feet_on_the_floor():
     np.testing.assert_allclose(without - with_penalty, 0.3 * term)
 
 
+def test_foot_skate_term_is_the_skating_figure_per_foot():
+    from simulation import humanoid as H
+    from simulation.motion_quality import SKATE_SPEED
+    from simulation.observations import body_states
+    from training.motion_lib import MotionLibrary
+    from training.tasks.common import foot_skate_term
+
+    q = np.repeat(H.standing_qpos()[None], 4, axis=0)
+    v = np.zeros((4, H.QVEL_SIZE))
+    v[1, 0] = 0.5 * SKATE_SPEED  # creeping under the figure's threshold: free
+    v[2, 0] = 2.0 * SKATE_SPEED  # both planted feet skate: (v - threshold) / threshold = 1
+    q[3, 2] += 0.05  # clear of the floor while sliding
+    v[3, 0] = 1.0
+    np.testing.assert_allclose(foot_skate_term(body_states(q, v)), [0.0, 0.0, 1.0 - np.exp(-1.0), 0.0], atol=1e-9)
+    # The walk reference clips pay little.
+    lib = MotionLibrary.from_dir(tags=("locomotion",))
+    walk = next(m for m in lib.motions if m.name == "walk")
+    assert foot_skate_term(body_states(walk.qpos, walk.qvel())).mean() < 0.06
+    task = FollowTask(skate_penalty=0.7)
+    traj = np.zeros((4, 200, 2))
+    traj[:, :, 0], traj[:, :, 1] = q[:, 0:1], q[:, 1:2]
+    with_penalty, *_ = task.evaluate({"traj": traj}, body_states(q, v), np.zeros(4, dtype=np.int64))
+    without, *_ = FollowTask().evaluate({"traj": traj}, body_states(q, v), np.zeros(4, dtype=np.int64))
+    np.testing.assert_allclose(without - with_penalty, 0.7 * foot_skate_term(body_states(q, v)))
+
+
 def test_sit_and_get_up_subtract_the_same_foot_slip_term():
     from simulation import humanoid as H
     from simulation.observations import body_states

@@ -57,6 +57,34 @@ POSTURE_SCALE = 0.02
 CORNER_CONTACT = 0.01  # a foot-box corner this close to the floor counts for the slip term
 
 
+def foot_skate_term(bs) -> np.ndarray:
+    """(N,) in [0, 1): the skating figure of simulation.motion_quality as a penalty.
+    Per foot, its box's lowest corner; where that corner is within the figure's
+    CONTACT_M of the floor, 1 - exp(-((v - SKATE_SPEED)+ / SKATE_SPEED)^2) with v the
+    corner's horizontal speed (from the bodies' velocities); averaged over both feet.
+    Slides under the figure's threshold cost nothing: the reference walks' stance
+    creeps at 0.01-0.03 m/s (they score 0.05-0.15 on this term, 0.08-0.21 with no
+    threshold, from their touch-downs). Unlike
+    foot_slip_term it takes each foot's lowest corner, as the figure does, so a foot
+    touching down or lifting off on one corner is not averaged away by the other
+    foot's planted corners: that is where the shipped walk's skating is (98 % of it,
+    training-log session 22)."""
+    from simulation.motion_quality import CONTACT_M, SKATE_SPEED, foot_corner_arms
+
+    feet = list(H.FOOT_BODY_IDS)
+    arm = foot_corner_arms(bs)  # (N, 2, 8, 3)
+    height = bs.pos[:, feet][:, :, None, 2] + arm[..., 2]
+    lowest = np.argmin(height, axis=2)  # (N, 2)
+    rows = np.arange(len(height))[:, None]
+    foot = np.arange(2)[None, :]
+    arm_low = arm[rows, foot, lowest]  # (N, 2, 3)
+    vel = bs.linvel[:, feet] + np.cross(bs.angvel[:, feet], arm_low)
+    speed = np.linalg.norm(vel[..., :2], axis=-1)
+    on = height[rows, foot, lowest] < CONTACT_M
+    excess = np.maximum(speed - SKATE_SPEED, 0.0) / SKATE_SPEED
+    return (on * (1.0 - np.exp(-excess ** 2))).mean(axis=1)
+
+
 FEET_DOWN_M = 0.02  # a foot whose lowest corner is this close to the floor is down (motion_quality's contact)
 FEET_UP_SCALE = 0.08  # m above that at which feet_up_term reaches 1
 

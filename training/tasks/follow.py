@@ -16,7 +16,7 @@ from simulation import observations as O
 from simulation.observations import TRAJ_DT, future_points, trajectory_at
 from simulation.humanoid import fallen_standing
 from training.tasks.common import (CORNER_CONTACT, POSTURE_SCALE, REFERENCE_WALK_HEIGHT, SLIP_SCALE,
-                                   foot_slip_term, place_states, pose_term)
+                                   foot_skate_term, foot_slip_term, place_states, pose_term)
 
 
 @dataclass(frozen=True)
@@ -134,6 +134,9 @@ class FollowTask:
     slip_penalty: float = 0.0
     slip_contact_m: float = CORNER_CONTACT  # corners this near the floor count as touching it
     slip_scale: float = SLIP_SCALE  # m/s where the penalty reaches 1 - 1/e
+    # Weight of a penalty on each foot's lowest corner sliding while within 2 cm of
+    # the floor (foot_skate_term: the skating figure itself); 0: no such term.
+    skate_penalty: float = 0.0
     # Weight of a root-height term exp(-((h - posture_height) / POSTURE_SCALE)^2): the
     # shipped policy walks 2.7 cm lower than the walk clips (0.846 against 0.873 m,
     # clips' std 0.009), knees 12-18 degrees more bent, and its root height alone
@@ -217,6 +220,8 @@ class FollowTask:
             reward = reward + self.imitation_weight * pose_term(ref, qpos)
         if self.slip_penalty > 0.0:
             reward = reward - self.slip_penalty * foot_slip_term(bs, self.slip_contact_m, self.slip_scale)
+        if self.skate_penalty > 0.0:
+            reward = reward - self.skate_penalty * foot_skate_term(bs)
         if self.posture_reward > 0.0:
             reward = reward + self.posture_reward * np.exp(-((bs.pos[:, 0, 2] - self.posture_height) / POSTURE_SCALE) ** 2)
         fail = err > self.fail_distance
