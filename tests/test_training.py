@@ -1080,10 +1080,10 @@ def test_foot_skate_term_is_the_skating_figure_per_foot():
     np.testing.assert_allclose(without - with_penalty, 0.7 * foot_skate_term(body_states(q, v)))
 
 
-def test_sit_and_get_up_subtract_the_same_foot_slip_term():
+def test_sit_and_get_up_subtract_the_same_foot_slip_and_skate_terms():
     from simulation import humanoid as H
     from simulation.observations import body_states
-    from training.tasks.common import foot_slip_term
+    from training.tasks.common import foot_skate_term, foot_slip_term
     from training.tasks.sit import GetUpTask
 
     q = np.repeat(H.standing_qpos()[None], 3, axis=0)
@@ -1100,6 +1100,11 @@ def test_sit_and_get_up_subtract_the_same_foot_slip_term():
                      "target": np.zeros((3, 3))}
             return task.evaluate(state, bs, np.zeros(3, dtype=np.int64))[0]
         np.testing.assert_allclose(reward(0.0) - reward(0.4), 0.4 * term, err_msg=cls.__name__)
+        skate = cls(objects_per_kind=1, skate_penalty=0.5)
+        state = {"obj_index": np.zeros(3, dtype=np.int64), "near_steps": np.zeros(3, dtype=np.int64),
+                 "target": np.zeros((3, 3))}
+        np.testing.assert_allclose(reward(0.0) - skate.evaluate(state, bs, np.zeros(3, dtype=np.int64))[0],
+                                   0.5 * foot_skate_term(bs), err_msg=cls.__name__)
 
 
 def test_envs_of_different_mjdata_layouts_step_as_if_each_were_alone():

@@ -27,8 +27,8 @@ from simulation import observations as O
 from simulation import scene_model as SM
 from simulation import upholstered as U
 from simulation.motion import Motion
-from training.tasks.common import (CORNER_CONTACT, HEAD, PELVIS, SLIP_SCALE, feet_up_term, foot_slip_term,
-                                   place_states, pose_term, root_term)
+from training.tasks.common import (CORNER_CONTACT, HEAD, PELVIS, SLIP_SCALE, feet_up_term, foot_skate_term,
+                                   foot_slip_term, place_states, pose_term, root_term)
 from training.tasks.route_field import RouteFields
 
 SUCCESS_RADIUS = 0.2
@@ -415,6 +415,9 @@ class SitTask:
     # rise: the session-17 sit skated on 0.180 of its contact pairs, the get-up on
     # 0.338 (reference clips 0.003 / 0.000). 0: the paper's reward.
     slip_penalty: float = 0.0
+    # Weight of the per-foot skate penalty (training.tasks.common.foot_skate_term,
+    # the skating figure as a term; as follow's `skate_penalty`). 0: none.
+    skate_penalty: float = 0.0
     # Weight of a penalty on feet off the floor (training.tasks.common.feet_up_term)
     # while the root is within the success radius of the target (sitting down and
     # seated). With the target lowered to a seated pelvis's height (session 23) the
@@ -831,9 +834,12 @@ class SitTask:
         return reward, success, np.zeros_like(success), trunc
 
     def _slip(self, bs) -> np.ndarray | float:
-        if self.slip_penalty <= 0.0:
-            return 0.0
-        return self.slip_penalty * foot_slip_term(bs, self.slip_contact_m, self.slip_scale)
+        penalty = 0.0
+        if self.slip_penalty > 0.0:
+            penalty = self.slip_penalty * foot_slip_term(bs, self.slip_contact_m, self.slip_scale)
+        if self.skate_penalty > 0.0:
+            penalty = penalty + self.skate_penalty * foot_skate_term(bs)
+        return penalty
 
     def fallen(self, bs):
         return (bs.pos[:, HEAD, 2] < 0.6) | (bs.pos[:, PELVIS, 2] < 0.2)
