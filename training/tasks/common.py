@@ -1,4 +1,4 @@
-"""Pieces shared by the tasks: reference state init placement, pose terms and the foot-slip term."""
+"""Pieces shared by the tasks: reference state init placement, pose terms and the foot-slip and skate terms."""
 from __future__ import annotations
 
 import numpy as np
@@ -63,12 +63,11 @@ def foot_skate_term(bs) -> np.ndarray:
     CONTACT_M of the floor, 1 - exp(-((v - SKATE_SPEED)+ / SKATE_SPEED)^2) with v the
     corner's horizontal speed (from the bodies' velocities); averaged over both feet.
     Slides under the figure's threshold cost nothing: the reference walks' stance
-    creeps at 0.01-0.03 m/s (they score 0.05-0.15 on this term, 0.08-0.21 with no
-    threshold, from their touch-downs). Unlike
-    foot_slip_term it takes each foot's lowest corner, as the figure does, so a foot
-    touching down or lifting off on one corner is not averaged away by the other
-    foot's planted corners: that is where the shipped walk's skating is (98 % of it,
-    training-log session 22)."""
+    creeps at 0.01-0.03 m/s (the mocap walks score 0.05-0.15 on this term, 0.08-0.21
+    with no threshold, from their touch-downs). Unlike foot_slip_term it takes each
+    foot's lowest corner, as the figure does, so a foot touching down or lifting off
+    on one corner is not averaged away by the other foot's planted corners: that is
+    where the shipped walk's skating is (98 % of it, training-log session 22)."""
     from simulation.motion_quality import CONTACT_M, SKATE_SPEED, foot_corner_arms
 
     feet = list(H.FOOT_BODY_IDS)
