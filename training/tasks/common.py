@@ -57,33 +57,6 @@ POSTURE_SCALE = 0.02
 CORNER_CONTACT = 0.01  # a foot-box corner this close to the floor counts for the slip term
 
 
-def foot_skate_term(bs) -> np.ndarray:
-    """(N,) in [0, 1): the skating figure of simulation.motion_quality as a penalty.
-    Per foot, its box's lowest corner; where that corner is within the figure's
-    CONTACT_M of the floor, 1 - exp(-((v - SKATE_SPEED)+ / SKATE_SPEED)^2) with v the
-    corner's horizontal speed (from the bodies' velocities); averaged over both feet.
-    Slides under the figure's threshold cost nothing: the reference walks' stance
-    creeps at 0.01-0.03 m/s (the mocap walks score 0.05-0.15 on this term, 0.08-0.21
-    with no threshold, from their touch-downs). Unlike foot_slip_term it takes each
-    foot's lowest corner, as the figure does, so a foot touching down or lifting off
-    on one corner is not averaged away by the other foot's planted corners: that is
-    where the shipped walk's skating is (98 % of it, training-log session 22)."""
-    from simulation.motion_quality import CONTACT_M, SKATE_SPEED, foot_corner_arms
-
-    feet = list(H.FOOT_BODY_IDS)
-    arm = foot_corner_arms(bs)  # (N, 2, 8, 3)
-    height = bs.pos[:, feet][:, :, None, 2] + arm[..., 2]
-    lowest = np.argmin(height, axis=2)  # (N, 2)
-    rows = np.arange(len(height))[:, None]
-    foot = np.arange(2)[None, :]
-    arm_low = arm[rows, foot, lowest]  # (N, 2, 3)
-    vel = bs.linvel[:, feet] + np.cross(bs.angvel[:, feet], arm_low)
-    speed = np.linalg.norm(vel[..., :2], axis=-1)
-    on = height[rows, foot, lowest] < CONTACT_M
-    excess = np.maximum(speed - SKATE_SPEED, 0.0) / SKATE_SPEED
-    return (on * (1.0 - np.exp(-excess ** 2))).mean(axis=1)
-
-
 FEET_DOWN_M = 0.02  # a foot whose lowest corner is this close to the floor is down (motion_quality's contact)
 FEET_UP_SCALE = 0.08  # m above that at which feet_up_term reaches 1
 
@@ -97,6 +70,15 @@ def feet_up_term(bs, down_m: float = FEET_DOWN_M, scale: float = FEET_UP_SCALE) 
     return np.clip((lowest - down_m) / scale, 0.0, 1.0).mean(axis=1)
 
 
+def _foot_corners(bs) -> tuple[np.ndarray, np.ndarray]:
+    """Both feet's box corners relative to each foot body in world axes (N, 2, 8, 3),
+    and their heights above the floor (N, 2, 8)."""
+    from simulation.motion_quality import foot_corner_arms
+
+    arm = foot_corner_arms(bs)
+    return arm, bs.pos[:, list(H.FOOT_BODY_IDS)][:, :, None, 2] + arm[..., 2]
+
+
 def foot_slip_term(bs, contact_m: float = CORNER_CONTACT, scale: float = SLIP_SCALE) -> np.ndarray:
     """(N,) in [0, 1): 1 - exp(-(s / scale)^2), s the mean horizontal speed of the
     foot-box corners within `contact_m` of the floor (0 when none is): the stance
@@ -104,13 +86,36 @@ def foot_slip_term(bs, contact_m: float = CORNER_CONTACT, scale: float = SLIP_SC
     frame steps. Its skating figure counts corners within 2 cm sliding faster than
     0.1 m/s, so `contact_m` 0.02 and `scale` 0.1 penalise exactly that (the defaults
     are the shipped policy's term)."""
-    from simulation.motion_quality import foot_corner_arms
-
     feet = list(H.FOOT_BODY_IDS)
-    arm = foot_corner_arms(bs)  # (N, 2, 8, 3)
-    height = bs.pos[:, feet][:, :, None, 2] + arm[..., 2]
+    arm, height = _foot_corners(bs)
     vel = bs.linvel[:, feet][:, :, None, :] + np.cross(bs.angvel[:, feet][:, :, None, :], arm)
     on = height < contact_m
     speed = np.linalg.norm(vel[..., :2], axis=-1)
     s = (speed * on).sum(axis=(1, 2)) / np.maximum(on.sum(axis=(1, 2)), 1)
     return 1.0 - np.exp(-(s / scale) ** 2)
+
+
+def foot_skate_term(bs) -> np.ndarray:
+    """(N,) in [0, 1): the skating figure of simulation.motion_quality as a penalty.
+    Per foot, its box's lowest corner; where that corner is within the figure's
+    CONTACT_M of the floor, 1 - exp(-((v - SKATE_SPEED)+ / SKATE_SPEED)^2) with v the
+    corner's horizontal speed (from the bodies' velocities); averaged over both feet.
+    Slides under the figure's threshold cost nothing: the reference walks' stance
+    creeps at 0.01-0.03 m/s (the mocap walks score 0.05-0.15 on this term, 0.08-0.21
+    with no threshold, from their touch-downs). Unlike foot_slip_term it takes each
+    foot's lowest corner, as the figure does, so a foot touching down or lifting off
+    on one corner is not averaged away by the other foot's planted corners: that is
+    where the shipped walk's skating is (98 % of it, training-log session 22)."""
+    from simulation.motion_quality import CONTACT_M, SKATE_SPEED
+
+    feet = list(H.FOOT_BODY_IDS)
+    arm, height = _foot_corners(bs)
+    lowest = np.argmin(height, axis=2)  # (N, 2)
+    rows = np.arange(len(height))[:, None]
+    foot = np.arange(2)[None, :]
+    arm_low = arm[rows, foot, lowest]  # (N, 2, 3)
+    vel = bs.linvel[:, feet] + np.cross(bs.angvel[:, feet], arm_low)
+    speed = np.linalg.norm(vel[..., :2], axis=-1)
+    on = height[rows, foot, lowest] < CONTACT_M
+    excess = np.maximum(speed - SKATE_SPEED, 0.0) / SKATE_SPEED
+    return (on * (1.0 - np.exp(-excess ** 2))).mean(axis=1)
