@@ -226,6 +226,21 @@ def test_same_seed_same_clip_bytes_and_other_seeds_differ(world, follow_policies
     assert a.num_frames != c.num_frames or np.abs(a.body_pos - c.body_pos).max() > 0.05
 
 
+def test_variety_skating_is_the_jobs_own_motion_figure(world, follow_policies):
+    from training.variety import MAX_SKATING_RATIO, bars, motion_figures
+
+    clip, metrics = run(world, follow_policies, 5)
+    figs = motion_figures([clip])
+    assert figs["all"] == metrics["motion"]  # one clip pooled: the job's metrics.json figure
+    assert figs["walk"]["contact_pairs"] == figs["all"]["contact_pairs"]  # a walk-only job
+    assert figs["sit"] is None and figs["getup"] is None
+    report = {"seeds": [5], "success": {"count": 1}, "overall": {"walk_speed_mps": None, "body_distance_m": None},
+              "actions": [], "motion": figs}
+    assert bars(report)["skating_ratio"] == (figs["all"]["skating_ratio"] <= MAX_SKATING_RATIO)
+    report["motion"]["all"] = {**figs["all"], "skating_ratio": MAX_SKATING_RATIO + 0.01}
+    assert bars(report)["skating_ratio"] is False
+
+
 # ---------------------------------------------------------------------------
 # The API
 # ---------------------------------------------------------------------------

@@ -24,6 +24,10 @@ successful clips against each other:
 - walk speed (m/s): per clip, the mean root speed over its walk and follow steps'
   frames faster than 0.3 m/s (simulation.motion_quality's walk_speed_mps); min,
   max, std and span over the seeds. Durations: per action and overall.
+- motion quality (simulation.motion_quality, the figures of every job's metrics):
+  pooled over the successful clips, all frames and per kind of step (walk and
+  follow, sit, get-up, idle), so the skating ratio of the varied motions is measured
+  with the same definition as the evals'.
 
 Reference (unless `--no-reference`): the same figures over the reference library
 (training/motions/clips): the walking clips (names walk*: pose distance and walk
@@ -33,7 +37,8 @@ before the clip is seated and SIT_REF_AFTER_S after, and the seated-pose spread 
 their last frames), each in its seat's frame.
 
 Bars (the issue's): at least 15 of 16 succeed; the walk speeds span 0.3 m/s; no two
-seeds within 5 cm; the sit-down and walk pose variety at least half the reference's.
+seeds within 5 cm; the sit-down and walk pose variety at least half the reference's;
+the skating ratio over all frames at most 0.05 (issue 21's bar).
 """
 from __future__ import annotations
 
@@ -57,6 +62,9 @@ MIN_SEPARATION_M = 0.05  # the issue's bar for the closest pair of seeds
 MIN_SUCCESS_SHARE = 15 / 16
 MIN_SPEED_SPAN = 0.3  # m/s
 MIN_REFERENCE_SHARE = 0.5
+MAX_SKATING_RATIO = 0.05  # issue 21's bar, held for the varied motions too
+# Step kinds pooled together in the motion-quality figures.
+STEP_GROUPS = {"walk": ("walk", "follow"), "sit": ("sit",), "getup": ("getup",), "idle": ("idle",)}
 
 
 # ---------------------------------------------------------------------------
@@ -184,6 +192,20 @@ def walk_speed(clip) -> float | None:
     return motion_quality(segments, 1.0 / clip.fps, walking=True).get("walk_speed_mps")
 
 
+def motion_figures(clips: Sequence) -> dict:
+    """Motion quality pooled over the clips: all frames, and each STEP_GROUPS kind's."""
+    from simulation.motion_quality import motion_quality
+
+    dt = 1.0 / clips[0].fps if clips else H.CONTROL_DT
+    out = {"all": motion_quality([c.qpos for c in clips], dt, walking=True) if clips else None}
+    for group, kinds in STEP_GROUPS.items():
+        segments = [c.qpos[np.isin(c.step_index, [s["index"] for s in c.steps if s["kind"] in kinds])]
+                    for c in clips]
+        segments = [q for q in segments if len(q) > 1]
+        out[group] = motion_quality(segments, dt, walking=group == "walk") if segments else None
+    return out
+
+
 def clip_figures(runs: dict, instruction) -> dict:
     """The figures of the module docstring over the successful clips of `runs`."""
     from worker.scheduler import describe_action
@@ -195,6 +217,7 @@ def clip_figures(runs: dict, instruction) -> dict:
         "duration_s": spread([m["duration_s"] for _, m, _ in ok.values()]),
         "walk_speed_mps": spread([walk_speed(c) for c, _, _ in ok.values()]),
     }
+    motion = motion_figures([c for c, _, _ in ok.values()])
     actions = []
     for j, act in enumerate(instruction.actions):
         fig = {"index": j, "label": describe_action(act)}
@@ -217,7 +240,7 @@ def clip_figures(runs: dict, instruction) -> dict:
             fig["sit_down_distance_m"] = pairwise(sit_downs, fps)
             fig["seated_pose_spread_m"] = pairwise(seated, frames=False)
         actions.append(fig)
-    return {"overall": overall, "actions": actions}
+    return {"overall": overall, "actions": actions, "motion": motion}
 
 
 # ---------------------------------------------------------------------------
@@ -290,6 +313,9 @@ def bars(report: dict) -> dict:
            overall["walk_speed_mps"]["span"] >= MIN_SPEED_SPAN,
            "min_pairwise_distance": None if not overall["body_distance_m"] else
            overall["body_distance_m"]["min"] >= MIN_SEPARATION_M}
+    skating = (report.get("motion") or {}).get("all") or {}
+    out["skating_ratio"] = (None if skating.get("skating_ratio") is None else
+                            skating["skating_ratio"] <= MAX_SKATING_RATIO)
     ref = report.get("reference")
     if ref:
         for key, ref_fig in (("sit_down_distance_m", ref["sit"]["sit_down_distance_m"]),
@@ -345,6 +371,10 @@ def summary(r: dict) -> str:
         lines.append(f"  action {a['index']} ({a['label']}): body {_fmt(a['body_distance_m'])} m "
                      f"(min {_fmt(a['body_distance_m'], 'min')}), duration {_fmt(a['duration_s'], 'min')}-"
                      f"{_fmt(a['duration_s'], 'max')} s{extra}")
+    for group, q in (r.get("motion") or {}).items():
+        if q:
+            lines.append(f"motion ({group}): skating {q['skating_ratio']}, median slide {q['slide_median_mps']} m/s "
+                         f"over {q['contact_pairs']} contact pairs")
     ref = r.get("reference")
     if ref:
         lines.append(f"reference: walks pose {_fmt(ref['walk']['pose_distance_m'])} m, speed "
