@@ -1107,6 +1107,36 @@ def test_sit_and_get_up_subtract_the_same_foot_slip_and_skate_terms():
                                    0.5 * foot_skate_term(bs), err_msg=cls.__name__)
 
 
+def test_sit_skate_penalty_can_spare_the_seated_feet():
+    """skate_seated=False: no skate penalty within the success radius (the seated
+    feet are seated_feet_penalty's), the same penalty outside it."""
+    from simulation import humanoid as H
+    from simulation.observations import body_states
+    from training.tasks.common import foot_skate_term
+
+    task = SitTask(objects_per_kind=1)
+    target = task.object_arrays(np.zeros(1, dtype=np.int64))[3][0]
+    q = np.repeat(H.standing_qpos()[None], 2, axis=0)
+    # Row 0: the pelvis on the target (the feet then below the floor: in contact), row 1 standing.
+    q[0, :2] = target[:2]
+    q[0, 2] = target[2] + (q[0, 2] - body_states(q[:1], np.zeros((1, H.QVEL_SIZE))).pos[0, 0, 2])
+    v = np.zeros((2, H.QVEL_SIZE))
+    v[:, 0] = 0.4  # both skating
+    bs = body_states(q, v)
+    skate = foot_skate_term(bs)
+    assert (skate > 0.5).all()
+
+    def evaluate(**kw):
+        t = SitTask(objects_per_kind=1, skate_penalty=0.5, **kw)
+        state = {"obj_index": np.zeros(2, dtype=np.int64), "near_steps": np.zeros(2, dtype=np.int64)}
+        return t.evaluate(state, bs, np.zeros(2, dtype=np.int64))
+
+    everywhere, success, _, _ = evaluate()
+    spared, _, _, _ = evaluate(skate_seated=False)
+    assert success.tolist() == [True, False]
+    np.testing.assert_allclose(spared - everywhere, [0.5 * skate[0], 0.0])
+
+
 def test_envs_of_different_mjdata_layouts_step_as_if_each_were_alone():
     """Per-object models differ in layout (MuJoCo 4.2 sizes mjData by the furniture's
     static BVH); the env steps them in layout groups and must put every env's result

@@ -418,6 +418,13 @@ class SitTask:
     # Weight of the per-foot skate penalty (training.tasks.common.foot_skate_term,
     # the skating figure as a term; as follow's `skate_penalty`). 0: none.
     skate_penalty: float = 0.0
+    # Whether the skate penalty also counts within the success radius of the target
+    # (sitting down and seated). Off: there the feet are seated_feet_penalty's. A
+    # penalty that only counts feet within 2 cm of the floor is dodged by holding
+    # them just above it, and seated that costs nothing: at skate_penalty 3.0 the
+    # seated frames with both feet off the floor went 0.18 -> 0.54 in 1.9M env-steps
+    # while the walk's skating stayed (session 28).
+    skate_seated: bool = True
     # Weight of a penalty on feet off the floor (training.tasks.common.feet_up_term)
     # while the root is within the success radius of the target (sitting down and
     # seated). With the target lowered to a seated pelvis's height (session 23) the
@@ -821,8 +828,8 @@ class SitTask:
         for name in ("precision", "centring", "penetration"):
             if weights[name]:
                 reward = reward + weights[name] * terms[name]
-        reward = reward + self._imitation(task, steps, qpos) - self._slip(bs)
         success = err < SUCCESS_RADIUS
+        reward = reward + self._imitation(task, steps, qpos) - self._slip(bs, None if self.skate_seated else success)
         if self.seated_feet_penalty > 0.0:
             reward = reward - self.seated_feet_penalty * success * feet_up_term(bs)
         counted = success if self.iet_settle_speed is None else \
@@ -833,12 +840,14 @@ class SitTask:
             trunc = trunc & ~task["iet_exempt"]
         return reward, success, np.zeros_like(success), trunc
 
-    def _slip(self, bs) -> np.ndarray | float:
+    def _slip(self, bs, exempt: np.ndarray | None = None) -> np.ndarray | float:
+        """The slip and skate penalties; the skate one not where `exempt` is true."""
         penalty = 0.0
         if self.slip_penalty > 0.0:
             penalty = self.slip_penalty * foot_slip_term(bs, self.slip_contact_m, self.slip_scale)
         if self.skate_penalty > 0.0:
-            penalty = penalty + self.skate_penalty * foot_skate_term(bs)
+            skate = foot_skate_term(bs)
+            penalty = penalty + self.skate_penalty * (skate if exempt is None else np.where(exempt, 0.0, skate))
         return penalty
 
     def fallen(self, bs):
