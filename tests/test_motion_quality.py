@@ -108,3 +108,12 @@ def test_skating_phases_split_the_same_contact_pairs_by_what_the_body_does():
     assert table["walking"] == {"share_of_pairs": 0.5, "skating_within": 1.0, "share_of_skating": 1.0}
     assert table["still"]["skating_within"] == 0.0 and table["turning in place"]["share_of_pairs"] == 0.0
     assert table["foot flat"]["share_of_pairs"] == 1.0
+    assert table["on foot"]["share_of_pairs"] == 1.0 and table["seated"]["share_of_pairs"] == 0.0
+    assert table["both_feet_off"] == {"seated": None, "on foot": 0.0}
+    low = _standing(40)
+    low[:, 2] -= 0.3  # a root at a seated height, still: seated frames (feet on, here under, the floor)
+    lifted = _standing(40)
+    lifted[:, 2] += 0.03  # standing 3 cm up: both feet off the floor
+    table = skating_phases([low, lifted], DT)
+    assert table["seated"]["share_of_pairs"] == 1.0  # the lifted feet make no pairs
+    assert table["both_feet_off"] == {"seated": 0.0, "on foot": 1.0}

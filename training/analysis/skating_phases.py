@@ -10,6 +10,12 @@ walking (horizontal speed over motion_quality.MOVING_SPEED), turning in place
 foot box's 8 corners within FLAT_M of the floor) or touching down / lifting off
 (fewer: an edge or a corner low, the rest of the sole in the air). The task's
 reference clips get the same table (their floor), as the eval's figures do.
+
+Seated (root below SEATED_ROOT_M and slower than SEATED_SPEED) or on foot: the same
+pair shares, plus the share of such frames with both feet off the floor (each foot's
+lowest corner above motion_quality.CONTACT_M). A penalty on feet sliding within 2 cm
+of the floor can be dodged by holding them just above it, and seated that is cheap:
+this is where it shows (session 28).
 """
 from __future__ import annotations
 
@@ -22,13 +28,15 @@ from simulation import motion_quality as MQ
 from simulation import observations as O
 
 TURN_RATE = 0.5  # rad/s of root yaw: turning in place
+SEATED_ROOT_M = 0.75  # a root this low and this slow is seated (standing: ~0.87 m)
+SEATED_SPEED = 0.2  # m/s
 FLAT_M = 0.005
 FLAT_CORNERS = 3  # a flat sole has its 4 bottom corners down; 3 allows a slight roll
 
 
 def pair_table(sequences, dt: float) -> dict[str, np.ndarray]:
     """Per contact pair of all sequences: its slide and what root and foot did."""
-    cols: dict[str, list] = {"slide": [], "root_speed": [], "yaw_rate": [], "flat": []}
+    cols: dict[str, list] = {"slide": [], "root_speed": [], "yaw_rate": [], "flat": [], "seated": []}
     for qpos in sequences:
         qpos = np.asarray(qpos, dtype=np.float64)
         if len(qpos) < 2:
@@ -43,21 +51,47 @@ def pair_table(sequences, dt: float) -> dict[str, np.ndarray]:
         cols["root_speed"].append(root_speed[t])
         cols["yaw_rate"].append(yaw_rate[t])
         cols["flat"].append(flat[t, foot])
+        cols["seated"].append(seated_frames(qpos, dt)[t])
     return {k: np.concatenate(v) if v else np.zeros(0) for k, v in cols.items()}
 
 
+def seated_frames(qpos: np.ndarray, dt: float) -> np.ndarray:
+    """(T,) bool: the root low and slow (its speed to the next frame; the last frame's from the one before)."""
+    speed = np.linalg.norm(np.diff(qpos[:, :2], axis=0), axis=1) / dt
+    speed = np.r_[speed, speed[-1:]]
+    return (qpos[:, 2] < SEATED_ROOT_M) & (speed < SEATED_SPEED)
+
+
+def feet_off_shares(sequences, dt: float) -> dict:
+    """Seated and on-foot frames' shares with both feet off the floor."""
+    off, seated = [], []
+    for qpos in sequences:
+        qpos = np.asarray(qpos, dtype=np.float64)
+        if len(qpos) < 2:
+            continue
+        low = MQ.foot_corner_positions(MQ._positions(qpos))[..., 2].min(axis=2)  # (T, 2)
+        off.append((low > MQ.CONTACT_M).all(axis=1))
+        seated.append(seated_frames(qpos, dt))
+    off, seated = (np.concatenate(a) if a else np.zeros(0, bool) for a in (off, seated))
+    return {name: round(float(off[m].mean()), 4) if m.any() else None
+            for name, m in (("seated", seated), ("on foot", ~seated))}
+
+
 def skating_phases(sequences, dt: float) -> dict:
+    sequences = list(sequences)
     pairs = pair_table(sequences, dt)
     skate = pairs["slide"] > MQ.SKATE_SPEED
     walking = pairs["root_speed"] > MQ.MOVING_SPEED
     turning = ~walking & (pairs["yaw_rate"] > TURN_RATE)
     groups = {"walking": walking, "turning in place": turning, "still": ~walking & ~turning,
-              "foot flat": pairs["flat"], "foot touching down or lifting off": ~pairs["flat"]}
+              "foot flat": pairs["flat"], "foot touching down or lifting off": ~pairs["flat"],
+              "seated": pairs["seated"], "on foot": ~pairs["seated"]}
     out = {"contact_pairs": int(skate.size), "skating_ratio": round(float(skate.mean()), 4) if skate.size else None}
     for name, m in groups.items():
         out[name] = {"share_of_pairs": round(float(m.mean()), 4) if m.size else None,
                      "skating_within": round(float(skate[m].mean()), 4) if m.any() else None,
                      "share_of_skating": round(float((skate & m).sum() / max(1, skate.sum())), 4)}
+    out["both_feet_off"] = feet_off_shares(sequences, dt)
     return out
 
 
@@ -76,10 +110,13 @@ def main(argv: list[str] | None = None) -> int:
           f"(reference clips {ref['skating_ratio']})")
     print(f"{'policy / reference':36s} {'of pairs':>13s} {'skating':>13s} {'of skating':>13s}")
     for name, row in table.items():
-        if isinstance(row, dict) and name != "reference":
+        if isinstance(row, dict) and name not in ("reference", "both_feet_off"):
             cells = [f"{row[k] or 0:.3f} / {ref[name][k] or 0:.3f}"
                      for k in ("share_of_pairs", "skating_within", "share_of_skating")]
             print(f"{name:36s} " + " ".join(f"{c:>13s}" for c in cells))
+    off, ref_off = table["both_feet_off"], ref["both_feet_off"]
+    print("both feet off the floor, share of frames: "
+          + ", ".join(f"{k} {off[k] or 0:.3f} / {ref_off[k] or 0:.3f}" for k in off))
     return 0
 
 
