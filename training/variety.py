@@ -199,8 +199,8 @@ def motion_figures(clips: Sequence) -> dict:
     dt = 1.0 / clips[0].fps if clips else H.CONTROL_DT
     out = {"all": motion_quality([c.qpos for c in clips], dt, walking=True) if clips else None}
     for group, kinds in STEP_GROUPS.items():
-        segments = [c.qpos[np.isin(c.step_index, [s["index"] for s in c.steps if s["kind"] in kinds])]
-                    for c in clips]
+        # one sequence per step: frames of two steps are not a contact pair
+        segments = [c.qpos[c.step_index == s["index"]] for c in clips for s in c.steps if s["kind"] in kinds]
         segments = [q for q in segments if len(q) > 1]
         out[group] = motion_quality(segments, dt, walking=group == "walk") if segments else None
     return out
