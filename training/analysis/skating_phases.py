@@ -34,9 +34,11 @@ FLAT_M = 0.005
 FLAT_CORNERS = 3  # a flat sole has its 4 bottom corners down; 3 allows a slight roll
 
 
-def pair_table(sequences, dt: float) -> dict[str, np.ndarray]:
-    """Per contact pair of all sequences: its slide and what root and foot did."""
+def pair_table(sequences, dt: float) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
+    """Per contact pair of all sequences: its slide and what root and foot did; and per
+    frame: whether the root is seated and whether both feet are off the floor."""
     cols: dict[str, list] = {"slide": [], "root_speed": [], "yaw_rate": [], "flat": [], "seated": []}
+    frames: dict[str, list] = {"seated": [], "feet_off": []}
     for qpos in sequences:
         qpos = np.asarray(qpos, dtype=np.float64)
         if len(qpos) < 2:
@@ -47,39 +49,24 @@ def pair_table(sequences, dt: float) -> dict[str, np.ndarray]:
         root_speed = np.linalg.norm(np.diff(qpos[:, :2], axis=0), axis=1) / dt
         yaw_rate = np.abs(np.diff(np.unwrap(O.heading_yaw(bs.rot[:, 0])))) / dt
         flat = (corners[:-1, :, :, 2] < FLAT_M).sum(-1) >= FLAT_CORNERS  # (T-1, 2)
+        # a frame's speed is to the next frame; the last frame takes the one before
+        seated = (qpos[:, 2] < SEATED_ROOT_M) & (np.r_[root_speed, root_speed[-1:]] < SEATED_SPEED)
         cols["slide"].append(slide)
         cols["root_speed"].append(root_speed[t])
         cols["yaw_rate"].append(yaw_rate[t])
         cols["flat"].append(flat[t, foot])
-        cols["seated"].append(seated_frames(qpos, dt)[t])
-    return {k: np.concatenate(v) if v else np.zeros(0) for k, v in cols.items()}
+        cols["seated"].append(seated[t])
+        frames["seated"].append(seated)
+        frames["feet_off"].append((corners[..., 2].min(axis=2) > MQ.CONTACT_M).all(axis=1))
+    return _stacked(cols), _stacked(frames)
 
 
-def seated_frames(qpos: np.ndarray, dt: float) -> np.ndarray:
-    """(T,) bool: the root low and slow (its speed to the next frame; the last frame's from the one before)."""
-    speed = np.linalg.norm(np.diff(qpos[:, :2], axis=0), axis=1) / dt
-    speed = np.r_[speed, speed[-1:]]
-    return (qpos[:, 2] < SEATED_ROOT_M) & (speed < SEATED_SPEED)
-
-
-def feet_off_shares(sequences, dt: float) -> dict:
-    """Seated and on-foot frames' shares with both feet off the floor."""
-    off, seated = [], []
-    for qpos in sequences:
-        qpos = np.asarray(qpos, dtype=np.float64)
-        if len(qpos) < 2:
-            continue
-        low = MQ.foot_corner_positions(MQ._positions(qpos))[..., 2].min(axis=2)  # (T, 2)
-        off.append((low > MQ.CONTACT_M).all(axis=1))
-        seated.append(seated_frames(qpos, dt))
-    off, seated = (np.concatenate(a) if a else np.zeros(0, bool) for a in (off, seated))
-    return {name: round(float(off[m].mean()), 4) if m.any() else None
-            for name, m in (("seated", seated), ("on foot", ~seated))}
+def _stacked(columns: dict[str, list]) -> dict[str, np.ndarray]:
+    return {k: np.concatenate(v) if v else np.zeros(0) for k, v in columns.items()}
 
 
 def skating_phases(sequences, dt: float) -> dict:
-    sequences = list(sequences)
-    pairs = pair_table(sequences, dt)
+    pairs, frames = pair_table(sequences, dt)
     skate = pairs["slide"] > MQ.SKATE_SPEED
     walking = pairs["root_speed"] > MQ.MOVING_SPEED
     turning = ~walking & (pairs["yaw_rate"] > TURN_RATE)
@@ -91,7 +78,9 @@ def skating_phases(sequences, dt: float) -> dict:
         out[name] = {"share_of_pairs": round(float(m.mean()), 4) if m.size else None,
                      "skating_within": round(float(skate[m].mean()), 4) if m.any() else None,
                      "share_of_skating": round(float((skate & m).sum() / max(1, skate.sum())), 4)}
-    out["both_feet_off"] = feet_off_shares(sequences, dt)
+    seated, off = frames["seated"].astype(bool), frames["feet_off"].astype(bool)
+    out["both_feet_off"] = {name: round(float(off[m].mean()), 4) if m.any() else None
+                            for name, m in (("seated", seated), ("on foot", ~seated))}
     return out
 
 
