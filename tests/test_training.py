@@ -356,6 +356,30 @@ def test_discriminator_gradient_penalty_on_a_subset_of_the_reference_samples(tmp
     env.close()
 
 
+def test_discriminator_instance_noise_keeps_the_scores_graded(tmp_path):
+    """disc_input_noise: with noise on both sides of every discriminator step, the
+    same steps on the same two sets (policy = reference moved by half a std in
+    every feature) leave the scores of the clean sets closer together; the style
+    reward of the policy set is then higher."""
+    lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
+    env = BatchedEnv(FollowTask(), lib, SMALL["num_envs"], nthread=1)
+    margins, rewards = {}, {}
+    for noise in (0.0, 1.0):
+        torch.manual_seed(0)
+        cfg = AmpPpoConfig(**SMALL, disc_bf16=False, disc_lr=1e-3, disc_input_noise=noise)
+        trainer = AmpPpo(cfg, env, lib.amp_transitions(), tmp_path / f"run{noise}")
+        policy = trainer.demo[:256] + 0.5 * trainer.disc.std
+        for _ in range(150):
+            trainer._disc_step(policy[torch.randint(0, 256, (64,))])
+        with torch.no_grad():
+            margins[noise] = float(trainer.disc(trainer.demo).mean() - trainer.disc(policy).mean())
+            rewards[noise] = float(trainer.disc.style_reward(policy).mean())
+    assert margins[0.0] > 0.3  # the clean step separates the sets
+    assert margins[1.0] < 0.5 * margins[0.0]
+    assert rewards[1.0] > rewards[0.0]
+    env.close()
+
+
 def test_step_observations_after_resets_are_the_observation_of_the_state():
     """BatchedEnv.step reuses the reset's body states for restarted rows and the
     task's stacked object table: its observations equal observe() of the state, and

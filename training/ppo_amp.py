@@ -100,6 +100,15 @@ class AmpPpoConfig:
     # while the least-squares loss keeps the whole minibatch. 1,024 of 4,096 halves
     # the step (194 -> 104 ms on one core).
     disc_gp_samples: int = 1024
+    # Instance noise: Gaussian noise, in units of each feature's reference std, added
+    # to both the reference and the policy transitions of every discriminator step
+    # (not to the style reward's inputs). The follow reference set is 2,290
+    # transitions; on it a (512, 256) discriminator scores held-out reference
+    # transitions 0.3 lower than the ones it trained on and policy transitions near
+    # -1, so the reward saturates at ~0.05 and its gradient vanishes. Noise keeps the
+    # two sets overlapping, so the score stays graded (docs/training-log.md, "Session
+    # 29"). 0: none.
+    disc_input_noise: float = 0.0
     # Collect the next batch while the learner updates on the last one (a second
     # thread: MuJoCo's rollout and torch release the GIL; keep torch_threads at 1).
     # Each batch is then acted by the policy from one update earlier; the update clips
@@ -449,6 +458,10 @@ class AmpPpo:
             rep = self.replay[torch.randint(0, self.replay_fill, (m - half,))]
             amp_policy = torch.cat([amp_policy[:half], rep], 0)
         demo = self.demo[torch.randint(0, self.demo.shape[0], (m,))]
+        if cfg.disc_input_noise > 0.0:
+            scale = cfg.disc_input_noise * self.disc.std
+            demo = demo + scale * torch.randn(demo.shape)
+            amp_policy = amp_policy + scale * torch.randn(amp_policy.shape)
         gp_n = min(m, cfg.disc_gp_samples or m)
         demo_gp = demo[:gp_n].clone().requires_grad_(True)
         with self._autocast():
