@@ -103,11 +103,11 @@ class AmpPpoConfig:
     # Instance noise: Gaussian noise, in units of each feature's reference std, added
     # to both the reference and the policy transitions of every discriminator step
     # (not to the style reward's inputs). The follow reference set is 2,290
-    # transitions; on it a (512, 256) discriminator scores held-out reference
-    # transitions 0.3 lower than the ones it trained on and policy transitions near
-    # -1, so the reward saturates at ~0.05 and its gradient vanishes. Noise keeps the
-    # two sets overlapping, so the score stays graded (docs/training-log.md, "Session
-    # 29"). 0: none.
+    # transitions; a (512, 256) discriminator scores held-out ones 0.24 below those it
+    # trained on (training.analysis.disc_holdout), and the training one ended at
+    # +-0.95, where the reward is ~0.09 and flat. Noise keeps the two sets
+    # overlapping, so the score stays graded (docs/training-log.md, "Session 29").
+    # 0: none.
     disc_input_noise: float = 0.0
     # Collect the next batch while the learner updates on the last one (a second
     # thread: MuJoCo's rollout and torch release the GIL; keep torch_threads at 1).
