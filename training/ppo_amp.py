@@ -10,6 +10,7 @@ the task is any object from training/tasks/.
 """
 from __future__ import annotations
 
+import contextlib
 import copy
 import functools
 import json
@@ -206,6 +207,36 @@ class Discriminator(nn.Module):
     def style_reward(self, amp_obs: torch.Tensor) -> torch.Tensor:
         d = self.forward(amp_obs)
         return torch.clamp(1.0 - 0.25 * (d - 1.0) ** 2, min=0.0)
+
+    def with_instance_noise(self, amp_obs: torch.Tensor, noise: float, generator=None) -> torch.Tensor:
+        """`amp_obs` plus Gaussian noise of `noise` reference stds per feature (0: as is)."""
+        if noise <= 0.0:
+            return amp_obs
+        return amp_obs + noise * self.std * torch.randn(amp_obs.shape, generator=generator)
+
+
+def discriminator_loss(disc: Discriminator, demo: torch.Tensor, policy: torch.Tensor, cfg: AmpPpoConfig,
+                       forward_context=contextlib.nullcontext):
+    """The discriminator's loss on a minibatch: least squares to +1 (reference) and
+    -1 (policy), the gradient penalty on the first `cfg.disc_gp_samples` reference
+    samples (0: all; forwarded apart so the double backward runs over them only),
+    and the logit and weight decay terms. `forward_context` wraps the forward passes
+    (the learner's bf16 autocast). Returns (loss, D(reference), D(policy), penalty)."""
+    m = demo.shape[0]
+    gp_n = min(m, cfg.disc_gp_samples or m)
+    demo_gp = demo[:gp_n].clone().requires_grad_(True)
+    with forward_context():
+        d_demo_gp = disc(demo_gp).float()
+        d_demo = torch.cat([d_demo_gp, disc(demo[gp_n:]).float()]) if gp_n < m else d_demo_gp
+        d_pol = disc(policy).float()
+    loss_demo = ((d_demo - 1.0) ** 2).mean()
+    loss_pol = ((d_pol + 1.0) ** 2).mean()
+    grad = torch.autograd.grad(d_demo_gp.sum(), demo_gp, create_graph=True)[0]
+    gp = grad.pow(2).sum(-1).mean()
+    loss = 0.5 * (loss_demo + loss_pol) + cfg.disc_grad_penalty * gp \
+        + cfg.disc_logit_reg * disc.head.weight.pow(2).sum() \
+        + cfg.disc_weight_decay * sum(p.pow(2).sum() for p in disc.trunk.parameters())
+    return loss, d_demo, d_pol, gp
 
 
 @dataclass
@@ -458,24 +489,9 @@ class AmpPpo:
             rep = self.replay[torch.randint(0, self.replay_fill, (m - half,))]
             amp_policy = torch.cat([amp_policy[:half], rep], 0)
         demo = self.demo[torch.randint(0, self.demo.shape[0], (m,))]
-        if cfg.disc_input_noise > 0.0:
-            scale = cfg.disc_input_noise * self.disc.std
-            demo = demo + scale * torch.randn(demo.shape)
-            amp_policy = amp_policy + scale * torch.randn(amp_policy.shape)
-        gp_n = min(m, cfg.disc_gp_samples or m)
-        demo_gp = demo[:gp_n].clone().requires_grad_(True)
-        with self._autocast():
-            d_demo_gp = self.disc(demo_gp).float()
-            d_demo = torch.cat([d_demo_gp, self.disc(demo[gp_n:]).float()]) if gp_n < m else d_demo_gp
-            d_pol = self.disc(amp_policy).float()
-        loss_demo = ((d_demo - 1.0) ** 2).mean()
-        loss_pol = ((d_pol + 1.0) ** 2).mean()
-        grad = torch.autograd.grad(d_demo_gp.sum(), demo_gp, create_graph=True)[0]
-        gp = grad.pow(2).sum(-1).mean()
-        logit_w = self.disc.head.weight
-        loss = 0.5 * (loss_demo + loss_pol) + cfg.disc_grad_penalty * gp \
-            + cfg.disc_logit_reg * logit_w.pow(2).sum() \
-            + cfg.disc_weight_decay * sum(p.pow(2).sum() for p in self.disc.trunk.parameters())
+        demo = self.disc.with_instance_noise(demo, cfg.disc_input_noise)
+        amp_policy = self.disc.with_instance_noise(amp_policy, cfg.disc_input_noise)
+        loss, d_demo, d_pol, gp = discriminator_loss(self.disc, demo, amp_policy, cfg, self._autocast)
         self.disc_opt.zero_grad(set_to_none=True)
         loss.backward()
         self.disc_opt.step()

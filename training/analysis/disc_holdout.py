@@ -51,7 +51,7 @@ def policy_transitions(task: str, checkpoint: Path, recipe: str, iterations: int
 def holdout_scores(demo, policy, cfg, steps: int, noise: float, seed: int = 0, minibatch: int = 512) -> dict:
     import torch
 
-    from training.ppo_amp import Discriminator
+    from training.ppo_amp import Discriminator, discriminator_loss
 
     gen = torch.Generator().manual_seed(seed)
     n = len(demo)
@@ -66,16 +66,9 @@ def holdout_scores(demo, policy, cfg, steps: int, noise: float, seed: int = 0, m
     for _ in range(steps):
         a = d_train[torch.randint(0, len(d_train), (minibatch,), generator=gen)]
         b = p_train[torch.randint(0, len(p_train), (minibatch,), generator=gen)]
-        if noise > 0.0:
-            a = a + noise * disc.std * torch.randn(a.shape, generator=gen)
-            b = b + noise * disc.std * torch.randn(b.shape, generator=gen)
-        a = a.clone().requires_grad_(True)
-        da, db = disc(a), disc(b)
-        grad = torch.autograd.grad(da.sum(), a, create_graph=True)[0]
-        loss = 0.5 * (((da - 1.0) ** 2).mean() + ((db + 1.0) ** 2).mean()) \
-            + cfg.disc_grad_penalty * grad.pow(2).sum(-1).mean() \
-            + cfg.disc_logit_reg * disc.head.weight.pow(2).sum() \
-            + cfg.disc_weight_decay * sum(p.pow(2).sum() for p in disc.trunk.parameters())
+        a = disc.with_instance_noise(a, noise, gen)
+        b = disc.with_instance_noise(b, noise, gen)
+        loss = discriminator_loss(disc, a, b, cfg)[0]
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
