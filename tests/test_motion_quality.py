@@ -117,3 +117,23 @@ def test_skating_phases_split_the_same_contact_pairs_by_what_the_body_does():
     table = skating_phases([low, lifted], DT)
     assert table["seated"]["share_of_pairs"] == 1.0  # the lifted feet make no pairs
     assert table["both_feet_off"] == {"seated": 0.0, "on foot": 1.0}
+
+
+def test_style_features_split_by_phase_and_table_each_joint():
+    from training.analysis.style_features import in_phase, joint_table, seated_rows
+    from training.style_score import transition_features
+
+    walk = _standing(40)
+    walk[:, 0] += 0.8 * DT * np.arange(40)
+    seated = _standing(40)
+    seated[:, 2] -= 0.3
+    features = transition_features(np.concatenate([walk, seated]), DT)
+    assert seated_rows(features).sum() == 39  # the pair across the two clips moves 0.3 m down: not seated
+    assert len(in_phase(features, "seated")) == 39 and len(in_phase(features, "on_foot")) == 40
+    assert len(in_phase(features, "all")) == 79
+    wobble = seated.copy()
+    neck = 7 + H.JOINT_NAMES.index("neck_x")
+    wobble[:, neck] = 0.05 * np.sin(np.arange(40))  # a neck the still clip holds fixed
+    table = joint_table(transition_features(seated, DT), transition_features(wobble, DT))
+    assert table["neck_x"]["rate_reference"] == 0.0 and table["neck_x"]["rate_policy"] > 0.5
+    assert table["neck_x"]["angle_std_policy"] > 0.03 and table["left_knee"]["rate_policy"] == 0.0

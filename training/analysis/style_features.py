@@ -1,10 +1,16 @@
 """What gives a policy's motion away: the held-out style score (training.style_score,
 the same fixed classifier recipe) on one group of transition features at a time.
 
-    python -m training.analysis.style_features follow [--model models/follow.onnx] [--trials 128] [--json]
+    python -m training.analysis.style_features follow [--model models/follow.onnx] [--trials 128]
+        [--phase all|seated|on_foot] [--json]
 
 A group whose AUC alone is near the full score is where the policy differs from the
-reference clips; one near 0.5 carries nothing the classifier can use.
+reference clips; one near 0.5 carries nothing the classifier can use. `--phase`
+keeps only seated transitions (a root below skating_phases.SEATED_ROOT_M and slower
+than its SEATED_SPEED) or only the others, on both sides, so a policy that spends
+more of its time seated than the clips do is not told apart by that alone. Beside
+the groups, per joint: the mean |rate| and the angle's spread on each side (a joint
+the clips hold still and the policy moves is told apart by itself).
 """
 from __future__ import annotations
 
@@ -13,6 +19,9 @@ import json
 import numpy as np
 
 from simulation import humanoid as H
+from training.analysis.skating_phases import SEATED_ROOT_M, SEATED_SPEED
+
+PHASES = ("all", "seated", "on_foot")
 
 def feature_groups() -> dict[str, np.ndarray]:
     """Column indices of training.style_score.transition_features by what they describe."""
@@ -26,27 +35,68 @@ def feature_groups() -> dict[str, np.ndarray]:
     groups = {"root height": np.array([0]), "root tilt (up axis)": np.arange(1, 4),
               "root linear velocity": np.arange(4, 7), "root angular velocity": np.arange(7, 10),
               "joint angles": joints, "joint rates": rates}
+    upper = [j for j, name in enumerate(H.JOINT_NAMES) if name.startswith(("abdomen", "neck")) or
+             "shoulder" in name or "elbow" in name]
+    legs = [j for j in range(H.NUM_DOF) if j not in upper]
+    groups["upper body: angles and rates"] = np.concatenate([joints[upper], rates[upper]])
+    groups["legs: angles and rates"] = np.concatenate([joints[legs], rates[legs]])
     for part, idx in by_part.items():
         groups[f"{part}: angles and rates"] = np.concatenate([joints[idx], rates[idx]])
     return groups
+
+
+def seated_rows(features: np.ndarray) -> np.ndarray:
+    """Which transitions (training.style_score.transition_features rows) are seated."""
+    return (features[:, 0] < SEATED_ROOT_M) & (np.linalg.norm(features[:, 4:6], axis=1) < SEATED_SPEED)
+
+
+def in_phase(features: np.ndarray, phase: str) -> np.ndarray:
+    if phase == "all":
+        return features
+    seated = seated_rows(features)
+    return features[seated if phase == "seated" else ~seated]
+
+
+def joint_table(reference: np.ndarray, policy: np.ndarray) -> dict[str, dict[str, float]]:
+    """Per joint, each side's mean |rate| (rad/s) and angle std (rad)."""
+    out = {}
+    for j, name in enumerate(H.JOINT_NAMES):
+        a, r = 10 + j, 10 + H.NUM_DOF + j
+        out[name] = {"rate_reference": round(float(np.abs(reference[:, r]).mean()), 4),
+                     "rate_policy": round(float(np.abs(policy[:, r]).mean()), 4),
+                     "angle_std_reference": round(float(reference[:, a].std()), 4),
+                     "angle_std_policy": round(float(policy[:, a].std()), 4)}
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:
     from training.evaluate import analysis_parser, rollouts_beside_reference
     from training.style_score import STYLE_SEED, classifier_auc, style_datasets
 
-    a = analysis_parser(__doc__.split("\n\n")[0]).parse_args(argv)
+    parser = analysis_parser(__doc__.split("\n\n")[0])
+    parser.add_argument("--phase", choices=PHASES, default="all")
+    a = parser.parse_args(argv)
     result, clips = rollouts_beside_reference(a.task, a.model, a.trials, a.seed, a.seated_db)
     seqs = result["sequences"]
     ref_train, pol_train, ref_test, pol_test = style_datasets([m.qpos for m in clips], seqs, H.CONTROL_DT,
                                                                 np.random.default_rng(STYLE_SEED))
+    shares = {"seated_share_reference": round(float(seated_rows(np.concatenate([ref_train, ref_test])).mean()), 4),
+              "seated_share_policy": round(float(seated_rows(np.concatenate([pol_train, pol_test])).mean()), 4)}
+    ref_train, pol_train, ref_test, pol_test = (in_phase(x, a.phase) for x in (ref_train, pol_train, ref_test, pol_test))
     rows = {"all features": round(classifier_auc(ref_train, pol_train, ref_test, pol_test), 4)}
     for name, cols in feature_groups().items():
         rows[name] = round(classifier_auc(ref_train[:, cols], pol_train[:, cols], ref_test[:, cols],
                                           pol_test[:, cols]), 4)
         if not a.json:
             print(f"{name:32s} {rows[name]:.3f}", flush=True)
-    print(json.dumps({"task": a.task, "trials": a.trials, "style_auc_by_feature_group": rows}))
+    joints = joint_table(np.concatenate([ref_train, ref_test]), np.concatenate([pol_train, pol_test]))
+    if not a.json:
+        print(f"{'joint':18s} {'|rate| ref / policy':>22s} {'angle std ref / policy':>24s}")
+        for name, j in joints.items():
+            print(f"{name:18s} {j['rate_reference']:10.3f} / {j['rate_policy']:<9.3f} "
+                  f"{j['angle_std_reference']:11.3f} / {j['angle_std_policy']:<9.3f}")
+    print(json.dumps({"task": a.task, "trials": a.trials, "phase": a.phase, **shares,
+                      "style_auc_by_feature_group": rows, "joints": joints}))
     return 0
 
 
