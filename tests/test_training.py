@@ -1313,3 +1313,41 @@ def test_sit_target_offset_moves_the_target_and_the_eval_measures_against_it():
     clip = default.clips[0]
     goal_default, goal_high = default.demo_goals(clip), high.demo_goals(clip)
     assert goal_default.shape == goal_high.shape and not np.allclose(goal_default, goal_high)
+
+
+def test_sideways_travel_and_pelvis_tilt_terms_spare_the_reference_sits():
+    """training.tasks.common: sideways or backwards root speed beyond the free band and
+    pelvis tilt on foot cost; walking forward, a slow side step, a tilted pelvis
+    seated and the sit reference clips (nearly) nothing; SitTask subtracts them by
+    their weights."""
+    from simulation import humanoid as H
+    from simulation.observations import body_states
+    from training.evaluate import REFERENCE_TAGS
+    from training.tasks.common import (BACKWARDS_FREE, SIDEWAYS_FREE, TILT_FREE, TILT_SCALE, TRAVEL_SCALE,
+                                       pelvis_tilt_term, sideways_travel_term)
+
+    q = np.repeat(H.standing_qpos()[None], 5, axis=0)  # facing +x
+    v = np.zeros((5, H.QVEL_SIZE))
+    v[0, 0] = 1.2  # forward
+    v[1, 1] = 0.5 * SIDEWAYS_FREE  # a slow side step
+    v[2, 1] = -(SIDEWAYS_FREE + TRAVEL_SCALE)  # strafing right
+    v[3, 0] = -(BACKWARDS_FREE + TRAVEL_SCALE)  # backing up
+    q[4, 3:7] = [np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)]  # facing +y ...
+    v[4, 1] = 1.2  # ... and walking there
+    e1 = 1.0 - np.exp(-1.0)
+    np.testing.assert_allclose(sideways_travel_term(body_states(q, v)), [0, 0, e1, e1, 0], atol=1e-9)
+    tilt = TILT_FREE + TILT_SCALE
+    q = np.repeat(H.standing_qpos()[None], 3, axis=0)
+    q[1:, 3:7] = [np.cos(tilt / 2), np.sin(tilt / 2), 0.0, 0.0]  # rolled by `tilt`
+    q[2, 2] = 0.5  # the same roll, seated
+    np.testing.assert_allclose(pelvis_tilt_term(body_states(q, np.zeros((3, H.QVEL_SIZE)))), [0, e1, 0], atol=1e-9)
+    lib = MotionLibrary.from_dir(tags=(REFERENCE_TAGS["sit"],))
+    bs = body_states(np.concatenate([m.qpos for m in lib.motions]), np.concatenate([m.qvel() for m in lib.motions]))
+    assert sideways_travel_term(bs).mean() < 0.02 and pelvis_tilt_term(bs).mean() < 0.02
+
+    bs = body_states(q[:2], np.zeros((2, H.QVEL_SIZE)))
+    state = lambda: {"obj_index": np.zeros(2, dtype=np.int64), "near_steps": np.zeros(2, dtype=np.int64)}
+    plain, *_ = SitTask(objects_per_kind=1).evaluate(state(), bs, np.zeros(2, dtype=np.int64))
+    weighted, *_ = SitTask(objects_per_kind=1, tilt_penalty=0.5, sideways_penalty=2.0).evaluate(
+        state(), bs, np.zeros(2, dtype=np.int64))
+    np.testing.assert_allclose(plain - weighted, 0.5 * pelvis_tilt_term(bs))

@@ -1,4 +1,5 @@
-"""Pieces shared by the tasks: reference state init placement, pose terms and the foot-slip and skate terms."""
+"""Pieces shared by the tasks: reference state init placement, pose terms, the foot-slip and skate
+terms and the on-foot travel and tilt terms."""
 from __future__ import annotations
 
 import numpy as np
@@ -119,3 +120,39 @@ def foot_skate_term(bs) -> np.ndarray:
     on = height[rows, foot, lowest] < CONTACT_M
     excess = np.maximum(speed - SKATE_SPEED, 0.0) / SKATE_SPEED
     return (on * (1.0 - np.exp(-excess ** 2))).mean(axis=1)
+
+
+# The sit reference clips on foot (training.analysis.style_features --phase on_foot,
+# session 30): sideways root speed in the heading frame 0.10 / 0.24 / 0.42 m/s at
+# the 50th / 90th / 99th percentile, backwards 0.26 / 0.48 at the 90th / 99th (the
+# back and side steps to a seat); pelvis tilt 1 / 4 / 14 degrees with the root above
+# ON_FOOT_ROOT_M. The 299M sit policy: sideways 0.66 / 1.82 / 2.34 m/s, tilt 18 / 32
+# / 39 degrees. It strafes to the seat, leaning.
+SIDEWAYS_FREE = 0.25  # m/s of sideways root speed that cost nothing
+BACKWARDS_FREE = 0.3  # m/s backwards
+TRAVEL_SCALE = 0.5  # m/s beyond those at which the term is 1 - 1/e
+ON_FOOT_ROOT_M = 0.7  # a root above this is on its feet (standing ~0.87 m)
+TILT_FREE = np.radians(8.0)
+TILT_SCALE = np.radians(10.0)
+
+
+def sideways_travel_term(bs) -> np.ndarray:
+    """(N,) in [0, 1): 1 - exp(-(a^2 + b^2)), a the root's sideways speed in its
+    heading frame beyond SIDEWAYS_FREE and b its backwards speed beyond
+    BACKWARDS_FREE, each over TRAVEL_SCALE: people walk to a seat facing where they
+    go and step back or aside only slowly."""
+    from simulation.observations import heading_inverse
+
+    v = np.einsum("nij,nj->ni", heading_inverse(bs), bs.linvel[:, PELVIS])
+    sideways = np.maximum(np.abs(v[:, 1]) - SIDEWAYS_FREE, 0.0) / TRAVEL_SCALE
+    backwards = np.maximum(-v[:, 0] - BACKWARDS_FREE, 0.0) / TRAVEL_SCALE
+    return 1.0 - np.exp(-(sideways ** 2 + backwards ** 2))
+
+
+def pelvis_tilt_term(bs) -> np.ndarray:
+    """(N,) in [0, 1): 1 - exp(-((tilt - TILT_FREE)+ / TILT_SCALE)^2) with the root
+    above ON_FOOT_ROOT_M, 0 below it (lowering onto a seat and seated, where the
+    pelvis rolls back); tilt the angle between the pelvis's up axis and the world's."""
+    tilt = np.arccos(np.clip(bs.rot[:, PELVIS, 2, 2], -1.0, 1.0))
+    excess = np.maximum(tilt - TILT_FREE, 0.0) / TILT_SCALE
+    return np.where(bs.pos[:, PELVIS, 2] > ON_FOOT_ROOT_M, 1.0 - np.exp(-excess ** 2), 0.0)

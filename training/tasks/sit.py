@@ -28,7 +28,8 @@ from simulation import scene_model as SM
 from simulation import upholstered as U
 from simulation.motion import Motion
 from training.tasks.common import (CORNER_CONTACT, HEAD, PELVIS, SLIP_SCALE, feet_up_term, foot_skate_term,
-                                   foot_slip_term, place_states, pose_term, root_term)
+                                   foot_slip_term, pelvis_tilt_term, place_states, pose_term, root_term,
+                                   sideways_travel_term)
 from training.tasks.route_field import RouteFields
 
 SUCCESS_RADIUS = 0.2
@@ -431,6 +432,13 @@ class SitTask:
     # fine-tuned policy lifted its feet to tilt the thighs and drop the pelvis the
     # last centimetre: frames with no foot on the floor 0.17 -> 0.48 in 1.4M env-steps.
     seated_feet_penalty: float = 0.0
+    # Weights of the on-foot travel and tilt penalties (training.tasks.common:
+    # sideways_travel_term, pelvis_tilt_term). The 299M sit strafed to the seat at a
+    # median 0.66 m/s sideways with its pelvis tilted 18 degrees (its reference clips:
+    # 0.10 m/s, 1 degree): a held-out classifier tells its on-foot transitions from the
+    # clips' on the root alone (AUC 0.996; session 30). 0: none.
+    sideways_penalty: float = 0.0
+    tilt_penalty: float = 0.0
     slip_contact_m: float = CORNER_CONTACT
     slip_scale: float = SLIP_SCALE
     # The procedural kinds (simulation.furniture.KINDS) the objects are drawn from, and
@@ -832,6 +840,7 @@ class SitTask:
         reward = reward + self._imitation(task, steps, qpos) - self._slip(bs, None if self.skate_seated else success)
         if self.seated_feet_penalty > 0.0:
             reward = reward - self.seated_feet_penalty * success * feet_up_term(bs)
+        reward = reward - self._on_foot_penalties(bs)
         counted = success if self.iet_settle_speed is None else \
             success & (np.linalg.norm(bs.linvel[:, PELVIS], axis=1) < self.iet_settle_speed)
         task["near_steps"] += counted
@@ -848,6 +857,15 @@ class SitTask:
         if self.skate_penalty > 0.0:
             skate = foot_skate_term(bs)
             penalty = penalty + self.skate_penalty * (skate if exempt is None else np.where(exempt, 0.0, skate))
+        return penalty
+
+    def _on_foot_penalties(self, bs) -> np.ndarray | float:
+        """The sideways-travel and pelvis-tilt penalties."""
+        penalty = 0.0
+        if self.sideways_penalty > 0.0:
+            penalty = penalty + self.sideways_penalty * sideways_travel_term(bs)
+        if self.tilt_penalty > 0.0:
+            penalty = penalty + self.tilt_penalty * pelvis_tilt_term(bs)
         return penalty
 
     def fallen(self, bs):
@@ -931,7 +949,8 @@ class GetUpTask(SitTask):
 
     def evaluate(self, task, bs, steps, qpos=None, sensordata=None):
         err = np.linalg.norm(task["target"] - bs.pos[:, PELVIS], axis=1)
-        reward = np.exp(-10.0 * err ** 2) + self._imitation(task, steps, qpos) - self._slip(bs)
+        reward = (np.exp(-10.0 * err ** 2) + self._imitation(task, steps, qpos) - self._slip(bs)
+                  - self._on_foot_penalties(bs))
         success = err < SUCCESS_RADIUS
         task["near_steps"] += success
         trunc = (task["near_steps"] >= self.iet_steps) if self.iet_steps else np.zeros_like(success)
