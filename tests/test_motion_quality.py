@@ -137,3 +137,14 @@ def test_style_features_split_by_phase_and_table_each_joint():
     table = joint_table(transition_features(seated, DT), transition_features(wobble, DT))
     assert table["neck_x"]["rate_reference"] == 0.0 and table["neck_x"]["rate_policy"] > 0.5
     assert table["neck_x"]["angle_std_policy"] > 0.03 and table["left_knee"]["rate_policy"] == 0.0
+
+
+def test_style_features_root_table_reads_sideways_travel_and_tilt():
+    from training.analysis.style_features import root_motion_table
+    from training.style_score import transition_features
+
+    strafe = _standing(40)
+    strafe[:, 1] -= 0.6 * DT * np.arange(40)  # 0.6 m/s to the right of its heading
+    table = root_motion_table(transition_features(strafe, DT))
+    np.testing.assert_allclose(table["sideways_mps"], [0.6] * 3, atol=1e-6)
+    assert table["backwards_mps"] == [0.0] * 3 and max(table["tilt_deg"]) < 1e-3

@@ -10,7 +10,10 @@ keeps only seated transitions (a root below skating_phases.SEATED_ROOT_M and slo
 than its SEATED_SPEED) or only the others, on both sides, so a policy that spends
 more of its time seated than the clips do is not told apart by that alone. Beside
 the groups, per joint: the mean |rate| and the angle's spread on each side (a joint
-the clips hold still and the policy moves is told apart by itself).
+the clips hold still and the policy moves is told apart by itself); and the on-foot
+root: sideways and backwards speed in the heading frame and pelvis tilt, percentiles
+on each side (what training.tasks.common's sideways_travel_term and pelvis_tilt_term
+penalise).
 """
 from __future__ import annotations
 
@@ -69,6 +72,18 @@ def joint_table(reference: np.ndarray, policy: np.ndarray) -> dict[str, dict[str
     return out
 
 
+def root_motion_table(features: np.ndarray) -> dict[str, list[float]]:
+    """Percentiles 50 / 90 / 99 of the on-foot root's sideways and backwards speed
+    (m/s, heading frame) and, with the root above ON_FOOT_ROOT_M, its tilt (degrees)."""
+    from training.tasks.common import ON_FOOT_ROOT_M
+
+    on_foot = features[~seated_rows(features)]
+    upright = on_foot[on_foot[:, 0] > ON_FOOT_ROOT_M]
+    pct = lambda x: [round(float(v), 3) for v in np.percentile(x, [50, 90, 99])] if len(x) else None
+    return {"sideways_mps": pct(np.abs(on_foot[:, 5])), "backwards_mps": pct(np.maximum(-on_foot[:, 4], 0.0)),
+            "tilt_deg": pct(np.degrees(np.arccos(np.clip(upright[:, 3], -1.0, 1.0))))}
+
+
 def main(argv: list[str] | None = None) -> int:
     from training.evaluate import analysis_parser, rollouts_beside_reference
     from training.style_score import STYLE_SEED, classifier_auc, style_datasets
@@ -80,6 +95,8 @@ def main(argv: list[str] | None = None) -> int:
     seqs = result["sequences"]
     ref_train, pol_train, ref_test, pol_test = style_datasets([m.qpos for m in clips], seqs, H.CONTROL_DT,
                                                                 np.random.default_rng(STYLE_SEED))
+    root = {"reference": root_motion_table(np.concatenate([ref_train, ref_test])),
+            "policy": root_motion_table(np.concatenate([pol_train, pol_test]))}
     shares = {"seated_share_reference": round(float(seated_rows(np.concatenate([ref_train, ref_test])).mean()), 4),
               "seated_share_policy": round(float(seated_rows(np.concatenate([pol_train, pol_test])).mean()), 4)}
     ref_train, pol_train, ref_test, pol_test = (in_phase(x, a.phase) for x in (ref_train, pol_train, ref_test, pol_test))
@@ -95,7 +112,10 @@ def main(argv: list[str] | None = None) -> int:
         for name, j in joints.items():
             print(f"{name:18s} {j['rate_reference']:10.3f} / {j['rate_policy']:<9.3f} "
                   f"{j['angle_std_reference']:11.3f} / {j['angle_std_policy']:<9.3f}")
-    print(json.dumps({"task": a.task, "trials": a.trials, "phase": a.phase, **shares,
+    if not a.json:
+        for key in root["reference"]:
+            print(f"on foot, {key} (p50 / p90 / p99): reference {root['reference'][key]}, policy {root['policy'][key]}")
+    print(json.dumps({"task": a.task, "trials": a.trials, "phase": a.phase, **shares, "on_foot_root": root,
                       "style_auc_by_feature_group": rows, "joints": joints}))
     return 0
 
