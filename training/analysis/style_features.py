@@ -23,6 +23,7 @@ import numpy as np
 
 from simulation import humanoid as H
 from training.analysis.skating_phases import SEATED_ROOT_M, SEATED_SPEED
+from training.tasks.common import ON_FOOT_ROOT_M
 
 PHASES = ("all", "seated", "on_foot")
 
@@ -75,8 +76,6 @@ def joint_table(reference: np.ndarray, policy: np.ndarray) -> dict[str, dict[str
 def root_motion_table(features: np.ndarray) -> dict[str, list[float]]:
     """Percentiles 50 / 90 / 99 of the on-foot root's sideways and backwards speed
     (m/s, heading frame) and, with the root above ON_FOOT_ROOT_M, its tilt (degrees)."""
-    from training.tasks.common import ON_FOOT_ROOT_M
-
     on_foot = features[~seated_rows(features)]
     upright = on_foot[on_foot[:, 0] > ON_FOOT_ROOT_M]
     pct = lambda x: [round(float(v), 3) for v in np.percentile(x, [50, 90, 99])] if len(x) else None
@@ -112,7 +111,6 @@ def main(argv: list[str] | None = None) -> int:
         for name, j in joints.items():
             print(f"{name:18s} {j['rate_reference']:10.3f} / {j['rate_policy']:<9.3f} "
                   f"{j['angle_std_reference']:11.3f} / {j['angle_std_policy']:<9.3f}")
-    if not a.json:
         for key in root["reference"]:
             print(f"on foot, {key} (p50 / p90 / p99): reference {root['reference'][key]}, policy {root['policy'][key]}")
     print(json.dumps({"task": a.task, "trials": a.trials, "phase": a.phase, **shares, "on_foot_root": root,
