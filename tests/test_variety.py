@@ -234,6 +234,7 @@ def test_variety_skating_is_the_jobs_own_motion_figure(world, follow_policies):
     assert figs["all"] == metrics["motion"]  # one clip pooled: the job's metrics.json figure
     assert figs["walk"]["contact_pairs"] == figs["all"]["contact_pairs"]  # a walk-only job
     assert figs["sit"] is None and figs["getup"] is None
+    assert figs["seated_idle"] is None and figs["standing_idle"] is None  # a pause on a seat and a standing one apart
     report = {"seeds": [5], "success": {"count": 1}, "overall": {"walk_speed_mps": None, "body_distance_m": None},
               "actions": [], "motion": figs}
     assert bars(report)["skating_ratio"] == (figs["all"]["skating_ratio"] <= MAX_SKATING_RATIO)

@@ -26,7 +26,7 @@ successful clips against each other:
   max, std and span over the seeds. Durations: per action and overall.
 - motion quality (simulation.motion_quality, the figures of every job's metrics):
   pooled over the successful clips, all frames and per kind of step (walk and
-  follow, sit, get-up, idle), so the skating ratio of the varied motions is measured
+  follow, sit, get-up, pauses on a seat, standing pauses), so the skating ratio of the varied motions is measured
   with the same definition as the evals'.
 
 Reference (unless `--no-reference`): the same figures over the reference library
@@ -63,8 +63,12 @@ MIN_SUCCESS_SHARE = 15 / 16
 MIN_SPEED_SPAN = 0.3  # m/s
 MIN_REFERENCE_SHARE = 0.5
 MAX_SKATING_RATIO = 0.05  # issue 21's bar, held for the varied motions too
-# Step kinds pooled together in the motion-quality figures.
-STEP_GROUPS = {"walk": ("walk", "follow"), "sit": ("sit",), "getup": ("getup",), "idle": ("idle",)}
+# Steps pooled together in the motion-quality figures, by (kind, policy): a pause
+# on a seat is the sit policy's, a standing one the follow policy's, and they skate
+# for different reasons.
+STEP_GROUPS = {"walk": (("walk", "follow"), ("follow", "follow")), "sit": (("sit", "sit"),),
+               "getup": (("getup", "getup"),), "seated_idle": (("idle", "sit"),),
+               "standing_idle": (("idle", "follow"),)}
 
 
 # ---------------------------------------------------------------------------
@@ -198,9 +202,10 @@ def motion_figures(clips: Sequence) -> dict:
 
     dt = 1.0 / clips[0].fps if clips else H.CONTROL_DT
     out = {"all": motion_quality([c.qpos for c in clips], dt, walking=True) if clips else None}
-    for group, kinds in STEP_GROUPS.items():
+    for group, members in STEP_GROUPS.items():
         # one sequence per step: frames of two steps are not a contact pair
-        segments = [c.qpos[c.step_index == s["index"]] for c in clips for s in c.steps if s["kind"] in kinds]
+        segments = [c.qpos[c.step_index == s["index"]] for c in clips for s in c.steps
+                    if (s["kind"], s["policy"]) in members]
         segments = [q for q in segments if len(q) > 1]
         out[group] = motion_quality(segments, dt, walking=group == "walk") if segments else None
     return out
