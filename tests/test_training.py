@@ -1351,3 +1351,72 @@ def test_sideways_travel_and_pelvis_tilt_terms_spare_the_reference_sits():
     weighted, *_ = SitTask(objects_per_kind=1, tilt_penalty=0.5, sideways_penalty=2.0).evaluate(
         state(), bs, np.zeros(2, dtype=np.int64))
     np.testing.assert_allclose(plain - weighted, 0.5 * pelvis_tilt_term(bs))
+
+
+def test_walk_teacher_goal_heads_down_the_route_on_foot_and_far_from_the_seat():
+    """SitTask.teacher_goal: the follow goal of a path from the root toward the
+    reward's route point at teacher_speed, 0.1 s ahead first; it applies on foot with
+    more than teacher_min_distance of walk left, not near the seat nor seated."""
+    from simulation import observations as O
+    from training.tasks.common import PELVIS
+    from training.tasks.sit import seat_frame_box
+
+    task = SitTask(objects_per_kind=1, clip_init_prob=0.0, route_reward=True)
+    task.build_models(3)
+    qpos, qvel, _ = task.reset(np.random.default_rng(0), np.arange(3), MotionLibrary.from_dir(tags=("idle",)))
+    sofa = [o.furniture.kind for o in task.objects].index("sofa")
+    centre, facing, box = seat_frame_box(task.objects[sofa])
+    across = np.array([-facing[1], facing[0]])
+    roots = [centre + 3.0 * facing, centre + (box[0] - 1.5) * facing + 0.2 * across, centre + 0.8 * facing]
+    bs = O.body_states(np.repeat(qpos[:1], 4, 0), np.repeat(qvel[:1], 4, 0))
+    for i, xy in enumerate(roots + [roots[0]]):
+        bs.pos[i, :, :2] += xy - bs.pos[i, PELVIS, :2]
+    bs.pos[3, :, 2] -= 0.4  # seated height
+    info = {"obj_index": np.full(4, sofa)}
+    goal, applies = task.teacher_goal(info, bs)
+    assert goal.shape == (4, O.FOLLOW_GOAL_DIM)
+    assert applies.tolist() == [True, True, False, False]
+    pos, _, _, _ = task.object_arrays(info["obj_index"])
+    way, _ = task.walk_route(info["obj_index"], bs.pos[:, PELVIS, :2], pos[:, :2])
+    yaw = O.heading_yaw(bs.rot[:, PELVIS])
+    points = goal.reshape(4, O.FOLLOW_POINTS, 2)
+    for i in range(2):
+        c, s = np.cos(yaw[i]), np.sin(yaw[i])
+        first = np.array([[c, -s], [s, c]]) @ points[i, 0]  # back to the world frame
+        want = way[i] - bs.pos[i, PELVIS, :2]
+        np.testing.assert_allclose(first, task.teacher_speed * 0.1 * want / np.linalg.norm(want), atol=1e-9)
+        np.testing.assert_allclose(np.linalg.norm(points[i, -1]), task.teacher_speed * 1.0, atol=1e-9)
+    # behind the sofa the path does not head for the seat through its back
+    assert (way[1] - roots[1]) @ facing < 0.9 * np.linalg.norm(way[1] - roots[1])
+
+
+def test_walk_teacher_term_pulls_the_sit_actor_to_the_follow_actor(tmp_path):
+    """ppo.teacher_weight: every minibatch regresses the actor onto the follow
+    checkpoint's actions where the task's teacher goal applies; the term falls as it
+    trains, and a task without a teacher goal or a missing checkpoint is refused."""
+    follow = _trainer(FollowTask(), ("locomotion", "idle"), tmp_path / "follow")
+    with torch.no_grad():  # a teacher that always acts 0.5: far from a fresh actor's ~0
+        for p in follow.actor.net.parameters():
+            p.zero_()
+        list(follow.actor.net.parameters())[-1].fill_(0.5)  # the output layer's bias
+    follow.save()
+    teacher = str(tmp_path / "follow" / "checkpoint.pt")
+    task = SitTask(objects_per_kind=1, clip_init_prob=0.0, route_reward=True, start_distance=(2.5, 5.0))
+    lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
+    env = BatchedEnv(task, lib, SMALL["num_envs"], nthread=1)
+    cfg = AmpPpoConfig(**{**SMALL, "horizon": 8}, teacher_weight=50.0, teacher_checkpoint=teacher,
+                       lr=3e-3, lr_bounds=(1e-5, 3e-3), desired_kl=100.0)  # steps as big as the term asks
+    trainer = AmpPpo(cfg, env, task.demo_amp(lib), tmp_path / "run")
+    trainer.train(iterations=16)
+    log = [json.loads(line) for line in (tmp_path / "run" / "log.jsonl").read_text().splitlines()]
+    log = [r for r in log if "teacher_loss" in r]  # the overlapped loop's first row only collected
+    assert len(log) >= 4 and all(0.0 < r["teacher_share"] <= 1.0 for r in log)
+    assert log[-1]["teacher_loss"] < 0.5 * log[0]["teacher_loss"]
+    env.close()
+    follow.env.close()
+    with pytest.raises(ValueError, match="teacher_goal"):
+        AmpPpo(AmpPpoConfig(**SMALL, teacher_weight=1.0, teacher_checkpoint=teacher),
+               BatchedEnv(FollowTask(), lib, 4, nthread=1), lib.amp_transitions(), tmp_path / "run2")
+    with pytest.raises(ValueError, match="teacher_checkpoint"):
+        AmpPpo(AmpPpoConfig(**SMALL, teacher_weight=1.0, teacher_checkpoint=str(tmp_path / "none.pt")),
+               BatchedEnv(SitTask(objects_per_kind=1), lib, 4, nthread=1), task.demo_amp(lib), tmp_path / "run3")

@@ -24,6 +24,8 @@ import numpy as np
 import torch
 from torch import nn
 
+from simulation import observations as O
+
 
 @functools.cache
 def cpu_has_bf16() -> bool:
@@ -80,6 +82,13 @@ class AmpPpoConfig:
     # in every minibatch; 0 turns it off. It keeps the policy's knees and hips at
     # the clips' while PPO explores: RL alone settled on stiff legs on the seat.
     bc_weight: float = 0.0
+    # The walk teacher: the actor's mean is also regressed, in every minibatch, onto
+    # the actions of the follow actor in `teacher_checkpoint` on the samples where the
+    # task's `teacher_goal` says it applies (sit: on foot, far from the seat), labelled
+    # on the states the actor itself visits (DAgger, Ross et al. 2011). The follow
+    # policy walks on 0.04 skating, the sit policy's own walk on 0.4-0.5. 0: off.
+    teacher_weight: float = 0.0
+    teacher_checkpoint: str = ""
     obs_clip: float = 5.0
     # Autocast the discriminator to bf16 where the CPU multiplies it in hardware
     # (elsewhere bf16 is emulated: on an older AMD EPYC the update took 37 s instead of
@@ -253,13 +262,15 @@ class Rollout:
     terminal_values: torch.Tensor  # bootstrap value added on truncation
     amp_obs: torch.Tensor
     last_obs: torch.Tensor  # (num_envs, obs_dim)
+    teacher_actions: torch.Tensor  # the walk teacher's action for each observation
+    teacher_mask: torch.Tensor  # 1 where the teacher applies
 
     @staticmethod
     def allocate(horizon, n, obs_dim, act_dim, amp_dim) -> "Rollout":
         z = lambda *s: torch.zeros(*s)
         return Rollout(z(horizon, n, obs_dim), z(horizon, n, act_dim), z(horizon, n),
                        z(horizon, n), z(horizon, n), z(horizon, n), z(horizon, n, amp_dim),
-                       z(n, obs_dim))
+                       z(n, obs_dim), z(horizon, n, act_dim), z(horizon, n))
 
 
 def compute_gae(r: Rollout, rewards: torch.Tensor, values: torch.Tensor, last_value: torch.Tensor,
@@ -318,6 +329,16 @@ class AmpPpo:
             bc_obs, bc_actions = env.task.bc_pairs()
             self.bc_obs = torch.as_tensor(bc_obs, dtype=torch.float32)
             self.bc_actions = torch.as_tensor(bc_actions, dtype=torch.float32)
+        self.teacher = None
+        if cfg.teacher_weight > 0.0:
+            if not hasattr(env.task, "teacher_goal"):
+                raise ValueError(f"teacher_weight > 0 needs a task with teacher_goal; "
+                                 f"{type(env.task).__name__} has none")
+            if not cfg.teacher_checkpoint or not Path(cfg.teacher_checkpoint).exists():
+                raise ValueError(f"teacher_weight > 0 needs teacher_checkpoint: no file {cfg.teacher_checkpoint!r}")
+            from training.distill import load_teacher
+
+            self.teacher = load_teacher(Path(cfg.teacher_checkpoint))
         self.iteration = 0
         self.env_steps = 0
         self.train_seconds = 0.0
@@ -352,6 +373,8 @@ class AmpPpo:
         for t in range(cfg.horizon):
             mean = actor(self.obs)
             action = mean + std * torch.randn(mean.shape, generator=self.action_rng)
+            if self.teacher is not None:
+                self._label_teacher(s, t)
             s.obs[t] = self.obs
             s.actions[t] = action
             s.logp[t] = torch.distributions.Normal(mean, std).log_prob(action).sum(-1)
@@ -379,6 +402,14 @@ class AmpPpo:
         self.env_steps += cfg.horizon * cfg.num_envs
         return {"task_reward": float(np.mean(task_r)), "success": float(np.mean(success))}
 
+    def _label_teacher(self, s: Rollout, t: int) -> None:
+        """The walk teacher's action on the state `self.obs` observes, and its mask."""
+        bs = O.body_states(self.state.qpos, self.state.qvel)
+        goal, applies = self.env.task.teacher_goal(self.state.task, bs)
+        teacher_obs = torch.cat([self.obs[:, :O.CHARACTER_STATE_DIM], torch.as_tensor(goal, dtype=torch.float32)], 1)
+        s.teacher_actions[t] = self.teacher(teacher_obs).clamp(-1.0, 1.0)
+        s.teacher_mask[t] = torch.as_tensor(applies, dtype=torch.float32)
+
     def _value(self, obs: torch.Tensor, critic: Critic | None = None) -> torch.Tensor:
         critic = critic or self.critic
         return critic(obs) * critic.ret_std + critic.ret_mean
@@ -394,6 +425,7 @@ class AmpPpo:
         n = cfg.horizon * cfg.num_envs
         flat = lambda x: x.reshape(n, *x.shape[2:])
         obs, actions, acting_logp, amp_policy = flat(s.obs), flat(s.actions), flat(s.logp), flat(s.amp_obs)
+        teacher_actions, teacher_mask = flat(s.teacher_actions), flat(s.teacher_mask)
         with torch.no_grad():
             style = self.disc.style_reward(amp_policy).reshape(s.rewards.shape)
             rewards = cfg.task_reward_weight * s.rewards + cfg.style_reward_weight * style
@@ -418,7 +450,8 @@ class AmpPpo:
         disc_mb = min(mb, cfg.disc_minibatch or mb)
         bc_mb = cfg.bc_minibatch or mb
         log = {"policy_loss": 0.0, "value_loss": 0.0, "disc_loss": 0.0, "disc_demo": 0.0,
-               "disc_policy": 0.0, "grad_penalty": 0.0, "clip_frac": 0.0, "kl": 0.0, "bc_loss": 0.0}
+               "disc_policy": 0.0, "grad_penalty": 0.0, "clip_frac": 0.0, "kl": 0.0, "bc_loss": 0.0,
+               **({"teacher_loss": 0.0} if self.teacher is not None else {})}
         count = 0
         for _ in range(cfg.epochs):
             perm = torch.randperm(n)
@@ -453,6 +486,12 @@ class AmpPpo:
                     bc = (self.actor(self.bc_obs[pick]) - self.bc_actions[pick]).pow(2).mean()
                     loss = loss + cfg.bc_weight * bc
                     log["bc_loss"] += float(bc.detach())
+                if self.teacher is not None:
+                    m = teacher_mask[idx]
+                    sq = (mean - teacher_actions[idx]).pow(2).mean(-1)
+                    teach = (sq * m).sum() / m.sum().clamp(min=1.0)
+                    loss = loss + cfg.teacher_weight * teach
+                    log["teacher_loss"] += float(teach.detach())
                 self.opt.zero_grad(set_to_none=True)
                 loss.backward()
                 pl, vl = pl.detach(), vl.detach()
@@ -471,7 +510,8 @@ class AmpPpo:
         self.actor.norm.update(obs)
         self.critic.norm.update(obs)
         return {**{k: v / count for k, v in log.items()},
-                "style_reward": float(style.mean()), "is_weight": float(is_weight.mean())}
+                "style_reward": float(style.mean()), "is_weight": float(is_weight.mean()),
+                **({"teacher_share": float(teacher_mask.mean())} if self.teacher is not None else {})}
 
     def _add_replay(self, amp: torch.Tensor) -> None:
         size = self.replay.shape[0]

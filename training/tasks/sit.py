@@ -27,9 +27,9 @@ from simulation import observations as O
 from simulation import scene_model as SM
 from simulation import upholstered as U
 from simulation.motion import Motion
-from training.tasks.common import (CORNER_CONTACT, HEAD, PELVIS, SLIP_SCALE, feet_up_term, foot_skate_term,
-                                   foot_slip_term, pelvis_tilt_term, place_states, pose_term, root_term,
-                                   sideways_travel_term)
+from training.tasks.common import (CORNER_CONTACT, HEAD, ON_FOOT_ROOT_M, PELVIS, SLIP_SCALE, feet_up_term,
+                                   foot_skate_term, foot_slip_term, pelvis_tilt_term, place_states, pose_term,
+                                   root_term, sideways_travel_term)
 from training.tasks.route_field import RouteFields
 
 SUCCESS_RADIUS = 0.2
@@ -439,6 +439,13 @@ class SitTask:
     # clips' on the root alone (AUC 0.996; session 30). 0: none.
     sideways_penalty: float = 0.0
     tilt_penalty: float = 0.0
+    # The walk teacher (training.ppo_amp: `ppo.teacher_weight`): while the root is on
+    # its feet with more than `teacher_min_distance` of walk left to the seat, the
+    # follow policy's action for a path of `teacher_speed` down the reward's route
+    # (walk_route) is the actor's target. The sit policy's own walk skates on half its contact pairs
+    # there (the follow policy's walks on 0.04).
+    teacher_min_distance: float = 1.5
+    teacher_speed: float = 1.2
     slip_contact_m: float = CORNER_CONTACT
     slip_scale: float = SLIP_SCALE
     # The procedural kinds (simulation.furniture.KINDS) the objects are drawn from, and
@@ -810,20 +817,41 @@ class SitTask:
         """The discriminator also sees the object (features without the target)."""
         return self.goal(task, bs, None)[:, :O.OBJECT_FEATURE_DIM]
 
+    def walk_route(self, obj_index: np.ndarray, root_xy: np.ndarray,
+                   obj_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(n, 2) the point the walk to each seat heads for now and (n,) the walk length
+        left: with `route_reward` round the footprint box (approach_route), walled seats
+        round their parts (route_field); otherwise the object's centre, straight."""
+        if not self.route_reward:
+            return obj_xy, np.linalg.norm(obj_xy - root_xy, axis=1)
+        k = obj_index
+        heading_to, d_obj = approach_route(root_xy, *(a[k] for a in self._route))
+        if self._fields is not None:  # walled seats round their parts; stools still straight
+            walled = self._route[3][k]
+            field_to, field_d = self._fields.route(k, root_xy, self._route[0][k])
+            heading_to = np.where(walled[:, None], field_to, heading_to)
+            d_obj = np.where(walled, field_d, d_obj)
+        return heading_to, d_obj
+
+    def teacher_goal(self, task, bs) -> tuple[np.ndarray, np.ndarray]:
+        """The walk teacher's input and where it applies: (n, FOLLOW_GOAL_DIM) the
+        follow goal of a straight path from the root toward `walk_route`'s point at
+        `teacher_speed` (as training.distill's warm start, 0.1-1.0 s ahead), and (n,)
+        bool: on foot with more than `teacher_min_distance` of walk left."""
+        pos, _, _, _ = self.object_arrays(task["obj_index"])
+        root = bs.pos[:, PELVIS]
+        heading_to, d_obj = self.walk_route(task["obj_index"], root[:, :2], pos[:, :2])
+        delta = heading_to - root[:, :2]
+        unit = delta / np.maximum(np.linalg.norm(delta, axis=1), 1e-6)[:, None]
+        reach = self.teacher_speed * O.TRAJ_DT * np.arange(1, O.FOLLOW_POINTS + 1)[None, :]
+        points = root[:, None, :2] + unit[:, None] * np.minimum(reach, d_obj[:, None])[..., None]
+        applies = (d_obj > self.teacher_min_distance) & (root[:, 2] > ON_FOOT_ROOT_M)
+        return O.follow_goal(bs, points), applies
+
     def evaluate(self, task, bs, steps, qpos=None, sensordata=None):
         pos, _, _, target = self.object_arrays(task["obj_index"])
         root = bs.pos[:, PELVIS]
-        if self.route_reward:
-            k = task["obj_index"]
-            heading_to, d_obj = approach_route(root[:, :2], *(a[k] for a in self._route))
-            if self._fields is not None:  # walled seats round their parts; stools still straight
-                walled = self._route[3][k]
-                field_to, field_d = self._fields.route(k, root[:, :2], self._route[0][k])
-                heading_to = np.where(walled[:, None], field_to, heading_to)
-                d_obj = np.where(walled, field_d, d_obj)
-        else:
-            heading_to = pos[:, :2]
-            d_obj = np.linalg.norm(heading_to - root[:, :2], axis=1)
+        heading_to, d_obj = self.walk_route(task["obj_index"], root[:, :2], pos[:, :2])
         to_next = heading_to - root[:, :2]
         direction = to_next / np.maximum(np.linalg.norm(to_next, axis=1), 1e-6)[:, None]
         err = np.linalg.norm(target - root, axis=1)
