@@ -1355,8 +1355,9 @@ def test_sideways_travel_and_pelvis_tilt_terms_spare_the_reference_sits():
 
 def test_walk_teacher_goal_heads_down_the_route_on_foot_and_far_from_the_seat():
     """SitTask.teacher_goal: the follow goal of a path from the root toward the
-    reward's route point at teacher_speed, 0.1 s ahead first; it applies on foot with
-    more than teacher_min_distance of walk left, not near the seat nor seated."""
+    reward's route point, speeding up from the root's own speed (here at rest) at
+    teacher_accel, the first point the root itself; it applies on foot with more than
+    teacher_min_distance of walk left, not near the seat nor seated."""
     from simulation import observations as O
     from training.tasks.common import PELVIS
     from training.tasks.sit import seat_frame_box
@@ -1372,6 +1373,7 @@ def test_walk_teacher_goal_heads_down_the_route_on_foot_and_far_from_the_seat():
     for i, xy in enumerate(roots + [roots[0]]):
         bs.pos[i, :, :2] += xy - bs.pos[i, PELVIS, :2]
     bs.pos[3, :, 2] -= 0.4  # seated height
+    bs.linvel[:, PELVIS] = 0.0  # at rest
     info = {"obj_index": np.full(4, sofa)}
     goal, applies = task.teacher_goal(info, bs)
     assert goal.shape == (4, O.FOLLOW_GOAL_DIM)
@@ -1380,12 +1382,14 @@ def test_walk_teacher_goal_heads_down_the_route_on_foot_and_far_from_the_seat():
     way, _ = task.walk_route(info["obj_index"], bs.pos[:, PELVIS, :2], pos[:, :2])
     yaw = O.heading_yaw(bs.rot[:, PELVIS])
     points = goal.reshape(4, O.FOLLOW_POINTS, 2)
+    t = 0.1 * np.arange(O.FOLLOW_POINTS)
     for i in range(2):
         c, s = np.cos(yaw[i]), np.sin(yaw[i])
-        first = np.array([[c, -s], [s, c]]) @ points[i, 0]  # back to the world frame
+        last = np.array([[c, -s], [s, c]]) @ points[i, -1]  # back to the world frame
         want = way[i] - bs.pos[i, PELVIS, :2]
-        np.testing.assert_allclose(first, task.teacher_speed * 0.1 * want / np.linalg.norm(want), atol=1e-9)
-        np.testing.assert_allclose(np.linalg.norm(points[i, -1]), task.teacher_speed * 1.0, atol=1e-9)
+        np.testing.assert_allclose(last / np.linalg.norm(last), want / np.linalg.norm(want), atol=1e-9)
+        np.testing.assert_allclose(np.linalg.norm(points[i], axis=1), 0.5 * task.teacher_accel * t ** 2,
+                                   atol=1e-9)
     # behind the sofa the path does not head for the seat through its back
     assert (way[1] - roots[1]) @ facing < 0.9 * np.linalg.norm(way[1] - roots[1])
 

@@ -445,7 +445,8 @@ class SitTask:
     # (walk_route) is the actor's target. The sit policy's own walk skates on half its contact pairs
     # there (the follow policy's walks on 0.04).
     teacher_min_distance: float = 1.5
-    teacher_speed: float = 1.2
+    teacher_speed: float = 1.5
+    teacher_accel: float = 1.0  # m/s^2, as follow's trajectories (TrajectoryStyle.accel)
     slip_contact_m: float = CORNER_CONTACT
     slip_scale: float = SLIP_SCALE
     # The procedural kinds (simulation.furniture.KINDS) the objects are drawn from, and
@@ -835,15 +836,23 @@ class SitTask:
 
     def teacher_goal(self, task, bs) -> tuple[np.ndarray, np.ndarray]:
         """The walk teacher's input and where it applies: (n, FOLLOW_GOAL_DIM) the
-        follow goal of a straight path from the root toward `walk_route`'s point at
-        `teacher_speed` (as training.distill's warm start, 0.1-1.0 s ahead), and (n,)
-        bool: on foot with more than `teacher_min_distance` of walk left."""
+        follow goal of a straight path from the root toward `walk_route`'s point, from
+        the root's speed along it up to `teacher_speed` at `teacher_accel` (as follow's
+        trajectories: the first point is where the root should be now, here the root
+        itself), and (n,) bool: on foot with more than `teacher_min_distance` of walk
+        left. Acting alone in the sit eval's envs the teacher walks on 0.09 skating from
+        here, 0.16 on distill's constant-speed path (docs/training-log.md, "Session 31")."""
         pos, _, _, _ = self.object_arrays(task["obj_index"])
         root = bs.pos[:, PELVIS]
         heading_to, d_obj = self.walk_route(task["obj_index"], root[:, :2], pos[:, :2])
         delta = heading_to - root[:, :2]
         unit = delta / np.maximum(np.linalg.norm(delta, axis=1), 1e-6)[:, None]
-        reach = self.teacher_speed * O.TRAJ_DT * np.arange(1, O.FOLLOW_POINTS + 1)[None, :]
+        top, acc = self.teacher_speed, self.teacher_accel
+        v0 = np.clip(np.sum(bs.linvel[:, PELVIS, :2] * unit, axis=1), 0.0, top)[:, None]
+        t = O.TRAJ_DT * np.arange(O.FOLLOW_POINTS)[None, :]
+        t_top = (top - v0) / acc  # when the ramp reaches the top speed
+        ramp = np.minimum(t, t_top)
+        reach = v0 * ramp + 0.5 * acc * ramp ** 2 + top * (t - ramp)
         points = root[:, None, :2] + unit[:, None] * np.minimum(reach, d_obj[:, None])[..., None]
         applies = (d_obj > self.teacher_min_distance) & (root[:, 2] > ON_FOOT_ROOT_M)
         return O.follow_goal(bs, points), applies
