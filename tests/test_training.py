@@ -1424,3 +1424,13 @@ def test_walk_teacher_term_pulls_the_sit_actor_to_the_follow_actor(tmp_path):
     with pytest.raises(ValueError, match="teacher_checkpoint"):
         AmpPpo(AmpPpoConfig(**SMALL, teacher_weight=1.0, teacher_checkpoint=str(tmp_path / "none.pt")),
                BatchedEnv(SitTask(objects_per_kind=1), lib, 4, nthread=1), task.demo_amp(lib), tmp_path / "run3")
+
+
+def test_walk_teacher_analysis_drives_the_held_out_sit_trials():
+    """training.analysis.walk_teacher: the committed follow run's actor walks the sit
+    eval's trials on the teacher's path, for as long as the teacher applies."""
+    from training.analysis.walk_teacher import DEFAULT_TEACHER, teacher_walks
+
+    r = teacher_walks(DEFAULT_TEACHER, trials=8, seed=11, speed=1.5, seconds=1.0)
+    assert r["trials"] == 8 and 0.0 <= r["reached"] <= 1.0 and 0.0 <= r["fall_rate"] <= 1.0
+    assert r["motion"]["contact_pairs"] > 0 and r["motion"]["skating_ratio"] is not None
