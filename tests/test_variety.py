@@ -291,3 +291,16 @@ def test_body_distance_aligns_in_time_before_it_measures():
     assert body_distance(a, a) == 0.0
     assert body_distance(a, slow) < 0.01
     assert body_distance(a, a + [0.0, 0.05, 0.0]) == pytest.approx(0.05)
+
+
+def test_step_skating_windows_count_every_contact_pair_of_a_step_once(world, follow_policies):
+    """training.analysis.step_skating: the time windows of a step split its contact
+    pairs without loss or overlap, so they add up to the step kind's figure."""
+    from training.analysis.step_skating import step_windows
+    from training.variety import motion_figures
+
+    clip, _ = run(world, follow_policies, 5)
+    table = step_windows([clip])
+    assert set(table) == {"walk"}
+    assert sum(f["contact_pairs"] for _, f in table["walk"]) == motion_figures([clip])["walk"]["contact_pairs"]
+    assert table["walk"][0][0] == "0.00-0.27 s" and table["walk"][-1][0].endswith("end")
