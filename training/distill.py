@@ -20,6 +20,7 @@ import torch
 
 from simulation import observations as O
 from training.bc import pretrain_actor
+from training.ppo_amp import load_actor
 
 APPROACH_SPEED = 1.2  # m/s along the teacher's path
 STOP_IN_FRONT = 0.45  # metres in front of the seat target where the path ends
@@ -43,18 +44,6 @@ def approach_points(root_xy: np.ndarray, seat_xy: np.ndarray, facing_xy: np.ndar
     unit = delta / np.maximum(dist, 1e-6)
     reach = APPROACH_SPEED * O.TRAJ_DT * np.arange(1, O.FOLLOW_POINTS + 1)[None, :]
     return root_xy[:, None] + unit[:, None] * np.minimum(reach, dist)[..., None]
-
-
-def load_teacher(path: Path):
-    """The follow actor of a checkpoint (normalisation included)."""
-    from training.ppo_amp import Actor
-
-    ckpt = torch.load(path, weights_only=False)
-    state = ckpt["actor"]
-    obs_dim, act_dim = state["net.0.weight"].shape[1], state["log_std"].shape[0]
-    teacher = Actor(obs_dim, act_dim, tuple(ckpt["config"]["actor_hidden"]), ckpt["config"]["obs_clip"])
-    teacher.load_state_dict(state)
-    return teacher.eval()
 
 
 def teacher_dataset(env, teacher, rng: np.random.Generator, steps: int, noise: float = 0.03):
@@ -92,7 +81,7 @@ def distill_warm_start(trainer, teacher_path: Path, steps: int = 240, fit_steps:
     keep = task.clip_init_prob
     task.clip_init_prob = 0.0  # standing starts 1-5 m away: the approach is what is taught
     try:
-        obs, actions = teacher_dataset(env, load_teacher(teacher_path), np.random.default_rng(trainer.cfg.seed),
+        obs, actions = teacher_dataset(env, load_actor(teacher_path), np.random.default_rng(trainer.cfg.seed),
                                        steps)
     finally:
         task.clip_init_prob = keep

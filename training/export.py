@@ -53,9 +53,9 @@ def export_checkpoint(checkpoint: Path, path: Path) -> dict:
     """Write the actor of a run's checkpoint as ONNX at `path`; returns the manifest
     info of that training state (iteration, env-steps, hours, export check, and the
     recipe file the run came from when its checkpoint names one)."""
-    from training.distill import load_teacher
+    from training.ppo_amp import load_actor
 
-    actor = load_teacher(checkpoint)
+    actor = load_actor(checkpoint)
     diff = export_actor(actor, actor.net[0].weight.shape[1], path)
     ckpt = torch.load(checkpoint, weights_only=False)
     source = ckpt.get("recipe", {}).get("source")  # checkpoints from before recipes have none

@@ -186,6 +186,16 @@ class Actor(nn.Module):
         return self.net(self.norm(obs))
 
 
+def load_actor(path: Path) -> Actor:
+    """The actor of a training checkpoint (normalisation included), in eval mode."""
+    ckpt = torch.load(path, weights_only=False)
+    state = ckpt["actor"]
+    obs_dim, act_dim = state["net.0.weight"].shape[1], state["log_std"].shape[0]
+    actor = Actor(obs_dim, act_dim, tuple(ckpt["config"]["actor_hidden"]), ckpt["config"]["obs_clip"])
+    actor.load_state_dict(state)
+    return actor.eval()
+
+
 class Critic(nn.Module):
     def __init__(self, obs_dim: int, hidden, clip: float):
         super().__init__()
@@ -336,9 +346,7 @@ class AmpPpo:
                                  f"{type(env.task).__name__} has none")
             if not cfg.teacher_checkpoint or not Path(cfg.teacher_checkpoint).exists():
                 raise ValueError(f"teacher_weight > 0 needs teacher_checkpoint: no file {cfg.teacher_checkpoint!r}")
-            from training.distill import load_teacher
-
-            self.teacher = load_teacher(Path(cfg.teacher_checkpoint))
+            self.teacher = load_actor(Path(cfg.teacher_checkpoint))
         self.iteration = 0
         self.env_steps = 0
         self.train_seconds = 0.0

@@ -46,12 +46,12 @@ def run_arm(arm: str, source: Path, out: Path, iterations: int, train_args: list
 
 
 def evaluate_arm(run_dir: Path, trials: int, seed: int) -> dict:
-    from training.distill import load_teacher
-    from worker.policy import open_policy
     from training.evaluate import eval_interaction
     from training.export import export_actor
+    from training.ppo_amp import load_actor
+    from worker.policy import open_policy
 
-    actor = load_teacher(run_dir / "checkpoint.pt")
+    actor = load_actor(run_dir / "checkpoint.pt")
     onnx_path = run_dir / "sit.onnx"
     export_actor(actor, actor.net[0].weight.shape[1], onnx_path)
     policy = open_policy("sit", onnx_path, threads=2)

@@ -29,11 +29,11 @@ def teacher_walks(checkpoint: Path, trials: int, seed: int, speed: float, second
     from simulation import humanoid as H
     from simulation import observations as O
     from simulation.motion_quality import motion_quality
-    from training.distill import load_teacher
     from training.evaluate import EVAL_SEED_OFFSET, TrialRecorder, _start_trials
+    from training.ppo_amp import load_actor
     from training.tasks.sit import TEST_OBJECTS_PER_KIND, SitTask
 
-    teacher = load_teacher(checkpoint)
+    teacher = load_actor(checkpoint)
     task = SitTask(split="test", objects_per_kind=TEST_OBJECTS_PER_KIND, iet_steps=None, clip_init_prob=0.0,
                    episode_s=seconds + 1.0, route_reward=True, route_field=True, teacher_speed=speed)
     task.assignment_seed = EVAL_SEED_OFFSET + seed
