@@ -382,8 +382,11 @@ def test_discriminator_instance_noise_keeps_the_scores_graded(tmp_path):
 
 def test_step_observations_after_resets_are_the_observation_of_the_state():
     """BatchedEnv.step reuses the reset's body states for restarted rows and the
-    task's stacked object table: its observations equal observe() of the state, and
-    the table equals each object's own goal frame."""
+    task's stacked object table: its observations (and the body states it returns
+    with them) equal observe() of the state, and the table equals each object's own
+    goal frame."""
+    from simulation import observations as O
+
     task = SitTask(objects_per_kind=2)
     lib = MotionLibrary.from_dir(tags=("locomotion", "idle"))
     env = BatchedEnv(task, lib, 16, nthread=1)
@@ -395,6 +398,9 @@ def test_step_observations_after_resets_are_the_observation_of_the_state():
         state, out = env.step(rng, state, action)
         restarted += int((out.terminated | out.truncated).sum())
         np.testing.assert_allclose(out.obs, env.observe(state), atol=1e-12)
+        fresh = O.body_states(state.qpos, state.qvel)  # out.body_states: what out.obs observes
+        for got, want in zip((out.body_states.pos, out.body_states.linvel), (fresh.pos, fresh.linvel)):
+            np.testing.assert_allclose(got, want, atol=1e-12)
     assert restarted > 0
     index = np.array([3, 0, 3, len(task.objects) - 1])
     pos, yaw, corners, target = task.object_arrays(index)

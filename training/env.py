@@ -48,6 +48,7 @@ class StepOut:
     truncated: np.ndarray  # (N,) bool: time limit or interaction early termination
     success: np.ndarray  # (N,) bool: task's success flag at this step
     final_obs: np.ndarray  # (N, obs) observation before reset, for bootstrapping truncation
+    body_states: O.BodyStates  # what `obs` observes (after resets)
 
 
 # Model sizes that do not size mjData (names and text live only in the model).
@@ -196,4 +197,4 @@ class BatchedEnv:
                                  (rows.pos, rows.rot, rows.linvel, rows.angvel)):
                 mine[idx] = new
             obs = self.observe(state, bs)
-        return state, StepOut(obs, reward, amp_obs, terminated, truncated, success, final_obs)
+        return state, StepOut(obs, reward, amp_obs, terminated, truncated, success, final_obs, bs)

@@ -378,15 +378,18 @@ class AmpPpo:
             self.env.task.imitation_weight = self.imitation_weight()
         std = self._std(actor)
         task_r, success = [], []
+        # the body states self.obs observes (then each step's own), for the walk teacher
+        bs = O.body_states(self.state.qpos, self.state.qvel) if self.teacher is not None else None
         for t in range(cfg.horizon):
             mean = actor(self.obs)
             action = mean + std * torch.randn(mean.shape, generator=self.action_rng)
             if self.teacher is not None:
-                self._label_teacher(s, t)
+                self._label_teacher(s, t, bs)
             s.obs[t] = self.obs
             s.actions[t] = action
             s.logp[t] = torch.distributions.Normal(mean, std).log_prob(action).sum(-1)
             self.state, out = self.env.step(self.rng, self.state, action.numpy().astype(np.float64))
+            bs = out.body_states
             s.amp_obs[t] = torch.as_tensor(out.amp_obs, dtype=torch.float32)
             s.rewards[t] = torch.as_tensor(out.task_reward, dtype=torch.float32)
             done = out.terminated | out.truncated
@@ -410,9 +413,9 @@ class AmpPpo:
         self.env_steps += cfg.horizon * cfg.num_envs
         return {"task_reward": float(np.mean(task_r)), "success": float(np.mean(success))}
 
-    def _label_teacher(self, s: Rollout, t: int) -> None:
-        """The walk teacher's action on the state `self.obs` observes, and its mask."""
-        bs = O.body_states(self.state.qpos, self.state.qvel)
+    def _label_teacher(self, s: Rollout, t: int, bs: O.BodyStates) -> None:
+        """The walk teacher's action on the state `self.obs` observes (body states `bs`),
+        and its mask."""
         goal, applies = self.env.task.teacher_goal(self.state.task, bs)
         teacher_obs = torch.cat([self.obs[:, :O.CHARACTER_STATE_DIM], torch.as_tensor(goal, dtype=torch.float32)], 1)
         s.teacher_actions[t] = self.teacher(teacher_obs).clamp(-1.0, 1.0)

@@ -26,8 +26,8 @@ successful clips against each other:
   max, std and span over the seeds. Durations: per action and overall.
 - motion quality (simulation.motion_quality, the figures of every job's metrics):
   pooled over the successful clips, all frames and per kind of step (walk and
-  follow, sit, get-up, pauses on a seat, standing pauses), so the skating ratio of the varied motions is measured
-  with the same definition as the evals'.
+  follow, sit, get-up, pauses on a seat, standing pauses), so the skating ratio of
+  the varied motions is measured with the same definition as the evals'.
 
 Reference (unless `--no-reference`): the same figures over the reference library
 (training/motions/clips): the walking clips (names walk*: pose distance and walk

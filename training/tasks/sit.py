@@ -442,8 +442,8 @@ class SitTask:
     # The walk teacher (training.ppo_amp: `ppo.teacher_weight`): while the root is on
     # its feet with more than `teacher_min_distance` of walk left to the seat, the
     # follow policy's action for a path of `teacher_speed` down the reward's route
-    # (walk_route) is the actor's target. The sit policy's own walk skates on half its contact pairs
-    # there (the follow policy's walks on 0.04).
+    # (walk_route) is the actor's target. The sit policy's own walk skates on half
+    # its contact pairs there (the follow policy's walks on 0.04).
     teacher_min_distance: float = 1.5
     teacher_speed: float = 1.5
     teacher_accel: float = 1.0  # m/s^2, as follow's trajectories (TrajectoryStyle.accel)
