@@ -1,7 +1,7 @@
 """The sit policy's walk teacher acting alone: how it walks to the held-out seats.
 
     python -m training.analysis.walk_teacher [--checkpoint training/runs/follow_noise/checkpoint.pt]
-        [--trials 128] [--seed 11] [--speed 1.5] [--seconds 6] [--json]
+        [--trials 128] [--seed 11] [--speed 1.5] [--min-distance 1.5] [--seconds 6] [--json]
 
 `ppo.teacher_weight` regresses the sit actor onto a follow actor's actions on the
 path SitTask.teacher_goal draws (down the reward's route toward the seat, speeding
@@ -23,7 +23,8 @@ import numpy as np
 DEFAULT_TEACHER = Path(__file__).resolve().parents[1] / "runs" / "follow_noise" / "checkpoint.pt"
 
 
-def teacher_walks(checkpoint: Path, trials: int, seed: int, speed: float, seconds: float) -> dict:
+def teacher_walks(checkpoint: Path, trials: int, seed: int, speed: float, seconds: float,
+                  min_distance: float = 1.5) -> dict:
     import torch
 
     from simulation import humanoid as H
@@ -35,7 +36,8 @@ def teacher_walks(checkpoint: Path, trials: int, seed: int, speed: float, second
 
     teacher = load_actor(checkpoint)
     task = SitTask(split="test", objects_per_kind=TEST_OBJECTS_PER_KIND, iet_steps=None, clip_init_prob=0.0,
-                   episode_s=seconds + 1.0, route_reward=True, route_field=True, teacher_speed=speed)
+                   episode_s=seconds + 1.0, route_reward=True, route_field=True, teacher_speed=speed,
+                   teacher_min_distance=min_distance)
     task.assignment_seed = EVAL_SEED_OFFSET + seed
     env, state, _, rng, steps = _start_trials(task, trials, seed, seconds)
     recorder = TrialRecorder(state.qpos, steps)
@@ -59,7 +61,7 @@ def teacher_walks(checkpoint: Path, trials: int, seed: int, speed: float, second
         if not active.any():
             break
     env.close()
-    return {"trials": trials, "teacher_speed_mps": speed,
+    return {"trials": trials, "teacher_speed_mps": speed, "teacher_min_distance_m": min_distance,
             "reached": round(float((closest <= task.teacher_min_distance + 0.1).mean()), 4),
             "fall_rate": round(float(fell.mean()), 4),
             "motion": motion_quality(recorder.sequences(), H.CONTROL_DT, walking=True)}
@@ -71,15 +73,17 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--trials", type=int, default=128)
     p.add_argument("--seed", type=int, default=11)
     p.add_argument("--speed", type=float, default=1.5, help="SitTask.teacher_speed, m/s")
+    p.add_argument("--min-distance", type=float, default=1.5,
+                   help="SitTask.teacher_min_distance, m: the walk left where the teacher's part ends")
     p.add_argument("--seconds", type=float, default=6.0)
     p.add_argument("--json", action="store_true")
     a = p.parse_args(argv)
-    r = teacher_walks(a.checkpoint, a.trials, a.seed, a.speed, a.seconds)
+    r = teacher_walks(a.checkpoint, a.trials, a.seed, a.speed, a.seconds, a.min_distance)
     if a.json:
         print(json.dumps(r))
         return 0
     m = r["motion"]
-    print(f"{r['trials']} trials at up to {r['teacher_speed_mps']} m/s: reached {r['reached']:.3f}, "
+    print(f"{r['trials']} trials at up to {r['teacher_speed_mps']} m/s to {r['teacher_min_distance_m']} m: reached {r['reached']:.3f}, "
           f"falls {r['fall_rate']:.3f}; {m['contact_pairs']} contact pairs, skating {m['skating_ratio']}, "
           f"median slide {m['slide_median_mps']} m/s, walk speed {m['walk_speed_mps']} m/s")
     return 0
