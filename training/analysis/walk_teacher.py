@@ -24,7 +24,8 @@ DEFAULT_TEACHER = Path(__file__).resolve().parents[1] / "runs" / "follow_noise" 
 
 
 def teacher_walks(checkpoint: Path, trials: int, seed: int, speed: float, seconds: float,
-                  min_distance: float = 1.5) -> dict:
+                  min_distance: float | None = None) -> dict:
+    """`min_distance`: SitTask.teacher_min_distance, the task's default when None."""
     import torch
 
     from simulation import humanoid as H
@@ -37,7 +38,7 @@ def teacher_walks(checkpoint: Path, trials: int, seed: int, speed: float, second
     teacher = load_actor(checkpoint)
     task = SitTask(split="test", objects_per_kind=TEST_OBJECTS_PER_KIND, iet_steps=None, clip_init_prob=0.0,
                    episode_s=seconds + 1.0, route_reward=True, route_field=True, teacher_speed=speed,
-                   teacher_min_distance=min_distance)
+                   **({} if min_distance is None else {"teacher_min_distance": min_distance}))
     task.assignment_seed = EVAL_SEED_OFFSET + seed
     env, state, _, rng, steps = _start_trials(task, trials, seed, seconds)
     recorder = TrialRecorder(state.qpos, steps)
@@ -61,7 +62,7 @@ def teacher_walks(checkpoint: Path, trials: int, seed: int, speed: float, second
         if not active.any():
             break
     env.close()
-    return {"trials": trials, "teacher_speed_mps": speed, "teacher_min_distance_m": min_distance,
+    return {"trials": trials, "teacher_speed_mps": speed, "teacher_min_distance_m": task.teacher_min_distance,
             "reached": round(float((closest <= task.teacher_min_distance + 0.1).mean()), 4),
             "fall_rate": round(float(fell.mean()), 4),
             "motion": motion_quality(recorder.sequences(), H.CONTROL_DT, walking=True)}
@@ -73,8 +74,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--trials", type=int, default=128)
     p.add_argument("--seed", type=int, default=11)
     p.add_argument("--speed", type=float, default=1.5, help="SitTask.teacher_speed, m/s")
-    p.add_argument("--min-distance", type=float, default=1.5,
-                   help="SitTask.teacher_min_distance, m: the walk left where the teacher's part ends")
+    p.add_argument("--min-distance", type=float,
+                   help="SitTask.teacher_min_distance, m: the walk left where the teacher's part ends "
+                        "(default: the task's)")
     p.add_argument("--seconds", type=float, default=6.0)
     p.add_argument("--json", action="store_true")
     a = p.parse_args(argv)
@@ -83,7 +85,8 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(r))
         return 0
     m = r["motion"]
-    print(f"{r['trials']} trials at up to {r['teacher_speed_mps']} m/s to {r['teacher_min_distance_m']} m: reached {r['reached']:.3f}, "
+    print(f"{r['trials']} trials at up to {r['teacher_speed_mps']} m/s to {r['teacher_min_distance_m']} m: "
+          f"reached {r['reached']:.3f}, "
           f"falls {r['fall_rate']:.3f}; {m['contact_pairs']} contact pairs, skating {m['skating_ratio']}, "
           f"median slide {m['slide_median_mps']} m/s, walk speed {m['walk_speed_mps']} m/s")
     return 0
